@@ -1,0 +1,13 @@
+# The `dancevo` command line. The commands' pieces live in a library so that
+# tests can call them without spawning the program.
+dancevo_library(cli_commands
+  hearing_options.cpp
+  matrix_csv.cpp
+  figure2.cpp
+  subprocess.cpp
+  pulses_command.cpp
+  eval_onsets_command.cpp)
+target_link_libraries(dancevo_cli_commands PUBLIC dancevo_audio CLI11::CLI11 PRIVATE PkgConfig::CAIRO)
+
+add_executable(dancevo main.cpp)
+target_link_libraries(dancevo PRIVATE dancevo_cli_commands dancevo_warnings)

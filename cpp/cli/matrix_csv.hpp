@@ -1,0 +1,21 @@
+#pragma once
+// A matrix as CSV: a header (`time` then one column per name), one row per step.
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace dancevo::cli {
+
+struct CsvTable {
+  std::vector<std::string> names;  // columns after `time`
+  std::span<const float> values;   // rows x names.size()
+  double row_seconds = 0;          // time of row r is r * row_seconds
+  std::size_t first_row = 0, end_row = 0;
+  int digits = 6;
+};
+
+// Written atomically: a failure leaves an existing file as it was.
+void write_csv(const std::filesystem::path& path, const CsvTable& table);
+
+}  // namespace dancevo::cli

@@ -1,0 +1,2 @@
+# Sources of the motion concern, added to the core library.
+target_sources(dancevo_core PRIVATE)

@@ -1,0 +1,7 @@
+add_subdirectory(common)
+add_subdirectory(audio)
+add_subdirectory(midi)
+add_subdirectory(song)
+add_subdirectory(neat)
+add_subdirectory(motion)
+add_subdirectory(cli)
