@@ -28,11 +28,14 @@ std::string format_name(int format) {
   return "unknown";
 }
 
-// libsndfile's own messages are short and technical; say what it means for a song.
-std::string open_problem(SNDFILE* failed) {
-  const std::string detail = sf_strerror(failed);
-  return "cannot be read as audio (" + detail +
-         "); supported formats are WAV, FLAC, OGG/Vorbis and MP3";
+// libsndfile's own messages are short and technical, and for a file it cannot
+// recognise it claims the file does not exist: say what it means for a song.
+std::string open_problem() {
+  std::string problem =
+      "is not a WAV, FLAC, OGG/Vorbis or MP3 file that can be read, or it is damaged";
+  const std::string detail = sf_strerror(nullptr);
+  if (detail.find("does not exist") == std::string::npos) problem += " (" + detail + ")";
+  return problem;
 }
 
 void check_readable(const std::filesystem::path& path) {
@@ -53,7 +56,7 @@ AudioFile::AudioFile(const std::filesystem::path& path)
   check_readable(path);
   SF_INFO sf_info{};
   handle_->file = sf_open(path.c_str(), SFM_READ, &sf_info);
-  if (handle_->file == nullptr) throw InputError(path, open_problem(nullptr));
+  if (handle_->file == nullptr) throw InputError(path, open_problem());
 
   info_.sample_rate = sf_info.samplerate;
   info_.channels = sf_info.channels;

@@ -17,6 +17,7 @@ HearingParams musical_preset() {
   p.beta = 3.0;   // dB above the band's mean level over the last second
   p.gamma = 0.5;  // halves each step: a hit fades in about 0.1 s, so 8th notes stay apart
   p.history = 43;
+  p.quiet_below_db = 50;
   return p;
 }
 
@@ -54,6 +55,8 @@ void validate(const HearingParams& p) {
           "beta (b) must be a number in [-100, 100]");
   require(std::isfinite(p.gamma) && p.gamma >= 0 && p.gamma < 1,
           "gamma (g) must be a number in [0, 1)");
+  require(std::isfinite(p.quiet_below_db) && p.quiet_below_db >= 0 && p.quiet_below_db <= 200,
+          "quiet_below_db must be 0 (off) to 200 dB");
   require(p.history >= 1 && p.history <= 4096, "history must be 1 to 4096 windows");
 }
 

@@ -30,6 +30,9 @@ struct HearingParams {
   double beta = 6.0;         // b: the ratio at which f is one half
   double gamma = 0.8;        // g: decay per 1/43 s step, I_t = f(x_t) + g I_(t-1)
   std::size_t history = 43;  // windows in the running mean (43 windows = 1 s)
+  // Log flux only: a band this many dB below the song's recent loudness (per
+  // bin) counts as silent, so a quiet hiss does not twitch the dancers. 0: off.
+  double quiet_below_db = 0;
 };
 
 // The paper's settings exactly.

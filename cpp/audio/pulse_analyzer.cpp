@@ -58,6 +58,22 @@ class RunningMean {
   double sum_ = 0;
 };
 
+// The largest of the last `size` values. The history is short (43), so a scan
+// of the ring is cheaper than keeping a monotonic queue.
+class RunningMax {
+ public:
+  explicit RunningMax(std::size_t size) : ring_(size, 0.0) {}
+  double max() const { return *std::max_element(ring_.begin(), ring_.end()); }
+  void push(double value) {
+    ring_[next_] = value;
+    next_ = (next_ + 1) % ring_.size();
+  }
+
+ private:
+  std::vector<double> ring_;
+  std::size_t next_ = 0;
+};
+
 }  // namespace
 
 struct PulseAnalyzer::Engine {
@@ -73,23 +89,33 @@ struct PulseAnalyzer::Engine {
   std::array<double, kAudioInputs> floor{};
   std::vector<RunningMean> history;
   std::array<double, kAudioInputs> previous{};  // I_(t-1)
+  double f_at_zero = 0;
+  std::array<double, kAudioInputs> bins_per_input{};
+  RunningMax loudness{1};   // the loudest window's power per bin over the history
+  double quiet_factor = 0;  // 10^(-quiet_below_db / 10), 0 when off
 
   explicit Engine(const HearingParams& p)
       : params(p), bands(make_bands(p.bands, kWindowSize, kReferenceSampleRate)) {
     const double bin_floor = static_cast<double>(kWindowSize) * kSilenceSigma * kSilenceSigma;
-    floor[0] = bin_floor;
+    bins_per_input[0] = 1;
     for (std::size_t b = 0; b < kBandCount; ++b) {
       double weight = 0;
       for (float w : bands.bands[b].weights) weight += w;
-      floor[b + 1] = bin_floor * weight;
+      bins_per_input[b + 1] = weight;
     }
+    for (std::size_t c = 0; c < kAudioInputs; ++c) floor[c] = bin_floor * bins_per_input[c];
+    loudness = RunningMax(p.history);
+    if (p.quiet_below_db > 0) quiet_factor = std::pow(10.0, -p.quiet_below_db / 10.0);
     history.assign(kAudioInputs, RunningMean(p.history));
+    f_at_zero = 1.0 / (1.0 + std::exp(p.alpha * p.beta));
     if (p.window == Window::hann) {
+      // The periodic Hann window: a tone of whole cycles per window spreads
+      // over exactly three bins, so it stays inside its band.
       taper.resize(kWindowSize);
       const double pi = std::acos(-1.0);
       for (std::size_t n = 0; n < kWindowSize; ++n)
-        taper[n] = static_cast<float>(
-            0.5 - 0.5 * std::cos(2 * pi * static_cast<double>(n) / (kWindowSize - 1)));
+        taper[n] =
+            static_cast<float>(0.5 - 0.5 * std::cos(2 * pi * static_cast<double>(n) / kWindowSize));
     }
   }
 
@@ -102,6 +128,9 @@ struct PulseAnalyzer::Engine {
     kiss_fftr(fft.cfg, block, spectrum.data());
     for (std::size_t k = 0; k < power.size(); ++k)
       power[k] = spectrum[k].r * spectrum[k].r + spectrum[k].i * spectrum[k].i;
+    double total = 0;
+    for (float p : power) total += p;
+    loudness.push(total / static_cast<double>(power.size()));
     std::array<double, kAudioInputs> energy{};
     energy[0] = power[0];
     for (std::size_t b = 0; b < kBandCount; ++b) {
@@ -123,8 +152,14 @@ struct PulseAnalyzer::Engine {
       x = recent.count() == 0 ? 1.0 : (energy + floor[input]) / (recent.mean() + floor[input]);
       recent.push(energy);
     } else {
+      // Below the quiet level a band counts as silent, now and in its past.
       const double level = 10.0 * std::log10(energy + floor[input]);
-      x = recent.count() == 0 ? 0.0 : std::max(0.0, level - recent.mean());
+      const double quiet =
+          10.0 *
+          std::log10(std::max(floor[input], quiet_factor * loudness.max() * bins_per_input[input]));
+      x = recent.count() == 0
+              ? 0.0
+              : std::max(0.0, std::max(level, quiet) - std::max(recent.mean(), quiet));
       recent.push(level);
     }
     return x;
@@ -170,7 +205,10 @@ void PulseAnalyzer::push(std::span<const float> samples) {
     const auto energy = e.energies();
     for (std::size_t input = 0; input < kAudioInputs; ++input) {
       const double x = e.novelty(input, energy[input]);
-      const double f = 1.0 / (1.0 + std::exp(-p.alpha * (x - p.beta)));
+      double f = 1.0 / (1.0 + std::exp(-p.alpha * (x - p.beta)));
+      // Log flux is 0 whenever nothing rises: rescale f so that this rest is
+      // silence (0) rather than f(0), and the inputs still span [0, 1].
+      if (p.novelty == Novelty::log_flux) f = (f - e.f_at_zero) / (1.0 - e.f_at_zero);
       // The paper's decay; the sum saturates at 1 so that inputs stay in [0, 1].
       const double pulse = std::min(1.0, f + p.gamma * e.previous[input]);
       e.previous[input] = pulse;
