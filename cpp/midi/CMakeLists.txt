@@ -1,2 +1,10 @@
-# Sources of the midi concern, added to the core library.
-target_sources(dancevo_core PRIVATE)
+# Sources of the midi concern (see cpp/CMakeLists.txt for dancevo_library).
+# A Standard MIDI File reader of our own and the four MIDI network inputs.
+dancevo_library(midi
+  tempo_map.cpp
+  track_reader.cpp
+  smf_reader.cpp
+  metre_grid.cpp
+  drum_hits.cpp
+  midi_features.cpp)
+target_link_libraries(dancevo_midi PUBLIC dancevo_common)
