@@ -1,5 +1,5 @@
 # The core, one static library per concern. The arrows point one way:
-#   song -> audio, midi      neat      motion -> neat      cli, bindings -> all
+#   song -> audio, midi     neat     motion (all on common)     cli, bindings -> all
 # dancevo_core gathers them for the command-line tool and the Python module.
 function(dancevo_library name)
   add_library(dancevo_${name} STATIC ${ARGN})

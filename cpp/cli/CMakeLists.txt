@@ -7,7 +7,7 @@ dancevo_library(cli_commands
   subprocess.cpp
   pulses_command.cpp
   eval_onsets_command.cpp)
-target_link_libraries(dancevo_cli_commands PUBLIC dancevo_audio CLI11::CLI11 PRIVATE PkgConfig::CAIRO)
+target_link_libraries(dancevo_cli_commands PUBLIC dancevo_core CLI11::CLI11 PRIVATE PkgConfig::CAIRO)
 
 add_executable(dancevo main.cpp)
 target_link_libraries(dancevo PRIVATE dancevo_cli_commands dancevo_warnings)

@@ -128,7 +128,8 @@ void write_figure2_png(const std::filesystem::path& png, const InputMatrix& puls
                       return traces.ratio[step * lanes + c] / std::max(1e-9, 2.0 * beta);
                     }});
   }
-  rows.push_back({"Pulse I_t = f(x_t) + g I_(t-1): what the network hears",
+  rows.push_back({has_traces ? "Pulse I_t = f(x_t) + g I_(t-1): what the network hears"
+                             : "The network's inputs",
                   [&](std::size_t step, std::size_t c) { return pulses.row(step)[c]; }});
 
   const double row_height = static_cast<double>(lanes + 1) * kLaneHeight + kRowGap;

@@ -4,11 +4,11 @@
 #include <memory>
 #include <optional>
 
-#include "audio/song_analysis.hpp"
 #include "cli/commands.hpp"
 #include "cli/figure2.hpp"
 #include "cli/hearing_options.hpp"
 #include "cli/matrix_csv.hpp"
+#include "song/song.hpp"
 
 namespace dancevo::cli {
 
@@ -35,20 +35,23 @@ Stretch stretch_of(const InputMatrix& pulses, std::optional<double> from,
 }
 
 void run(const PulsesOptions& o) {
-  const audio::HearingParams params = o.hearing.resolve();
-  const auto analysis = audio::analyze_audio_file(o.song, params, {}, o.png.has_value());
-  const InputMatrix& pulses = analysis.pulses;
-  const Stretch stretch = stretch_of(pulses, o.from, o.to);
+  song::ListenOptions listen;
+  listen.hearing = o.hearing.resolve();
+  listen.keep_traces = o.png.has_value();
+  const song::Heard heard = song::listen(o.song, listen);
+  const InputMatrix& inputs = heard.inputs;
+  const Stretch stretch = stretch_of(inputs, o.from, o.to);
   if (o.csv)
-    write_csv(*o.csv, {pulses.names, pulses.values, pulses.step_seconds, stretch.first_step,
+    write_csv(*o.csv, {inputs.names, inputs.values, inputs.step_seconds, stretch.first_step,
                        stretch.end_step});
+  const bool midi = inputs.kind == InputKind::midi;
   if (o.png)
-    write_figure2_png(*o.png, pulses, analysis.traces, params.beta, stretch,
-                      o.song.filename().string() + " - hearing '" + params.preset + "'");
-  std::cout << o.song.string() << ": " << analysis.source_format << ", "
-            << analysis.source_sample_rate << " Hz, " << analysis.source_channels << " channel(s), "
-            << pulses.seconds() << " s; " << pulses.steps() << " steps of " << pulses.step_seconds
-            << " s x " << pulses.channels() << " inputs (preset " << params.preset << ")\n";
+    write_figure2_png(*o.png, inputs, heard.traces, listen.hearing.beta, stretch,
+                      o.song.filename().string() +
+                          (midi ? " - MIDI inputs" : " - hearing '" + listen.hearing.preset + "'"));
+  std::cout << o.song.string() << ": " << heard.description << "; " << inputs.steps()
+            << " steps of " << inputs.step_seconds << " s x " << inputs.channels() << " inputs"
+            << (midi ? "" : " (preset " + listen.hearing.preset + ")") << "\n";
 }
 
 }  // namespace
@@ -56,7 +59,8 @@ void run(const PulsesOptions& o) {
 void add_pulses_command(CLI::App& app) {
   auto options = std::make_shared<PulsesOptions>();
   CLI::App* command = app.add_subcommand("pulses", "Analyse a song into the network's inputs");
-  command->add_option("SONG", options->song, "An audio file (WAV, FLAC, OGG, MP3)")->required();
+  command->add_option("SONG", options->song, "A song: audio (WAV, FLAC, OGG, MP3) or MIDI")
+      ->required();
   command->add_option("--csv", options->csv, "Write the inputs as CSV: time, then one column each");
   command->add_option("--png", options->png, "Draw the paper's Figure 2 for the stretch");
   command->add_option("--from", options->from, "Start of the stretch, in seconds");
