@@ -1,0 +1,9 @@
+#pragma once
+// Each concern binds itself into the one module, from its own file.
+#include <pybind11/pybind11.h>
+
+namespace dancevo::bindings {
+
+void bind_hearing(pybind11::module_& m);
+
+}  // namespace dancevo::bindings
