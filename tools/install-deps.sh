@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs, and nothing when they are
 # all there already (a dpkg query, no network), so it is cheap to call first.
+# Extra package names given as arguments are installed too (tools/bench.sh).
 set -euo pipefail
 
 packages=(
@@ -14,6 +15,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy  # the compiled module the Blender add-on imports
   libgtest-dev libbenchmark-dev          # tests and benchmarks
   aubio-tools          # the onset detector our hearing is compared with
+  "$@"
 )
 
 missing=()

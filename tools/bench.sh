@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Benchmarks, as medians of 5 runs. The song is a 4-minute cut of the shared
+# chipdisko.ogg (looped), encoded as MP3 (192 kbps) and FLAC into build/bench/.
+# Usage: tools/bench.sh [benchmark name filter, e.g. audio]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/tools/install-deps.sh" sox libsox-fmt-all lame flac
+"$root/tools/build.sh" > /dev/null
+songs=$root/build/bench
+mkdir -p "$songs"
+source_song=$root/../shared/media/supertux_chipdisko.ogg
+if [[ ! -f $songs/song_4min.mp3 ]]; then
+  [[ -f $source_song ]] || { echo "needs $source_song (the shared media)"; exit 1; }
+  sox "$source_song" "$source_song" "$songs/long.wav" trim 0 240
+  lame --quiet -b 192 "$songs/long.wav" "$songs/song_4min.mp3"
+  flac --silent --force "$songs/long.wav" -o "$songs/song_4min.flac"
+  rm "$songs/long.wav"
+fi
+export DANCEVO_BENCH_SONG=$songs/song_4min.mp3 DANCEVO_BENCH_FLAC=$songs/song_4min.flac
+for bench in "$root"/build/tests/bench/*_bench; do
+  [[ -z ${1:-} || $(basename "$bench") == *$1* ]] || continue
+  echo "== $(basename "$bench")"
+  "$bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true 2>&1 |
+    grep -E '_median|^Run on|CPU' || true
+done
