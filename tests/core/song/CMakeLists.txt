@@ -1,1 +1,2 @@
 # Tests of cpp/song/.
+dancevo_test(song_tests LIBRARIES dancevo_song SOURCES song_test.cpp)
