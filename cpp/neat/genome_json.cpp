@@ -1,0 +1,77 @@
+#include "neat/genome_json.hpp"
+
+#include <array>
+#include <string_view>
+#include <utility>
+
+namespace dancevo::neat {
+
+namespace {
+
+constexpr std::array<std::pair<NodeKind, std::string_view>, 4> kKindNames{{
+    {NodeKind::input, "input"},
+    {NodeKind::bias, "bias"},
+    {NodeKind::hidden, "hidden"},
+    {NodeKind::output, "output"},
+}};
+
+std::string_view kind_name(NodeKind kind) {
+  for (const auto& [k, name] : kKindNames) {
+    if (k == kind) return name;
+  }
+  return "hidden";
+}
+
+NodeKind kind_from(const JsonReader& reader) {
+  const std::string text = reader.string();
+  for (const auto& [kind, name] : kKindNames) {
+    if (name == text) return kind;
+  }
+  reader.fail("unknown node kind \"" + text + "\" (input, bias, hidden or output)");
+}
+
+constexpr std::uint64_t kMaxNodeId = 0xFFFFFFFEu;
+
+}  // namespace
+
+nlohmann::ordered_json genome_to_json(const Genome& genome) {
+  nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
+  for (const auto& node : genome.nodes) {
+    nodes.push_back({{"id", node.id}, {"kind", kind_name(node.kind)}});
+  }
+  nlohmann::ordered_json connections = nlohmann::ordered_json::array();
+  for (const auto& c : genome.connections) {
+    connections.push_back({{"innovation", c.innovation},
+                           {"source", c.source},
+                           {"target", c.target},
+                           {"weight", c.weight},
+                           {"enabled", c.enabled}});
+  }
+  return {{"nodes", std::move(nodes)}, {"connections", std::move(connections)}};
+}
+
+Genome genome_from_json(const JsonReader& reader) {
+  Genome genome;
+  const JsonReader nodes = reader.field("nodes");
+  genome.nodes.reserve(nodes.array_size());
+  for (std::size_t i = 0; i < nodes.array_size(); ++i) {
+    const JsonReader node = nodes.element(i);
+    genome.nodes.push_back({static_cast<NodeId>(node.field("id").unsigned_integer(kMaxNodeId)),
+                            kind_from(node.field("kind"))});
+  }
+  const JsonReader connections = reader.field("connections");
+  genome.connections.reserve(connections.array_size());
+  for (std::size_t i = 0; i < connections.array_size(); ++i) {
+    const JsonReader c = connections.element(i);
+    genome.connections.push_back(
+        {c.field("innovation").unsigned_integer(),
+         static_cast<NodeId>(c.field("source").unsigned_integer(kMaxNodeId)),
+         static_cast<NodeId>(c.field("target").unsigned_integer(kMaxNodeId)),
+         c.field("weight").finite_number(), c.field("enabled").boolean()});
+  }
+  sort_genes(genome);
+  if (const auto problem = find_genome_problem(genome)) reader.fail(*problem);
+  return genome;
+}
+
+}  // namespace dancevo::neat

@@ -1,0 +1,19 @@
+#include "neat/input_kinds.hpp"
+
+namespace dancevo::neat {
+
+std::string_view input_kind_name(InputKind kind) noexcept {
+  return kind == InputKind::midi ? "midi" : "audio";
+}
+
+std::optional<InputKind> input_kind_from_name(std::string_view name) noexcept {
+  if (name == "audio") return InputKind::audio;
+  if (name == "midi") return InputKind::midi;
+  return std::nullopt;
+}
+
+std::size_t standard_input_count(InputKind kind) noexcept {
+  return kind == InputKind::midi ? 4 : 16;
+}
+
+}  // namespace dancevo::neat

@@ -1,0 +1,20 @@
+#pragma once
+// The input kinds as files name them, and the input count each kind has.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "common/input_matrix.hpp"
+
+namespace dancevo::neat {
+
+// "audio" or "midi".
+std::string_view input_kind_name(InputKind kind) noexcept;
+std::optional<InputKind> input_kind_from_name(std::string_view name) noexcept;
+
+// What every dancer of a kind hears: 16 audio pulses or 4 MIDI inputs (the
+// paper's two setups). Files are checked against this.
+std::size_t standard_input_count(InputKind kind) noexcept;
+
+}  // namespace dancevo::neat

@@ -1,0 +1,182 @@
+#include "neat/json_reader.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "common/errors.hpp"
+
+namespace dancevo::neat {
+
+namespace {
+
+struct TextPosition {
+  std::size_t line = 1;
+  std::size_t column = 1;
+};
+
+TextPosition position_of(std::string_view text, std::size_t byte) {
+  TextPosition position;
+  for (std::size_t i = 0; i < std::min(byte, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++position.line;
+      position.column = 1;
+    } else {
+      ++position.column;
+    }
+  }
+  return position;
+}
+
+std::string at(const TextPosition& p) {
+  return "line " + std::to_string(p.line) + ", column " + std::to_string(p.column);
+}
+
+// nlohmann's message without its "[json.exception...] parse error at line L,
+// column C:" prefix.
+std::string reason_of(const std::exception& error) {
+  std::string reason = error.what();
+  const auto column = reason.find("column ");
+  const auto colon = reason.find(": ", column == std::string::npos ? 0 : column);
+  return colon == std::string::npos ? reason : reason.substr(colon + 2);
+}
+
+}  // namespace
+
+nlohmann::json parse_json(std::string_view text, const std::filesystem::path& file) {
+  // JSON allows an object to repeat a key and nlohmann keeps the last one; a
+  // file that says two things is refused instead.
+  std::vector<std::set<std::string>> keys_per_open_object;
+  std::optional<std::string> duplicate;
+  const nlohmann::json::parser_callback_t check_keys = [&](int, nlohmann::json::parse_event_t event,
+                                                           nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) keys_per_open_object.emplace_back();
+    if (event == Event::object_end) keys_per_open_object.pop_back();
+    if (event == Event::key && !keys_per_open_object.empty() &&
+        !keys_per_open_object.back().insert(parsed.get<std::string>()).second && !duplicate) {
+      duplicate = parsed.get<std::string>();
+    }
+    return true;
+  };
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text.begin(), text.end(), check_keys);
+  } catch (const nlohmann::json::parse_error& error) {
+    // nlohmann reports the byte where it stopped; lines and columns are counted
+    // here so that the message does not depend on the library's wording.
+    const auto position = position_of(text, error.byte == 0 ? 0 : error.byte - 1);
+    throw InputError(file, "not JSON (" + at(position) + "): " + reason_of(error));
+  } catch (const nlohmann::json::out_of_range& error) {
+    // The only range error while parsing: a number beyond double, e.g. 1e999.
+    std::string reason = error.what();
+    std::string literal;
+    if (const auto quote = reason.find('\''); quote != std::string::npos) {
+      literal = reason.substr(quote + 1, reason.rfind('\'') - quote - 1);
+    }
+    const auto found = literal.empty() ? std::string_view::npos : text.find(literal);
+    throw InputError(
+        file, "the number " + literal +
+                  (found == std::string_view::npos ? std::string()
+                                                   : " (" + at(position_of(text, found)) + ")") +
+                  " is too large: numbers must be finite");
+  }
+  if (duplicate)
+    throw InputError(file, "the key \"" + *duplicate + "\" appears twice in one object");
+  return document;
+}
+
+std::string read_text_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(file, "reading failed");
+  return std::move(text).str();
+}
+
+void JsonReader::fail(const std::string& problem) const {
+  throw InputError(*file_, (path_.empty() ? std::string() : path_ + ": ") + problem);
+}
+
+std::string JsonReader::type_name() const {
+  const auto& v = *value_;
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_boolean()) return "true/false";
+  if (v.is_null()) return "null";
+  if (v.is_array()) return "an array";
+  return "an object";
+}
+
+const nlohmann::json& JsonReader::object() const {
+  if (!value_->is_object()) fail("must be an object, not " + type_name());
+  return *value_;
+}
+
+JsonReader JsonReader::field(std::string_view key) const {
+  const auto& o = object();
+  const auto found = o.find(key);
+  if (found == o.end()) fail("missing field \"" + std::string(key) + "\"");
+  return JsonReader(*found, *file_,
+                    path_.empty() ? std::string(key) : path_ + "." + std::string(key));
+}
+
+std::optional<JsonReader> JsonReader::optional_field(std::string_view key) const {
+  const auto& o = object();
+  if (o.find(key) == o.end()) return std::nullopt;
+  return field(key);
+}
+
+std::size_t JsonReader::array_size() const {
+  if (!value_->is_array()) fail("must be an array, not " + type_name());
+  return value_->size();
+}
+
+JsonReader JsonReader::element(std::size_t index) const {
+  if (index >= array_size()) fail("has no element " + std::to_string(index));
+  return JsonReader((*value_)[index], *file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+std::string JsonReader::string() const {
+  if (!value_->is_string()) fail("must be a string, not " + type_name());
+  return value_->get<std::string>();
+}
+
+bool JsonReader::boolean() const {
+  if (!value_->is_boolean()) fail("must be true or false, not " + type_name());
+  return value_->get<bool>();
+}
+
+double JsonReader::finite_number() const {
+  if (!value_->is_number()) fail("must be a number, not " + type_name());
+  const double value = value_->get<double>();
+  if (!std::isfinite(value)) fail("must be a finite number (it is infinite or NaN)");
+  return value;
+}
+
+std::uint64_t JsonReader::unsigned_integer(std::uint64_t max) const {
+  if (!value_->is_number_integer() ||
+      (value_->is_number_integer() && !value_->is_number_unsigned() &&
+       value_->get<std::int64_t>() < 0)) {
+    fail("must be a whole number >= 0, not " +
+         (value_->is_number() ? std::string("the number ") + value_->dump() : type_name()));
+  }
+  const auto value = value_->get<std::uint64_t>();
+  if (value > max) fail("must be at most " + std::to_string(max));
+  return value;
+}
+
+std::uint64_t JsonReader::hex_word() const {
+  const std::string text = string();
+  if (text.size() != 16 || text.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos) {
+    fail("must be 16 hexadecimal digits");
+  }
+  return std::stoull(text, nullptr, 16);
+}
+
+}  // namespace dancevo::neat

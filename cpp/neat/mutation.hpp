@@ -1,0 +1,45 @@
+#pragma once
+// NEAT's mutations. Each takes the genome to change, the population's
+// innovation history (for structural changes) and its generator.
+#include "neat/genome.hpp"
+#include "neat/innovation_history.hpp"
+#include "neat/parameters.hpp"
+#include "neat/random.hpp"
+
+namespace dancevo::neat {
+
+// What one mutate() call did, for callers and tests that want to know.
+struct MutationSummary {
+  bool weights_mutated = false;
+  bool toggled = false;
+  bool connection_added = false;
+  bool node_added = false;
+};
+
+// Perturbs or replaces every weight as MutationParameters describes (the
+// caller decides whether this genome's weights mutate at all).
+void mutate_weights(Genome& genome, Random& random, const MutationParameters& parameters);
+
+// Splits a random enabled connection a -> b: it is disabled, and a new hidden
+// node n gets a -> n with weight 1 and n -> b with the old weight, so the
+// network's behaviour changes as little as possible. False when no connection
+// is enabled.
+bool add_node(Genome& genome, InnovationHistory& history, Random& random);
+
+// Adds a connection between a random pair that has none yet: the source is any
+// node, the target any hidden or output node (recurrent links and self-loops
+// included unless parameters.allow_recurrent is false). Gives up after
+// parameters.add_connection_tries draws of an unusable pair and returns false.
+bool add_connection(Genome& genome, InnovationHistory& history, Random& random,
+                    const MutationParameters& parameters);
+
+// Flips the enabled flag of one random connection. False when there is none.
+bool toggle_enable(Genome& genome, Random& random);
+
+// One full mutation, each part drawn independently with its probability, in
+// this order: weights, toggle, add connection, add node (the last so that a new
+// node's incoming weight is exactly 1 in the result).
+MutationSummary mutate(Genome& genome, InnovationHistory& history, Random& random,
+                       const MutationParameters& parameters);
+
+}  // namespace dancevo::neat

@@ -1,0 +1,70 @@
+#pragma once
+// Every knob of NEAT in one place, defaults from Stanley & Miikkulainen (2002)
+// where the paper gives a value and from the Dance Evolution brief otherwise.
+// NEAT.md explains each choice. All probabilities are in [0, 1].
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace dancevo::neat {
+
+struct MutationParameters {
+  // The add-on's "mutation power" slider, 0..1. It scales how far weights move;
+  // structural mutations do not depend on it. Weight w of a mutated genome:
+  //   perturbed (probability 1 - weight_replace_probability), uniformly as in
+  //   the paper:
+  //     w += power * perturbation_range * U(-1, 1)
+  //   replaced (probability weight_replace_probability):
+  //     w = (1 - power) * w + power * U(-replacement_range, replacement_range)
+  // then clamped to [-weight_limit, weight_limit]. Power 0 leaves weights alone,
+  // power 1 moves a weight by up to perturbation_range and replaces outright.
+  double power = 0.5;
+  double weight_mutation_probability = 0.8;  // paper: 80% of genomes
+  double weight_replace_probability = 0.1;   // paper: 10% of their weights
+  double perturbation_range = 1.0;
+  double replacement_range = 1.0;
+  double weight_limit = 8.0;
+
+  double add_node_probability = 0.15;
+  double add_connection_probability = 0.25;
+  std::size_t add_connection_tries = 20;  // bounded search for a new pair
+  bool allow_recurrent = true;            // recurrent links and self-loops
+  double new_connection_weight_range = 1.0;
+
+  // Not in the paper (its reference code has it): flips one gene's enabled flag.
+  double toggle_enable_probability = 0.01;
+
+  friend bool operator==(const MutationParameters&, const MutationParameters&) = default;
+};
+
+struct CrossoverParameters {
+  // A matching gene disabled in exactly one parent is disabled in the child
+  // with this probability (paper: 75%); disabled in both, it stays disabled.
+  double disabled_gene_stays_disabled = 0.75;
+  friend bool operator==(const CrossoverParameters&, const CrossoverParameters&) = default;
+};
+
+struct CompatibilityParameters {
+  // delta = c1 E / N + c2 D / N + c3 W (paper, section 3.3 and 4.1).
+  double excess_coefficient = 1.0;    // c1
+  double disjoint_coefficient = 1.0;  // c2
+  double weight_coefficient = 0.4;    // c3
+  double threshold = 3.0;             // delta_t
+  // N is the larger genome's gene count, or 1 when both have fewer genes.
+  std::size_t small_genome_genes = 20;
+  friend bool operator==(const CompatibilityParameters&, const CompatibilityParameters&) = default;
+};
+
+struct NeatParameters {
+  MutationParameters mutation;
+  CrossoverParameters crossover;
+  CompatibilityParameters compatibility;
+  double initial_weight_range = 1.0;  // weights of a new random dancer: U(-r, r)
+  friend bool operator==(const NeatParameters&, const NeatParameters&) = default;
+};
+
+// Why the parameters are unusable (a probability outside [0, 1], a negative
+// range, ...), or nullopt.
+std::optional<std::string> find_parameters_problem(const NeatParameters& parameters);
+
+}  // namespace dancevo::neat

@@ -1,0 +1,288 @@
+#include "neat/population.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "neat/crossover.hpp"
+#include "neat/mutation.hpp"
+
+namespace dancevo::neat {
+
+namespace {
+
+// A mutant identical to its parent would waste one of only five slots, so
+// mutation is repeated (a few times at most: at power 0 with no structural
+// change drawn, nothing can change).
+constexpr int kMutationRetries = 8;
+
+void check_pick(std::size_t pick) {
+  if (pick >= kPopulationSize) {
+    throw std::out_of_range("pick " + std::to_string(pick) + " is outside 0.." +
+                            std::to_string(kPopulationSize - 1));
+  }
+}
+
+Genome mutant_of(const Genome& parent, InnovationHistory& history, Random& random,
+                 const MutationParameters& parameters) {
+  Genome child = parent;
+  for (int attempt = 0; attempt < kMutationRetries && child == parent; ++attempt) {
+    mutate(child, history, random, parameters);
+  }
+  return child;
+}
+
+// Renumbers a founder into this population's history: hidden nodes get fresh
+// ids (in their old order), connections between the fixed nodes keep or get
+// their fixed numbers when they are input/bias -> output links, others share a
+// number per node pair within this generation.
+Genome renumber(const Genome& founder, const GenomeShape& shape, InnovationHistory& history) {
+  std::map<NodeId, NodeId> new_id;
+  Genome genome;
+  for (const auto& node : founder.nodes) {
+    NodeId id = node.id;
+    if (node.kind == NodeKind::hidden) id = history.fresh_node_id();
+    new_id[node.id] = id;
+    genome.nodes.push_back({id, node.kind});
+  }
+  for (const auto& c : founder.connections) {
+    const NodeId source = new_id.at(c.source);
+    const NodeId target = new_id.at(c.target);
+    const bool fixed = source <= bias_node_id(shape) && target < first_hidden_node_id(shape);
+    const Innovation innovation =
+        fixed ? initial_innovation(shape, source, target - output_node_id(shape, 0))
+              : history.connection(source, target);
+    genome.connections.push_back({innovation, source, target, c.weight, c.enabled});
+  }
+  sort_genes(genome);
+  return genome;
+}
+
+std::string place(std::size_t generation, std::size_t slot) {
+  return "generation " + std::to_string(generation) + ", slot " + std::to_string(slot) + ": ";
+}
+
+std::optional<std::string> find_generation_problem(const PopulationState& state, std::size_t g) {
+  using std::to_string;
+  const Generation& generation = state.generations[g];
+  const std::string here = "generation " + to_string(g) + ": ";
+  const bool first = g == 0;
+  if (first && generation.parent) return here + "the first generation has no parent";
+  if (!first && (!generation.parent || *generation.parent >= g)) {
+    return here + "its parent must be an earlier generation";
+  }
+  const bool founding =
+      generation.breeding == Breeding::random || generation.breeding == Breeding::founders;
+  if (first != founding) {
+    return here + (first ? "the first generation must be random or founders"
+                         : "only the first generation can be random or founders");
+  }
+  if (!first && (!generation.pick || *generation.pick >= kPopulationSize)) {
+    return here + "pick must be a slot 0.." + to_string(kPopulationSize - 1);
+  }
+  if (generation.power && !(*generation.power >= 0.0 && *generation.power <= 1.0)) {
+    return here + "power must be between 0 and 1";
+  }
+  for (std::size_t s = 0; s < kPopulationSize; ++s) {
+    const Dancer& dancer = generation.dancers[s];
+    if (const auto problem = find_genome_problem(dancer.genome)) return place(g, s) + *problem;
+    if (dancer.genome.shape() != state.shape) {
+      return place(g, s) + "the genome's input or output count differs from the population's";
+    }
+    for (const auto& node : dancer.genome.nodes) {
+      if (node.id >= state.next_node_id) {
+        return place(g, s) + "node id " + to_string(node.id) +
+               " is not below the history's next node id";
+      }
+    }
+    for (const auto& c : dancer.genome.connections) {
+      if (c.innovation >= state.next_innovation) {
+        return place(g, s) + "innovation " + to_string(c.innovation) +
+               " is not below the history's next innovation";
+      }
+    }
+    if (dancer.parents.size() > 2) return place(g, s) + "a dancer has at most two parents";
+    for (const auto& parent : dancer.parents) {
+      const bool earlier = parent.generation < g;
+      const bool sibling = first && parent.generation == g && parent.slot != s;
+      if (parent.slot >= kPopulationSize || !(earlier || sibling)) {
+        return place(g, s) + "a parent must be a slot 0.." + to_string(kPopulationSize - 1) +
+               " of an earlier generation";
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+const PopulationState& checked(const PopulationState& state) {
+  if (const auto problem = find_population_problem(state)) throw std::invalid_argument(*problem);
+  return state;
+}
+
+}  // namespace
+
+std::optional<std::string> find_population_problem(const PopulationState& state) {
+  if (const auto problem = find_parameters_problem(state.parameters)) return problem;
+  if (state.shape.inputs == 0 || state.shape.outputs == 0) {
+    return "the population needs at least one input and one output";
+  }
+  if (state.random == Random::State{}) return "the random generator state is all zero";
+  if (state.next_node_id < first_hidden_node_id(state.shape)) {
+    return "the history's next node id is inside the fixed input/bias/output ids";
+  }
+  if (state.next_innovation < first_free_innovation(state.shape)) {
+    return "the history's next innovation is inside the fixed numbers of the first links";
+  }
+  if (state.generations.empty()) return "the population has no generations";
+  if (state.current >= state.generations.size()) {
+    return "the current generation " + std::to_string(state.current) + " does not exist";
+  }
+  for (std::size_t g = 0; g < state.generations.size(); ++g) {
+    if (const auto problem = find_generation_problem(state, g)) return problem;
+  }
+  return std::nullopt;
+}
+
+Population::Population(InputKind kind, const GenomeShape& shape, const NeatParameters& parameters,
+                       std::uint64_t seed)
+    : kind_(kind), shape_(shape), parameters_(parameters), random_(seed), history_(shape) {
+  if (shape.inputs == 0 || shape.outputs == 0) {
+    throw std::invalid_argument("a dancer needs at least one input and one output");
+  }
+  if (const auto problem = find_parameters_problem(parameters)) {
+    throw std::invalid_argument(*problem);
+  }
+}
+
+Population::Population(PopulationState state)
+    : kind_(checked(state).kind),
+      shape_(state.shape),
+      parameters_(state.parameters),
+      random_(Random::from_state(state.random)),
+      history_(state.next_node_id, state.next_innovation),
+      generations_(std::move(state.generations)),
+      current_(state.current) {}
+
+Population Population::random(InputKind kind, const GenomeShape& shape, std::uint64_t seed,
+                              const NeatParameters& parameters) {
+  Population population(kind, shape, parameters, seed);
+  Generation first;
+  first.breeding = Breeding::random;
+  for (auto& dancer : first.dancers) {
+    dancer.genome = minimal_genome(shape, population.random_, parameters.initial_weight_range);
+  }
+  population.generations_.push_back(std::move(first));
+  return population;
+}
+
+Population Population::from_founders(InputKind kind, const GenomeShape& shape,
+                                     std::span<const Genome> founders, std::uint64_t seed,
+                                     const NeatParameters& parameters) {
+  if (founders.empty() || founders.size() > kPopulationSize) {
+    throw std::invalid_argument("a population starts from 1 to " + std::to_string(kPopulationSize) +
+                                " dancers, not " + std::to_string(founders.size()));
+  }
+  Population population(kind, shape, parameters, seed);
+  population.history_.begin_generation();
+  Generation first;
+  first.breeding = Breeding::founders;
+  for (std::size_t f = 0; f < founders.size(); ++f) {
+    if (const auto problem = find_genome_problem(founders[f])) {
+      throw std::invalid_argument("dancer " + std::to_string(f) + ": " + *problem);
+    }
+    if (founders[f].shape() != shape) {
+      throw std::invalid_argument("dancer " + std::to_string(f) +
+                                  " has other input or output counts than the population");
+    }
+    first.dancers[f].genome = renumber(founders[f], shape, population.history_);
+  }
+  if (founders.size() < kPopulationSize) first.power = parameters.mutation.power;
+  for (std::size_t slot = founders.size(); slot < kPopulationSize; ++slot) {
+    const std::size_t source = (slot - founders.size()) % founders.size();
+    first.dancers[slot].genome = mutant_of(first.dancers[source].genome, population.history_,
+                                           population.random_, parameters.mutation);
+    first.dancers[slot].parents = {SlotRef{0, source}};
+  }
+  population.generations_.push_back(std::move(first));
+  return population;
+}
+
+PopulationState Population::state() const {
+  return PopulationState{kind_,
+                         shape_,
+                         parameters_,
+                         random_.state(),
+                         history_.next_node_id(),
+                         history_.next_innovation(),
+                         generations_,
+                         current_};
+}
+
+void Population::set_parameters(const NeatParameters& parameters) {
+  if (const auto problem = find_parameters_problem(parameters)) {
+    throw std::invalid_argument(*problem);
+  }
+  parameters_ = parameters;
+}
+
+void Population::go_to(std::size_t generation) {
+  if (generation >= generations_.size()) {
+    throw std::out_of_range("generation " + std::to_string(generation) + " does not exist");
+  }
+  current_ = generation;
+}
+
+const Generation& Population::mutate(std::size_t pick) {
+  return mutate(pick, parameters_.mutation.power);
+}
+
+const Generation& Population::mutate(std::size_t pick, double power) {
+  check_pick(pick);
+  if (!(power >= 0.0 && power <= 1.0)) {
+    throw std::invalid_argument("mutation power must be between 0 and 1");
+  }
+  MutationParameters mutation = parameters_.mutation;
+  mutation.power = power;
+  history_.begin_generation();
+  const Genome& picked = current().dancers[pick].genome;
+  Generation next;
+  next.parent = current_;
+  next.breeding = Breeding::mutation;
+  next.pick = pick;
+  next.power = power;
+  for (std::size_t slot = 0; slot < kPopulationSize; ++slot) {
+    next.dancers[slot].genome =
+        slot == pick ? picked : mutant_of(picked, history_, random_, mutation);
+    next.dancers[slot].parents = {SlotRef{current_, pick}};
+  }
+  return append(std::move(next));
+}
+
+const Generation& Population::crossover(std::size_t pick) {
+  check_pick(pick);
+  history_.begin_generation();
+  const Generation& from = current();
+  Generation next;
+  next.parent = current_;
+  next.breeding = Breeding::crossover;
+  next.pick = pick;
+  for (std::size_t slot = 0; slot < kPopulationSize; ++slot) {
+    if (slot == pick) {
+      next.dancers[slot] = {from.dancers[pick].genome, {SlotRef{current_, pick}}};
+      continue;
+    }
+    next.dancers[slot].genome = neat::crossover(
+        from.dancers[pick].genome, from.dancers[slot].genome, random_, parameters_.crossover);
+    next.dancers[slot].parents = {SlotRef{current_, pick}, SlotRef{current_, slot}};
+  }
+  return append(std::move(next));
+}
+
+const Generation& Population::append(Generation generation) {
+  generations_.push_back(std::move(generation));
+  current_ = generations_.size() - 1;
+  return generations_.back();
+}
+
+}  // namespace dancevo::neat

@@ -1,0 +1,157 @@
+#pragma once
+// The interactive population of five dancers (Dubbin & Stanley 2010) and the
+// tree of every generation bred so far.
+//
+// - Slots and picks are 0-based here (0..4); the command line and the add-on
+//   show them as 1..5.
+// - Generations are never discarded. Each records the generation it was bred
+//   from, so they form a tree; `current` points at one of them. go_to() moves
+//   the pointer back (or anywhere); the next mutate()/crossover() breeds from
+//   there and appends a new generation, a new branch of the tree, while the
+//   generations bred before stay as they were. Generation numbers are creation
+//   order, which is always parent-before-child.
+// - The random generator and the innovation counters live in the population
+//   and only move forward, whatever branch is bred: the same seed and the same
+//   sequence of calls (picks, powers, go_to()) give bit-identical populations
+//   on any machine, and breeding twice from one generation gives two different
+//   sets of children.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/input_matrix.hpp"
+#include "neat/genome.hpp"
+#include "neat/innovation_history.hpp"
+#include "neat/parameters.hpp"
+#include "neat/random.hpp"
+
+namespace dancevo::neat {
+
+inline constexpr std::size_t kPopulationSize = 5;
+
+// A dancer's place in the tree.
+struct SlotRef {
+  std::size_t generation = 0;
+  std::size_t slot = 0;  // 0-based
+  friend bool operator==(const SlotRef&, const SlotRef&) = default;
+};
+
+struct Dancer {
+  Genome genome;
+  // Empty for a founder; one entry for a copy or a mutant; two for a
+  // crossover child (the picked parent first). Founders' mutants in the first
+  // generation point at the founder in that same generation.
+  std::vector<SlotRef> parents;
+  friend bool operator==(const Dancer&, const Dancer&) = default;
+};
+
+enum class Breeding {
+  random,     // first generation, random weights
+  founders,   // first generation, from saved dancers (mutants fill free slots)
+  mutation,   // mutate(pick)
+  crossover,  // crossover(pick)
+};
+
+struct Generation {
+  std::optional<std::size_t> parent;  // the generation bred from; none for the first
+  Breeding breeding = Breeding::random;
+  std::optional<std::size_t> pick;  // the slot picked in the parent
+  std::optional<double> power;      // the mutation power used, when mutants were made
+  std::array<Dancer, kPopulationSize> dancers;
+  friend bool operator==(const Generation&, const Generation&) = default;
+};
+
+// Everything a population is, as plain data: what the population file holds.
+struct PopulationState {
+  InputKind kind = InputKind::audio;
+  GenomeShape shape;
+  NeatParameters parameters;
+  Random::State random{};
+  NodeId next_node_id = 0;
+  Innovation next_innovation = 0;
+  std::vector<Generation> generations;
+  std::size_t current = 0;
+  friend bool operator==(const PopulationState&, const PopulationState&) = default;
+};
+
+// Why the state is inconsistent (no generations, a bad genome, a genome whose
+// shape differs, lineage pointing forward or out of range, innovation counters
+// not beyond every number in use, ...), or nullopt. The
+// message describes the place, e.g. "generation 3, slot 2: ...".
+std::optional<std::string> find_population_problem(const PopulationState& state);
+
+class Population {
+ public:
+  // Five minimal genomes with random weights. Throws std::invalid_argument for
+  // bad parameters.
+  static Population random(InputKind kind, const GenomeShape& shape, std::uint64_t seed,
+                           const NeatParameters& parameters = {});
+
+  // Saved dancers as the first generation: founders fill slots 0.. in order,
+  // the remaining slots get mutants of the founders in turn (slot k gets a
+  // mutant of founder (k - founders) % founders). The founders' hidden node ids
+  // and innovation numbers are renumbered into this population's history (their
+  // structure and weights are untouched), since each file comes from its own
+  // numbering. Throws std::invalid_argument for 0 or more than 5 founders,
+  // shapes that differ from `shape`, or a bad genome.
+  static Population from_founders(InputKind kind, const GenomeShape& shape,
+                                  std::span<const Genome> founders, std::uint64_t seed,
+                                  const NeatParameters& parameters = {});
+
+  // Throws std::invalid_argument naming the problem (find_population_problem).
+  explicit Population(PopulationState state);
+  PopulationState state() const;
+
+  InputKind kind() const noexcept { return kind_; }
+  const GenomeShape& shape() const noexcept { return shape_; }
+  const NeatParameters& parameters() const noexcept { return parameters_; }
+  // Throws std::invalid_argument for bad parameters. Affects later breeding only.
+  void set_parameters(const NeatParameters& parameters);
+
+  std::size_t generation_count() const noexcept { return generations_.size(); }
+  const Generation& generation(std::size_t index) const { return generations_.at(index); }
+  const std::vector<Generation>& generations() const noexcept { return generations_; }
+  std::size_t current_index() const noexcept { return current_; }
+  const Generation& current() const noexcept { return generations_[current_]; }
+  const Dancer& dancer(std::size_t slot) const { return current().dancers.at(slot); }
+
+  // Makes an earlier (or any) generation current; std::out_of_range if none.
+  void go_to(std::size_t generation);
+
+  // The picked dancer (0-based) stays as it is; the other four become its
+  // mutants. With no power given, parameters().mutation.power. Appends the new
+  // generation, makes it current and returns it. std::out_of_range for a pick
+  // outside 0..4, std::invalid_argument for a power outside [0, 1].
+  const Generation& mutate(std::size_t pick);
+  const Generation& mutate(std::size_t pick, double power);
+
+  // The picked dancer stays; every other slot gets the child of the picked
+  // dancer (the chosen parent) and that slot's dancer.
+  const Generation& crossover(std::size_t pick);
+
+  const Random& random() const noexcept { return random_; }
+  const InnovationHistory& history() const noexcept { return history_; }
+
+  friend bool operator==(const Population& a, const Population& b) {
+    return a.state() == b.state();
+  }
+
+ private:
+  Population(InputKind kind, const GenomeShape& shape, const NeatParameters& parameters,
+             std::uint64_t seed);
+  const Generation& append(Generation generation);
+
+  InputKind kind_;
+  GenomeShape shape_;
+  NeatParameters parameters_;
+  Random random_;
+  InnovationHistory history_;
+  std::vector<Generation> generations_;
+  std::size_t current_ = 0;
+};
+
+}  // namespace dancevo::neat

@@ -1,0 +1,41 @@
+#pragma once
+// Population files: everything needed to carry on breeding exactly where the
+// user left off (all generations and their lineage, the innovation counters,
+// the generator state, the parameters, the current generation) plus what the
+// add-on keeps beside them. The format is documented in FILE_FORMATS.md.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "neat/dancer_file.hpp"
+#include "neat/population.hpp"
+
+namespace dancevo::neat {
+
+inline constexpr std::string_view kPopulationFormat = "dance-evolution/population";
+inline constexpr int kPopulationVersion = 1;
+
+struct PopulationFile {
+  Population population;
+  std::string channel_map{kHumanoidChannelMap};
+  // The hearing preset all dancers of this population hear with; opaque.
+  nlohmann::json hearing = nlohmann::json::object();
+  // Whatever the add-on keeps about the song; opaque, stored untouched.
+  nlohmann::json song = nlohmann::json::object();
+};
+
+// One gene per line (see json_writer.hpp), as dancer files. Throws
+// std::invalid_argument when the result would not read back.
+std::string format_population(const PopulationFile& file);
+
+// Throws InputError "file: problem".
+PopulationFile parse_population(std::string_view text,
+                                const std::filesystem::path& file = "<memory>");
+
+PopulationFile read_population_file(const std::filesystem::path& file);
+// Atomic: on failure the old file is left as it was.
+void write_population_file(const std::filesystem::path& file, const PopulationFile& population);
+
+}  // namespace dancevo::neat

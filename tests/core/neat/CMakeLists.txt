@@ -1,0 +1,11 @@
+# Tests of cpp/neat/.
+dancevo_test(neat_tests LIBRARIES dancevo_neat SOURCES
+  random_test.cpp
+  genome_test.cpp
+  mutation_test.cpp
+  crossover_test.cpp
+  network_test.cpp
+  population_test.cpp
+  dancer_file_test.cpp
+  population_file_test.cpp
+)
