@@ -1,0 +1,54 @@
+#include "dance/choreographer.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "neat/network.hpp"
+
+namespace dancevo::dance {
+
+Choreographer::Choreographer(const motion::ChannelMap& map) : map_(map) {}
+
+std::size_t Choreographer::frames(const InputMatrix& song, double fps) const {
+  return motion::frame_count(song.steps(), song.step_seconds, fps);
+}
+
+void Choreographer::perform_into(std::span<const neat::Genome> dancers, const InputMatrix& song,
+                                 double fps, std::span<double> degrees) {
+  const std::size_t frames_per_dancer = frames(song, fps);
+  const std::size_t channels = map_.channels.size();
+  if (degrees.size() != dancers.size() * frames_per_dancer * channels)
+    throw std::invalid_argument("the output holds " + std::to_string(degrees.size()) +
+                                " angles, expected " +
+                                std::to_string(dancers.size() * frames_per_dancer * channels));
+  if (outputs_.size() < dancers.size()) outputs_.resize(dancers.size());
+  std::vector<std::span<const float>> outputs;
+  for (std::size_t d = 0; d < dancers.size(); ++d) {
+    const neat::Network network(dancers[d]);
+    if (network.output_count() != channels)
+      throw std::invalid_argument("dancer " + std::to_string(d + 1) + " drives " +
+                                  std::to_string(network.output_count()) +
+                                  " joints, the body has " + std::to_string(channels));
+    if (network.input_count() != song.channels())
+      throw std::invalid_argument("dancer " + std::to_string(d + 1) + " hears " +
+                                  std::to_string(network.input_count()) +
+                                  " inputs, the song gives " + std::to_string(song.channels()));
+    outputs_[d].resize(song.steps() * channels);
+    neat::evaluate_into(network, song, outputs_[d]);
+    outputs.emplace_back(outputs_[d]);
+  }
+  motion::perform_all_into(outputs, song.steps(), song.step_seconds, fps, map_, degrees);
+}
+
+motion::Performance Choreographer::perform(const neat::Genome& dancer, const InputMatrix& song,
+                                           double fps) {
+  motion::Performance result;
+  result.frames = frames(song, fps);
+  result.channels = map_.channels.size();
+  result.fps = fps;
+  result.degrees.resize(result.frames * result.channels);
+  perform_into(std::span<const neat::Genome>(&dancer, 1), song, fps, result.degrees);
+  return result;
+}
+
+}  // namespace dancevo::dance
