@@ -6,7 +6,9 @@ dancevo_library(cli_commands
   figure2.cpp
   subprocess.cpp
   pulses_command.cpp
-  eval_onsets_command.cpp)
+  eval_onsets_command.cpp
+  population_commands.cpp
+  dancer_commands.cpp)
 target_link_libraries(dancevo_cli_commands PUBLIC dancevo_core CLI11::CLI11 PRIVATE PkgConfig::CAIRO)
 
 add_executable(dancevo main.cpp)

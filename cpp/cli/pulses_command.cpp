@@ -42,8 +42,8 @@ void run(const PulsesOptions& o) {
   const InputMatrix& inputs = heard.inputs;
   const Stretch stretch = stretch_of(inputs, o.from, o.to);
   if (o.csv)
-    write_csv(*o.csv, {inputs.names, inputs.values, inputs.step_seconds, stretch.first_step,
-                       stretch.end_step});
+    write_csv(*o.csv, CsvTable<float>{inputs.names, inputs.values, inputs.step_seconds,
+                                      stretch.first_step, stretch.end_step});
   const bool midi = inputs.kind == InputKind::midi;
   if (o.png)
     write_figure2_png(*o.png, inputs, heard.traces, listen.hearing.beta, stretch,

@@ -1,0 +1,90 @@
+// dancevo dancer extract and dancevo dance: one dancer out of a population,
+// and its dance to a song as joint angles for a pipeline.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/matrix_csv.hpp"
+#include "common/errors.hpp"
+#include "dance/choreographer.hpp"
+#include "motion/builtin_channel_maps.hpp"
+#include "neat/dancer_file.hpp"
+#include "neat/input_kinds.hpp"
+#include "neat/population_file.hpp"
+#include "song/hearing_json.hpp"
+#include "song/song.hpp"
+
+namespace dancevo::cli {
+
+namespace {
+
+struct ExtractOptions {
+  std::filesystem::path input, output;
+  std::size_t pick = 0;
+  std::string name;
+};
+
+struct DanceOptions {
+  std::filesystem::path dancer, song, csv;
+  double fps = 30;
+};
+
+void run_extract(const ExtractOptions& o) {
+  const auto file = neat::read_population_file(o.input);
+  const std::string name = o.name.empty() ? "Dancer " + std::to_string(o.pick) : o.name;
+  neat::write_dancer_file(o.output,
+                          neat::extract_dancer(file.population, o.pick - 1, name, file.hearing));
+  std::cout << o.output.string() << ": dancer " << o.pick << " of generation "
+            << file.population.current_index() << " as '" << name << "'\n";
+}
+
+void run_dance(const DanceOptions& o) {
+  const auto dancer = neat::read_dancer_file(o.dancer);
+  song::ListenOptions listen;
+  if (dancer.kind == InputKind::audio)
+    listen.hearing = song::hearing_from_json(dancer.hearing, o.dancer);
+  const song::Heard heard = song::listen(o.song, listen);
+  if (heard.inputs.kind != dancer.kind)
+    throw InputError(o.dancer, std::string("this dancer hears ") +
+                                   std::string(neat::input_kind_name(dancer.kind)) +
+                                   " songs, but " + o.song.string() + " is " +
+                                   std::string(neat::input_kind_name(heard.inputs.kind)));
+  dance::Choreographer choreographer(motion::humanoid_34());
+  const auto performance = choreographer.perform(dancer.genome, heard.inputs, o.fps);
+  std::vector<std::string> names;
+  for (const auto& channel : choreographer.channel_map().channels) names.push_back(channel.name);
+  write_csv(o.csv,
+            CsvTable<double>{names, performance.degrees, 1.0 / o.fps, 0, performance.frames, 8});
+  std::cout << o.csv.string() << ": " << performance.frames << " frames at " << o.fps
+            << " fps, 34 joint angles in degrees\n";
+}
+
+}  // namespace
+
+void add_dancer_commands(CLI::App& app) {
+  CLI::App* dancer = app.add_subcommand("dancer", "Take dancers out of populations");
+  dancer->require_subcommand(1);
+  auto extracted = std::make_shared<ExtractOptions>();
+  CLI::App* extract =
+      dancer->add_subcommand("extract", "Save one dancer of the current generation");
+  extract->add_option("POPULATION", extracted->input, "The population file")->required();
+  extract->add_option("--pick", extracted->pick, "The dancer, 1 to 5")
+      ->required()
+      ->check(CLI::Range(1, 5));
+  extract->add_option("--name", extracted->name, "A name for the dancer");
+  extract->add_option("-o,--output", extracted->output, "The dancer file to write")->required();
+  extract->callback([extracted] { run_extract(*extracted); });
+
+  auto danced = std::make_shared<DanceOptions>();
+  CLI::App* dance = app.add_subcommand("dance", "A dancer's joint angles over a song, as CSV");
+  dance->add_option("DANCER", danced->dancer, "A dancer file")->required();
+  dance->add_option("SONG", danced->song, "A song: audio or MIDI, as the dancer hears")->required();
+  dance->add_option("--fps", danced->fps, "Frames per second")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1000.0));
+  dance->add_option("--csv", danced->csv, "Write time, then the 34 channels in degrees")
+      ->required();
+  dance->callback([danced] { run_dance(*danced); });
+}
+
+}  // namespace dancevo::cli

@@ -1,0 +1,181 @@
+// dancevo population new|mutate|crossover|show: breeding from scripts, one
+// population file in, one out. Dancers count 1 to 5, as the user sees them.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "cli/commands.hpp"
+#include "cli/hearing_options.hpp"
+#include "common/errors.hpp"
+#include "neat/dancer_file.hpp"
+#include "neat/input_kinds.hpp"
+#include "neat/population_file.hpp"
+#include "song/hearing_json.hpp"
+
+namespace dancevo::cli {
+
+namespace {
+
+struct NewOptions {
+  std::uint64_t seed = 0;
+  std::vector<std::filesystem::path> founders;
+  std::string kind = "audio";
+  HearingOptions hearing;
+  std::filesystem::path output;
+};
+
+struct BreedOptions {
+  std::filesystem::path input, output;
+  std::size_t pick = 0;  // 1..5
+  std::optional<double> power;
+};
+
+struct ShowOptions {
+  std::filesystem::path input;
+  bool json = false;
+};
+
+void run_new(const NewOptions& o) {
+  if (o.founders.empty()) {
+    const auto kind = neat::input_kind_from_name(o.kind);
+    if (!kind)
+      throw std::invalid_argument("unknown --kind '" + o.kind + "' (choose audio or midi)");
+    const neat::GenomeShape shape{neat::standard_input_count(*kind)};
+    neat::PopulationFile file{.population = neat::Population::random(*kind, shape, o.seed)};
+    if (*kind == InputKind::audio) file.hearing = song::hearing_to_json(o.hearing.resolve());
+    neat::write_population_file(o.output, file);
+  } else {
+    std::vector<neat::Genome> genomes;
+    std::optional<neat::DancerFile> first;
+    for (const auto& path : o.founders) {
+      auto dancer = neat::read_dancer_file(path);
+      if (first && dancer.kind != first->kind)
+        throw InputError(path, std::string("hears ") +
+                                   std::string(neat::input_kind_name(dancer.kind)) + ", but " +
+                                   o.founders.front().string() + " hears " +
+                                   std::string(neat::input_kind_name(first->kind)));
+      genomes.push_back(dancer.genome);
+      if (!first) first = std::move(dancer);
+    }
+    const neat::GenomeShape shape{neat::standard_input_count(first->kind)};
+    neat::PopulationFile file{
+        .population = neat::Population::from_founders(first->kind, shape, genomes, o.seed)};
+    // The founders keep the hearing they were bred on.
+    file.hearing = first->hearing;
+    neat::write_population_file(o.output, file);
+  }
+  std::cout << o.output.string() << ": a new population, seed " << o.seed << "\n";
+}
+
+void run_breed(const BreedOptions& o, bool mutation) {
+  auto file = neat::read_population_file(o.input);
+  const std::size_t slot = o.pick - 1;
+  if (mutation) {
+    if (o.power)
+      file.population.mutate(slot, *o.power);
+    else
+      file.population.mutate(slot);
+  } else {
+    file.population.crossover(slot);
+  }
+  neat::write_population_file(o.output, file);
+  std::cout << o.output.string() << ": generation " << file.population.current_index() << " by "
+            << (mutation ? "mutating" : "crossing over") << " dancer " << o.pick << "\n";
+}
+
+nlohmann::json describe(const neat::PopulationFile& file) {
+  const auto& population = file.population;
+  nlohmann::json dancers = nlohmann::json::array();
+  for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
+    const auto& dancer = population.dancer(slot);
+    std::size_t enabled = 0;
+    for (const auto& c : dancer.genome.connections) enabled += c.enabled ? 1 : 0;
+    nlohmann::json parents = nlohmann::json::array();
+    for (const auto& p : dancer.parents)
+      parents.push_back({{"generation", p.generation}, {"dancer", p.slot + 1}});
+    dancers.push_back({{"dancer", slot + 1},
+                       {"nodes", dancer.genome.nodes.size()},
+                       {"connections", dancer.genome.connections.size()},
+                       {"enabled_connections", enabled},
+                       {"parents", parents}});
+  }
+  return {{"kind", neat::input_kind_name(population.kind())},
+          {"generation", population.current_index()},
+          {"generations", population.generation_count()},
+          {"dancers", dancers}};
+}
+
+void run_show(const ShowOptions& o) {
+  const auto summary = describe(neat::read_population_file(o.input));
+  if (o.json) {
+    std::cout << summary.dump(2) << "\n";
+    return;
+  }
+  std::printf("%s: %s population at generation %zu (%zu generations kept)\n",
+              o.input.string().c_str(), summary["kind"].get<std::string>().c_str(),
+              summary["generation"].get<std::size_t>(), summary["generations"].get<std::size_t>());
+  std::printf("dancer  nodes  connections  enabled  parents\n");
+  for (const auto& d : summary["dancers"]) {
+    std::string parents;
+    for (const auto& p : d["parents"])
+      parents += (parents.empty() ? "" : ", ") + std::string("generation ") +
+                 std::to_string(p["generation"].get<std::size_t>()) + " dancer " +
+                 std::to_string(p["dancer"].get<std::size_t>());
+    std::printf("%6zu  %5zu  %11zu  %7zu  %s\n", d["dancer"].get<std::size_t>(),
+                d["nodes"].get<std::size_t>(), d["connections"].get<std::size_t>(),
+                d["enabled_connections"].get<std::size_t>(),
+                parents.empty() ? "-" : parents.c_str());
+  }
+}
+
+void add_pick(CLI::App& command, std::size_t& pick) {
+  command.add_option("--pick", pick, "The dancer, 1 to 5")->required()->check(CLI::Range(1, 5));
+}
+
+}  // namespace
+
+void add_population_commands(CLI::App& app) {
+  CLI::App* population = app.add_subcommand("population", "Make and breed populations of five");
+  population->require_subcommand(1);
+
+  auto made = std::make_shared<NewOptions>();
+  CLI::App* create =
+      population->add_subcommand("new", "A new population, random or from saved dancers");
+  create->add_option("--seed", made->seed, "The random generator's seed")->required();
+  create->add_option("--from", made->founders, "Saved dancer files to start from (up to 5)")
+      ->check(CLI::ExistingFile);
+  create->add_option("--kind", made->kind, "audio or midi (a random population)")
+      ->capture_default_str();
+  made->hearing.add_to(*create);
+  create->add_option("-o,--output", made->output, "The population file to write")->required();
+  create->callback([made] {
+    if (made->founders.size() > neat::kPopulationSize)
+      throw std::invalid_argument("at most 5 dancers can found a population");
+    run_new(*made);
+  });
+
+  for (const bool mutation : {true, false}) {
+    auto options = std::make_shared<BreedOptions>();
+    CLI::App* breed = population->add_subcommand(
+        mutation ? "mutate" : "crossover",
+        mutation ? "Keep the picked dancer, replace the other four by its mutants"
+                 : "Replace each other dancer by its child with the picked one");
+    breed->add_option("POPULATION", options->input, "The population file")->required();
+    add_pick(*breed, options->pick);
+    if (mutation)
+      breed->add_option("--power", options->power, "Mutation power, 0 to 1")
+          ->check(CLI::Range(0.0, 1.0));
+    breed->add_option("-o,--output", options->output, "The population file to write")->required();
+    breed->callback([options, mutation] { run_breed(*options, mutation); });
+  }
+
+  auto shown = std::make_shared<ShowOptions>();
+  CLI::App* show = population->add_subcommand("show", "The dancers of the current generation");
+  show->add_option("POPULATION", shown->input, "The population file")->required();
+  show->add_flag("--json", shown->json, "Print the same as JSON");
+  show->callback([shown] { run_show(*shown); });
+}
+
+}  // namespace dancevo::cli
