@@ -7,7 +7,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings/module_parts.hpp"
-#include "bindings/numpy_views.hpp"
 #include "song/song.hpp"
 
 namespace py = pybind11;
@@ -16,21 +15,16 @@ namespace dancevo::bindings {
 
 namespace {
 
-py::dict heard_to_python(song::Heard&& heard) {
-  const auto steps = static_cast<py::ssize_t>(heard.inputs.steps());
-  const auto channels = static_cast<py::ssize_t>(heard.inputs.channels());
-  py::dict result;
-  result["kind"] = heard.inputs.kind == InputKind::audio ? "audio" : "midi";
-  result["step_seconds"] = heard.inputs.step_seconds;
-  result["names"] = heard.inputs.names;
-  result["description"] = heard.description;
-  result["inputs"] = to_numpy(std::move(heard.inputs.values), {steps, channels});
-  if (!heard.traces.energy.empty()) {
-    result["energy"] = to_numpy(std::move(heard.traces.energy), {steps, channels});
-    result["ratio"] = to_numpy(std::move(heard.traces.ratio), {steps, channels});
-    result["sigmoid"] = to_numpy(std::move(heard.traces.sigmoid), {steps, channels});
-  }
-  return result;
+// A view of one of the song's float buffers that keeps the song alive.
+py::array_t<float> view(const std::vector<float>& values, const InputMatrix& inputs,
+                        py::handle owner) {
+  const auto steps = static_cast<py::ssize_t>(inputs.steps());
+  const auto channels = static_cast<py::ssize_t>(inputs.channels());
+  if (values.empty()) return py::array_t<float>(std::vector<py::ssize_t>{0, channels});
+  auto array = py::array_t<float>({steps, channels}, values.data(), owner);
+  // read-only: the song's inputs are what every dancer hears
+  py::detail::array_proxy(array.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return array;
 }
 
 }  // namespace
@@ -65,6 +59,39 @@ void bind_hearing(py::module_& m) {
   m.def("hearing_preset", &audio::preset_by_name, py::arg("name"),
         "The parameters of a preset: 'paper' or 'musical'.");
 
+  py::class_<song::Heard>(m, "Song", "A song as the dancers hear it (see listen).")
+      .def_property_readonly(
+          "inputs",
+          [](py::object self) {
+            const auto& heard = self.cast<const song::Heard&>();
+            return view(heard.inputs.values, heard.inputs, self);
+          },
+          "float32 array (steps, 16) for audio or (steps, 4) for MIDI, in [0, 1]; read-only.")
+      .def_property_readonly("energy",
+                             [](py::object self) {
+                               const auto& h = self.cast<const song::Heard&>();
+                               return view(h.traces.energy, h.inputs, self);
+                             })
+      .def_property_readonly("ratio",
+                             [](py::object self) {
+                               const auto& h = self.cast<const song::Heard&>();
+                               return view(h.traces.ratio, h.inputs, self);
+                             })
+      .def_property_readonly("sigmoid",
+                             [](py::object self) {
+                               const auto& h = self.cast<const song::Heard&>();
+                               return view(h.traces.sigmoid, h.inputs, self);
+                             })
+      .def_property_readonly(
+          "kind",
+          [](const song::Heard& h) { return h.inputs.kind == InputKind::audio ? "audio" : "midi"; })
+      .def_property_readonly("step_seconds",
+                             [](const song::Heard& h) { return h.inputs.step_seconds; })
+      .def_property_readonly("steps", [](const song::Heard& h) { return h.inputs.steps(); })
+      .def_property_readonly("seconds", [](const song::Heard& h) { return h.inputs.seconds(); })
+      .def_property_readonly("names", [](const song::Heard& h) { return h.inputs.names; })
+      .def_property_readonly("description", [](const song::Heard& h) { return h.description; });
+
   m.def(
       "listen",
       [](const std::filesystem::path& path, const HearingParams& hearing, py::object progress,
@@ -79,22 +106,18 @@ void bind_hearing(py::module_& m) {
             return progress(done).cast<bool>();
           };
         }
-        song::Heard heard;
-        {
-          py::gil_scoped_release release;
-          heard = song::listen(path, options);
-        }
-        return heard_to_python(std::move(heard));
+        py::gil_scoped_release release;
+        return song::listen(path, options);
       },
       py::arg("path"), py::arg("hearing") = audio::musical_preset(),
       py::arg("progress") = py::none(), py::arg("traces") = false,
       R"doc(Hear a song: an audio file (WAV, FLAC, OGG/Vorbis, MP3) or a MIDI file.
 
-Returns a dict: 'inputs' float32 array of shape (steps, 16) for audio or
-(steps, 4) for MIDI, values in [0, 1]; 'step_seconds' (1024/44100);
-'names' (one per column); 'kind' ('audio' or 'midi'); 'description'; and
-with traces=True (audio only) 'energy', 'ratio' and 'sigmoid', each of the
-same shape as 'inputs' (the paper's Figure 2).
+Returns a Song: .inputs, a read-only float32 array of shape (steps, 16) for
+audio or (steps, 4) for MIDI, values in [0, 1], one row per .step_seconds
+(1024/44100 s); .names (one per column), .kind ('audio' or 'midi'),
+.description; with traces=True (audio only) .energy, .ratio and .sigmoid,
+each of the same shape (the paper's Figure 2).
 
 progress, if given, is called with the fraction done in [0, 1] and returns
 True to go on or False to cancel (RuntimeError 'cancelled').

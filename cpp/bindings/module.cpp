@@ -12,4 +12,6 @@ PYBIND11_MODULE(_core, m) {
   m.attr("ABI_VERSION") = 1;
   dancevo::bindings::bind_errors(m);
   dancevo::bindings::bind_hearing(m);
+  dancevo::bindings::bind_population(m);
+  dancevo::bindings::bind_dance(m);
 }

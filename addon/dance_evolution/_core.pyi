@@ -1,0 +1,79 @@
+"""Type stub of dance_evolution._core, the compiled core (cpp/bindings/).
+
+Dancers are numbered 0 to 4 here; the add-on shows 1 to 5.
+"""
+from typing import Callable, Optional
+import numpy as np
+
+__version__: str
+ABI_VERSION: int
+
+class InputError(ValueError):
+    """Bad input: a song, a dancer or a population file. Names the file and the problem."""
+    file: str
+    problem: str
+
+class BandLayout: paper: "BandLayout"; log: "BandLayout"
+class Window: rectangular: "Window"; hann: "Window"
+class Novelty: energy_ratio: "Novelty"; log_flux: "Novelty"
+
+class HearingParams:
+    preset: str
+    bands: BandLayout
+    window: Window
+    novelty: Novelty
+    alpha: float
+    beta: float
+    gamma: float
+    history: int
+    quiet_below_db: float
+    def validate(self) -> None: ...
+
+def hearing_preset(name: str) -> HearingParams: ...
+
+class Song:
+    inputs: np.ndarray        # float32 (steps, 16 audio | 4 MIDI), read-only, in [0, 1]
+    energy: np.ndarray        # float32 (steps, 16) with traces=True, else (0, 16)
+    ratio: np.ndarray
+    sigmoid: np.ndarray
+    kind: str                 # "audio" | "midi"
+    step_seconds: float       # 1024 / 44100
+    steps: int
+    seconds: float
+    names: list[str]
+    description: str
+
+def listen(path: str, hearing: HearingParams = ..., progress: Optional[Callable[[float], bool]] = None,
+           traces: bool = False) -> Song: ...
+
+class Population:
+    kind: str
+    generation: int
+    generation_count: int
+    parent_generation: Optional[int]
+    child_generation: Optional[int]
+    hearing: HearingParams
+    song: str                 # a JSON object's text, kept with the population
+    @staticmethod
+    def new_random(seed: int, kind: str = "audio", hearing: HearingParams = ...) -> "Population": ...
+    @staticmethod
+    def from_dancers(seed: int, dancers: list[str], names: list[str] = ...) -> "Population": ...
+    @staticmethod
+    def from_json(text: str, name: str = "<memory>") -> "Population": ...
+    def to_json(self) -> str: ...
+    def mutate(self, dancer: int, power: Optional[float] = None) -> None: ...
+    def crossover(self, dancer: int) -> None: ...
+    def go_to(self, generation: int) -> None: ...
+    def back(self) -> bool: ...
+    def forward(self) -> bool: ...
+    def dancer_json(self, dancer: int, name: str) -> str: ...
+    def summary(self) -> list[dict]: ...
+
+def channel_map_json() -> str: ...
+
+class Choreographer:
+    def __init__(self) -> None: ...
+    def frames(self, song: Song, fps: float) -> int: ...
+    def perform(self, population: Population, song: Song, fps: float,
+                out: Optional[np.ndarray] = None) -> np.ndarray: ...   # float64 (5, frames, 34) degrees
+    def perform_dancer(self, dancer_json: str, song: Song, fps: float) -> np.ndarray: ...  # (frames, 34)

@@ -1,0 +1,92 @@
+// Dancing: the five dancers of a generation over a whole song in one call,
+// with the GIL released, into one contiguous array the add-on keys from.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings/module_parts.hpp"
+#include "dance/choreographer.hpp"
+#include "motion/builtin_channel_maps.hpp"
+#include "neat/dancer_file.hpp"
+#include "neat/population_file.hpp"
+#include "song/song.hpp"
+
+namespace py = pybind11;
+
+namespace dancevo::bindings {
+
+namespace {
+
+using Degrees = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// `out` when it has the right shape (re-breeding reuses it: no fresh pages),
+// else a new array.
+Degrees output_for(py::object out, py::ssize_t dancers, py::ssize_t frames) {
+  if (!out.is_none()) {
+    auto given = out.cast<py::array_t<double>>();
+    if (given.ndim() == 3 && given.shape(0) == dancers && given.shape(1) == frames &&
+        given.shape(2) == 34 && (given.flags() & py::array::c_style) && given.writeable())
+      return given;
+  }
+  return Degrees({dancers, frames, py::ssize_t{34}});
+}
+
+}  // namespace
+
+void bind_dance(py::module_& m) {
+  m.def(
+      "channel_map_json", [] { return std::string(motion::humanoid_34_json()); },
+      "The built-in 34-channel body (bones, axes, limits) as JSON text.");
+
+  py::class_<dance::Choreographer>(
+      m, "Choreographer",
+      "Turns dancers and a song into joint angles (keeps buffers between calls).")
+      .def(py::init([] { return dance::Choreographer(motion::humanoid_34()); }))
+      .def(
+          "frames",
+          [](const dance::Choreographer& c, const song::Heard& song, double fps) {
+            return c.frames(song.inputs, fps);
+          },
+          py::arg("song"), py::arg("fps"),
+          "Frames at fps covering the song: frame f is at time f/fps.")
+      .def(
+          "perform",
+          [](dance::Choreographer& c, const neat::PopulationFile& population,
+             const song::Heard& song, double fps, py::object out) {
+            const auto frames = static_cast<py::ssize_t>(c.frames(song.inputs, fps));
+            Degrees degrees = output_for(out, neat::kPopulationSize, frames);
+            std::vector<neat::Genome> genomes;
+            for (const auto& dancer : population.population.current().dancers)
+              genomes.push_back(dancer.genome);
+            std::span<double> target(degrees.mutable_data(),
+                                     static_cast<std::size_t>(degrees.size()));
+            {
+              py::gil_scoped_release release;
+              c.perform_into(genomes, song.inputs, fps, target);
+            }
+            return degrees;
+          },
+          py::arg("population"), py::arg("song"), py::arg("fps"), py::arg("out") = py::none(),
+          R"doc(The current generation's five dances over the whole song.
+
+Returns float64 degrees of shape (5, frames, 34): dancer, frame (frame f at
+time f/fps), channel (in channel_map_json's order). Pass the previous result
+as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
+      .def(
+          "perform_dancer",
+          [](dance::Choreographer& c, const std::string& dancer_json, const song::Heard& song,
+             double fps) {
+            const auto dancer = neat::parse_dancer(dancer_json);
+            const auto frames = static_cast<py::ssize_t>(c.frames(song.inputs, fps));
+            Degrees degrees({frames, py::ssize_t{34}});
+            std::span<double> target(degrees.mutable_data(),
+                                     static_cast<std::size_t>(degrees.size()));
+            py::gil_scoped_release release;
+            c.perform_into(std::span(&dancer.genome, 1), song.inputs, fps, target);
+            return degrees;
+          },
+          py::arg("dancer_json"), py::arg("song"), py::arg("fps"),
+          "One dancer file's dance: float64 degrees of shape (frames, 34).");
+}
+
+}  // namespace dancevo::bindings
