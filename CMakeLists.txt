@@ -30,6 +30,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(cpp)
+if(DANCEVO_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/addon/CMakeLists.txt)
+  add_subdirectory(addon)  # the Blender add-on, packaged with the compiled module
+endif()
 
 if(DANCEVO_TESTS)
   enable_testing()

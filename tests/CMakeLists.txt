@@ -19,6 +19,9 @@ function(dancevo_test name)
 endfunction()
 
 add_subdirectory(core)
+if(DANCEVO_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/addon/CMakeLists.txt)
+  add_subdirectory(addon)  # in a real Blender
+endif()
 if(DANCEVO_BENCHMARKS)
   add_subdirectory(bench)
 endif()
