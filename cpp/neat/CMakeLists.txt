@@ -18,6 +18,7 @@ dancevo_library(neat
   timestamp.cpp
   file_header.cpp
   genome_json.cpp
+  genome_table_json.cpp
   parameters_json.cpp
   slot_json.cpp
   dancer_file.cpp

@@ -15,29 +15,32 @@ constexpr std::array<std::pair<NodeKind, std::string_view>, 4> kKindNames{{
     {NodeKind::output, "output"},
 }};
 
-std::string_view kind_name(NodeKind kind) {
+}  // namespace
+
+std::string_view node_kind_name(NodeKind kind) {
   for (const auto& [k, name] : kKindNames) {
     if (k == kind) return name;
   }
   return "hidden";
 }
 
-NodeKind kind_from(const JsonReader& reader) {
-  const std::string text = reader.string();
-  for (const auto& [kind, name] : kKindNames) {
-    if (name == text) return kind;
+std::optional<NodeKind> node_kind_from_name(std::string_view name) {
+  for (const auto& [kind, known] : kKindNames) {
+    if (known == name) return kind;
   }
-  reader.fail("unknown node kind \"" + text + "\" (input, bias, hidden or output)");
+  return std::nullopt;
 }
 
-constexpr std::uint64_t kMaxNodeId = 0xFFFFFFFEu;
-
-}  // namespace
+NodeKind node_kind_from(const JsonReader& reader) {
+  const std::string text = reader.string();
+  if (const auto kind = node_kind_from_name(text)) return *kind;
+  reader.fail("unknown node kind \"" + text + "\" (input, bias, hidden or output)");
+}
 
 nlohmann::ordered_json genome_to_json(const Genome& genome) {
   nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
   for (const auto& node : genome.nodes) {
-    nodes.push_back({{"id", node.id}, {"kind", kind_name(node.kind)}});
+    nodes.push_back({{"id", node.id}, {"kind", node_kind_name(node.kind)}});
   }
   nlohmann::ordered_json connections = nlohmann::ordered_json::array();
   for (const auto& c : genome.connections) {
@@ -57,7 +60,7 @@ Genome genome_from_json(const JsonReader& reader) {
   for (std::size_t i = 0; i < nodes.array_size(); ++i) {
     const JsonReader node = nodes.element(i);
     genome.nodes.push_back({static_cast<NodeId>(node.field("id").unsigned_integer(kMaxNodeId)),
-                            kind_from(node.field("kind"))});
+                            node_kind_from(node.field("kind"))});
   }
   const JsonReader connections = reader.field("connections");
   genome.connections.reserve(connections.array_size());

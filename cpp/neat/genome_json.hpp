@@ -1,10 +1,16 @@
 #pragma once
-// A genome as JSON, shared by dancer and population files (FILE_FORMATS.md):
+// A genome as JSON objects, one per gene, as dancer files (and population files
+// of version 1) hold it; population files of version 2 use the compact tables
+// of genome_table_json.hpp instead (FILE_FORMATS.md):
 //   {"nodes": [{"id": 0, "kind": "input"}, ...],
 //    "connections": [{"innovation": 0, "source": 0, "target": 17,
 //                     "weight": 0.25, "enabled": true}, ...]}
 // Weights are written in the shortest form that reads back to the same double,
 // so a round trip is bit-exact.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
 #include <nlohmann/json.hpp>
 
 #include "neat/genome.hpp"
@@ -12,7 +18,18 @@
 
 namespace dancevo::neat {
 
+// The largest node id a file may use (one below NodeId's maximum, which the
+// history could never hand out).
+inline constexpr std::uint64_t kMaxNodeId = 0xFFFFFFFEu;
+
 nlohmann::ordered_json genome_to_json(const Genome& genome);
+
+// The names files use for node kinds: "input", "bias", "hidden", "output".
+std::string_view node_kind_name(NodeKind kind);
+// nullopt for a name that is none of them.
+std::optional<NodeKind> node_kind_from_name(std::string_view name);
+// InputError unless the reader holds one of the names.
+NodeKind node_kind_from(const JsonReader& reader);
 
 // Reads and checks a genome (every rule of find_genome_problem); genes may be
 // listed in any order. Throws InputError naming the place and the problem.

@@ -45,6 +45,70 @@ std::string reason_of(const std::exception& error) {
   return colon == std::string::npos ? reason : reason.substr(colon + 2);
 }
 
+// Where in the document a parse error happened, as a path such as
+// "generations[2].dancers[1].genome.connections.rows[17][2]". Only run after a
+// failed parse (a second pass over the text), so the fast path stays as it is.
+class ErrorPlaceFinder : public nlohmann::json::json_sax_t {
+ public:
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    frames_.push_back({false, 0, {}});
+    return true;
+  }
+  bool key(string_t& key) override {
+    frames_.back().key = key;
+    return true;
+  }
+  bool end_object() override { return end(); }
+  bool start_array(std::size_t) override {
+    frames_.push_back({true, 0, {}});
+    return true;
+  }
+  bool end_array() override { return end(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::json::exception&) override {
+    for (const auto& frame : frames_) {
+      if (frame.array) {
+        path_.append("[").append(std::to_string(frame.next_index)).append("]");
+      } else {
+        if (!path_.empty()) path_.push_back('.');
+        path_.append(frame.key);
+      }
+    }
+    return false;
+  }
+
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t next_index;
+    std::string key;
+  };
+  bool value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().next_index;
+    return true;
+  }
+  bool end() {
+    frames_.pop_back();
+    return value();
+  }
+  std::vector<Frame> frames_;
+  std::string path_;
+};
+
+std::string error_place(std::string_view text) {
+  ErrorPlaceFinder finder;
+  nlohmann::json::sax_parse(text.begin(), text.end(), &finder);
+  return finder.path().empty() ? std::string() : finder.path() + ": ";
+}
+
 }  // namespace
 
 nlohmann::json parse_json(std::string_view text, const std::filesystem::path& file) {
@@ -80,7 +144,7 @@ nlohmann::json parse_json(std::string_view text, const std::filesystem::path& fi
     }
     const auto found = literal.empty() ? std::string_view::npos : text.find(literal);
     throw InputError(
-        file, "the number " + literal +
+        file, error_place(text) + "the number " + literal +
                   (found == std::string_view::npos ? std::string()
                                                    : " (" + at(position_of(text, found)) + ")") +
                   " is too large: numbers must be finite");

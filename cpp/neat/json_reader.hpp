@@ -27,6 +27,7 @@ class JsonReader {
 
   const nlohmann::json& json() const noexcept { return *value_; }
   const std::string& path() const noexcept { return path_; }
+  const std::filesystem::path& file() const noexcept { return *file_; }
 
   // A member of an object: "missing field" when absent.
   JsonReader field(std::string_view key) const;

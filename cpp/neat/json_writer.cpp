@@ -49,6 +49,23 @@ void write(const nlohmann::ordered_json& value, std::size_t indent, std::string&
 
 }  // namespace
 
+void append_json(const nlohmann::ordered_json& value, std::size_t indent, std::string& out) {
+  write(value, indent, out);
+}
+
+void begin_item(bool& first, std::size_t indent, std::string& out) {
+  if (!first) out.push_back(',');
+  first = false;
+  out.push_back('\n');
+  out.append(indent, ' ');
+}
+
+void append_key(std::string_view key, std::string& out) {
+  out.push_back('"');
+  out.append(key);
+  out.append("\": ");
+}
+
 std::string format_json_document(const nlohmann::ordered_json& document) {
   std::string out;
   write(document, 0, out);

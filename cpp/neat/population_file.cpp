@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -9,6 +10,7 @@
 #include "common/errors.hpp"
 #include "neat/file_header.hpp"
 #include "neat/genome_json.hpp"
+#include "neat/genome_table_json.hpp"
 #include "neat/input_kinds.hpp"
 #include "neat/json_reader.hpp"
 #include "neat/json_writer.hpp"
@@ -54,62 +56,172 @@ nlohmann::ordered_json optional_to_json(const std::optional<T>& value) {
   return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
 
-nlohmann::ordered_json generation_to_json(const Generation& g) {
-  nlohmann::ordered_json dancers = nlohmann::ordered_json::array();
-  for (const auto& d : g.dancers) {
-    dancers.push_back(
-        {{"genome", genome_to_json(d.genome)}, {"parents", slots_to_json(d.parents)}});
+// Where each dancer's genome is written out in full: a dancer identical to its
+// first parent (the dancer the user picked, which every breeding step keeps)
+// refers to that parent's genome instead of repeating it, which saves a fifth
+// of the file. References always point at a genome written in full.
+using GenomeHolders = std::vector<std::array<SlotRef, kPopulationSize>>;
+
+GenomeHolders genome_holders(const std::vector<Generation>& generations) {
+  GenomeHolders holders(generations.size());
+  for (std::size_t g = 0; g < generations.size(); ++g) {
+    for (std::size_t s = 0; s < kPopulationSize; ++s) {
+      const Dancer& dancer = generations[g].dancers[s];
+      holders[g][s] = {g, s};
+      if (dancer.parents.empty()) continue;
+      const SlotRef parent = dancer.parents.front();
+      if (parent.generation < g &&
+          generations[parent.generation].dancers[parent.slot].genome == dancer.genome) {
+        holders[g][s] = holders[parent.generation][parent.slot];
+      }
+    }
   }
-  return {{"parent", optional_to_json(g.parent)},
-          {"breeding", breeding_name(g.breeding)},
-          {"pick", optional_to_json(g.pick)},
-          {"power", optional_to_json(g.power)},
-          {"dancers", std::move(dancers)}};
+  return holders;
 }
 
-Generation generation_from_json(const JsonReader& reader) {
-  Generation g;
-  const JsonReader parent = reader.field("parent");
-  if (!parent.json().is_null()) g.parent = parent.unsigned_integer(1u << 30);
-  g.breeding = breeding_from(reader.field("breeding"));
-  const JsonReader pick = reader.field("pick");
-  if (!pick.json().is_null()) g.pick = pick.unsigned_integer(kPopulationSize - 1);
-  const JsonReader power = reader.field("power");
-  if (!power.json().is_null()) g.power = power.finite_number();
-  const JsonReader dancers = reader.field("dancers");
-  if (dancers.array_size() != kPopulationSize) {
-    dancers.fail("must list exactly " + std::to_string(kPopulationSize) + " dancers");
+void append_generation(const std::vector<Generation>& generations, const GenomeHolders& holders,
+                       std::size_t g, std::size_t indent, std::string& out) {
+  const Generation& generation = generations[g];
+  const nlohmann::ordered_json fields = {{"parent", optional_to_json(generation.parent)},
+                                         {"breeding", breeding_name(generation.breeding)},
+                                         {"pick", optional_to_json(generation.pick)},
+                                         {"power", optional_to_json(generation.power)}};
+  out.push_back('{');
+  bool first = true;
+  for (auto it = fields.begin(); it != fields.end(); ++it) {
+    begin_item(first, indent + 2, out);
+    append_key(it.key(), out);
+    append_json(*it, indent + 2, out);
   }
+  begin_item(first, indent + 2, out);
+  append_key("dancers", out);
+  out.push_back('[');
+  bool first_dancer = true;
   for (std::size_t s = 0; s < kPopulationSize; ++s) {
-    const JsonReader dancer = dancers.element(s);
-    g.dancers[s].genome = genome_from_json(dancer.field("genome"));
-    g.dancers[s].parents = slots_from_json(dancer.field("parents"));
+    begin_item(first_dancer, indent + 4, out);
+    out.push_back('{');
+    bool first_field = true;
+    begin_item(first_field, indent + 6, out);
+    append_key("genome", out);
+    const SlotRef holder = holders[g][s];
+    if (holder == SlotRef{g, s}) {
+      append_genome_tables(generation.dancers[s].genome, indent + 6, out);
+    } else {
+      append_json({{"same_as", {{"generation", holder.generation}, {"slot", holder.slot}}}},
+                  indent + 6, out);
+    }
+    begin_item(first_field, indent + 6, out);
+    append_key("parents", out);
+    append_json(slots_to_json(generation.dancers[s].parents), indent + 6, out);
+    out.push_back('\n');
+    out.append(indent + 4, ' ');
+    out.push_back('}');
   }
-  return g;
+  out.push_back('\n');
+  out.append(indent + 2, ' ');
+  out.append("]\n");
+  out.append(indent, ' ');
+  out.push_back('}');
 }
 
-nlohmann::ordered_json population_to_json(const PopulationFile& file) {
-  const PopulationState state = file.population.state();
+std::string population_text(const PopulationFile& file) {
+  const Population& population = file.population;
   nlohmann::ordered_json words = nlohmann::ordered_json::array();
-  for (const auto word : state.random) words.push_back(hex(word));
-  nlohmann::ordered_json generations = nlohmann::ordered_json::array();
-  for (const auto& g : state.generations) generations.push_back(generation_to_json(g));
-  return {
+  for (const auto word : population.random().state()) words.push_back(hex(word));
+  const nlohmann::ordered_json header = {
       {"format", kPopulationFormat},
       {"version", kPopulationVersion},
-      {"inputs", inputs_to_json(state.kind, state.shape.inputs)},
-      {"outputs", state.shape.outputs},
+      {"inputs", inputs_to_json(population.kind(), population.shape().inputs)},
+      {"outputs", population.shape().outputs},
       {"channel_map", file.channel_map},
       {"hearing", opaque_object(file.hearing, "hearing")},
       {"song", opaque_object(file.song, "song")},
-      {"parameters", parameters_to_json(state.parameters)},
+      {"parameters", parameters_to_json(population.parameters())},
       {"random", {{"algorithm", kRandomAlgorithm}, {"state", std::move(words)}}},
       {"innovation",
-       {{"next_node_id", state.next_node_id}, {"next_innovation", state.next_innovation}}},
-      {"current_generation", state.current},
-      {"generations", std::move(generations)},
+       {{"next_node_id", population.history().next_node_id()},
+        {"next_innovation", population.history().next_innovation()}}},
+      {"current_generation", population.current_index()},
   };
+  std::string out = "{";
+  bool first = true;
+  for (auto it = header.begin(); it != header.end(); ++it) {
+    begin_item(first, 2, out);
+    append_key(it.key(), out);
+    append_json(*it, 2, out);
+  }
+  begin_item(first, 2, out);
+  append_key("generations", out);
+  out.push_back('[');
+  const auto& generations = population.generations();
+  const GenomeHolders holders = genome_holders(generations);
+  bool first_generation = true;
+  for (std::size_t g = 0; g < generations.size(); ++g) {
+    begin_item(first_generation, 4, out);
+    append_generation(generations, holders, g, 4, out);
+  }
+  out.append("\n  ]\n}\n");
+  return out;
 }
+
+// Reads the generations in order, so that a genome reference can be resolved
+// against the genomes read before it.
+class GenerationsReader {
+ public:
+  explicit GenerationsReader(int version) : version_(version) {}
+
+  void read(const JsonReader& reader) {
+    Generation g;
+    const JsonReader parent = reader.field("parent");
+    if (!parent.json().is_null()) g.parent = parent.unsigned_integer(1u << 30);
+    g.breeding = breeding_from(reader.field("breeding"));
+    const JsonReader pick = reader.field("pick");
+    if (!pick.json().is_null()) g.pick = pick.unsigned_integer(kPopulationSize - 1);
+    const JsonReader power = reader.field("power");
+    if (!power.json().is_null()) g.power = power.finite_number();
+    const JsonReader dancers = reader.field("dancers");
+    if (dancers.array_size() != kPopulationSize) {
+      dancers.fail("must list exactly " + std::to_string(kPopulationSize) + " dancers");
+    }
+    std::array<bool, kPopulationSize> in_full{};
+    for (std::size_t s = 0; s < kPopulationSize; ++s) {
+      const JsonReader dancer = dancers.element(s);
+      const JsonReader genome = dancer.field("genome");
+      in_full[s] = !(version_ >= 2 && genome.optional_field("same_as"));
+      g.dancers[s].genome = in_full[s] ? genome_in_full(genome) : referenced(genome);
+      g.dancers[s].parents = slots_from_json(dancer.field("parents"));
+    }
+    generations_.push_back(std::move(g));
+    in_full_.push_back(in_full);
+  }
+
+  std::vector<Generation> take() && { return std::move(generations_); }
+
+ private:
+  // Version 1 held genomes as one object per gene, version 2 as tables; both
+  // give the same Genome, so reading a version 1 file is its migration.
+  Genome genome_in_full(const JsonReader& reader) const {
+    return version_ == 1 ? genome_from_json(reader) : genome_from_tables(reader);
+  }
+
+  Genome referenced(const JsonReader& genome) const {
+    const JsonReader same_as = genome.field("same_as");
+    const JsonReader generation = same_as.field("generation");
+    const auto g = static_cast<std::size_t>(generation.unsigned_integer(1u << 30));
+    if (g >= generations_.size()) generation.fail("must be an earlier generation");
+    const auto s =
+        static_cast<std::size_t>(same_as.field("slot").unsigned_integer(kPopulationSize - 1));
+    if (!in_full_[g][s]) {
+      same_as.fail("generation " + std::to_string(g) + ", slot " + std::to_string(s) +
+                   " does not hold its genome in full (a reference must point at one that does)");
+    }
+    return generations_[g].dancers[s].genome;
+  }
+
+  int version_;
+  std::vector<Generation> generations_;
+  std::vector<std::array<bool, kPopulationSize>> in_full_;
+};
 
 }  // namespace
 
@@ -124,13 +236,13 @@ std::string format_population(const PopulationFile& file) {
   if (file.population.shape().inputs != standard_input_count(file.population.kind())) {
     throw std::invalid_argument("the population's input count does not match its kind");
   }
-  return format_json_document(population_to_json(file));
+  return population_text(file);
 }
 
 PopulationFile parse_population(std::string_view text, const std::filesystem::path& file) {
   const nlohmann::json document = parse_json(text, file);
   const JsonReader root(document, file);
-  check_format(root, kPopulationFormat, kPopulationVersion);
+  const int version = check_format(root, kPopulationFormat, kPopulationVersion);
   PopulationState state;
   const InputsHeader inputs = read_inputs(root);
   state.kind = inputs.kind;
@@ -163,13 +275,20 @@ PopulationFile parse_population(std::string_view text, const std::filesystem::pa
   state.current = static_cast<std::size_t>(root.field("current_generation").unsigned_integer());
 
   const JsonReader generations = root.field("generations");
-  state.generations.reserve(generations.array_size());
+  GenerationsReader generations_reader(version);
   for (std::size_t g = 0; g < generations.array_size(); ++g) {
-    state.generations.push_back(generation_from_json(generations.element(g)));
+    generations_reader.read(generations.element(g));
   }
-  if (const auto problem = find_population_problem(state)) throw InputError(file, *problem);
-  return PopulationFile{Population(std::move(state)), channel_map, std::move(hearing),
-                        std::move(song)};
+  state.generations = std::move(generations_reader).take();
+  // The constructor checks the whole state (find_population_problem) and says
+  // what is wrong; checking here as well would read every genome once more.
+  std::optional<Population> population;
+  try {
+    population.emplace(std::move(state));
+  } catch (const std::invalid_argument& error) {
+    throw InputError(file, error.what());
+  }
+  return PopulationFile{std::move(*population), channel_map, std::move(hearing), std::move(song)};
 }
 
 PopulationFile read_population_file(const std::filesystem::path& file) {

@@ -15,7 +15,9 @@
 namespace dancevo::neat {
 
 inline constexpr std::string_view kPopulationFormat = "dance-evolution/population";
-inline constexpr int kPopulationVersion = 1;
+// Version 2 stores genomes as tables (genome_table_json.hpp); version 1 files
+// (one object per gene) are still read.
+inline constexpr int kPopulationVersion = 2;
 
 struct PopulationFile {
   Population population;
@@ -26,11 +28,12 @@ struct PopulationFile {
   nlohmann::json song = nlohmann::json::object();
 };
 
-// One gene per line (see json_writer.hpp), as dancer files. Throws
+// Version 2: genomes as tables, one gene per line, and each kept dancer as a
+// reference to the genome it copies (FILE_FORMATS.md). Throws
 // std::invalid_argument when the result would not read back.
 std::string format_population(const PopulationFile& file);
 
-// Throws InputError "file: problem".
+// Reads versions 1 (genomes as objects) and 2. Throws InputError "file: problem".
 PopulationFile parse_population(std::string_view text,
                                 const std::filesystem::path& file = "<memory>");
 
