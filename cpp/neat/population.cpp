@@ -285,4 +285,25 @@ const Generation& Population::append(Generation generation) {
   return generations_.back();
 }
 
+const Generation& Population::load(std::size_t slot, const Genome& dancer) {
+  check_pick(slot);
+  if (const auto problem = find_genome_problem(dancer)) throw std::invalid_argument(*problem);
+  if (dancer.shape() != shape_) {
+    throw std::invalid_argument("the dancer has other input or output counts than the population");
+  }
+  history_.begin_generation();
+  Generation next;
+  next.parent = current_;
+  next.breeding = Breeding::loaded;
+  next.pick = slot;
+  for (std::size_t s = 0; s < kPopulationSize; ++s) {
+    if (s == slot) {
+      next.dancers[s].genome = renumber(dancer, shape_, history_);
+    } else {
+      next.dancers[s] = {current().dancers[s].genome, {SlotRef{current_, s}}};
+    }
+  }
+  return append(std::move(next));
+}
+
 }  // namespace dancevo::neat

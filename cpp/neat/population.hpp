@@ -54,6 +54,7 @@ enum class Breeding {
   founders,   // first generation, from saved dancers (mutants fill free slots)
   mutation,   // mutate(pick)
   crossover,  // crossover(pick)
+  loaded,     // load(slot, genome): a saved dancer put into one slot, the others kept
 };
 
 struct Generation {
@@ -132,6 +133,13 @@ class Population {
   // The picked dancer stays; every other slot gets the child of the picked
   // dancer (the chosen parent) and that slot's dancer.
   const Generation& crossover(std::size_t pick);
+
+  // A saved dancer (for instance from another song) into `slot` as a new
+  // generation; the other four stay as they are. Its hidden node ids and
+  // innovation numbers are renumbered into this population's history, as for
+  // founders, so it breeds with the others. Throws std::out_of_range for a slot
+  // outside 0..4, std::invalid_argument for a broken genome or other counts.
+  const Generation& load(std::size_t slot, const Genome& dancer);
 
   const Random& random() const noexcept { return random_; }
   const InnovationHistory& history() const noexcept { return history_; }

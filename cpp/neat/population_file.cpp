@@ -23,11 +23,12 @@ namespace {
 
 constexpr std::string_view kRandomAlgorithm = "xoshiro256**";
 
-constexpr std::array<std::pair<Breeding, std::string_view>, 4> kBreedingNames{{
+constexpr std::array<std::pair<Breeding, std::string_view>, 5> kBreedingNames{{
     {Breeding::random, "random"},
     {Breeding::founders, "founders"},
     {Breeding::mutation, "mutation"},
     {Breeding::crossover, "crossover"},
+    {Breeding::loaded, "loaded"},
 }};
 
 std::string_view breeding_name(Breeding breeding) {

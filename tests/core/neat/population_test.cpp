@@ -1,4 +1,5 @@
 #include "neat/population.hpp"
+#include "neat/population_file.hpp"
 
 #include <map>
 #include <utility>
@@ -201,6 +202,54 @@ TEST(Population, FromFoundersRejectsBadInput) {
   const std::vector<Genome> wrong{midi};
   EXPECT_THROW(Population::from_founders(InputKind::audio, kAudio, wrong, 1),
                std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dancevo::neat
+
+namespace dancevo::neat {
+namespace {
+
+TEST(PopulationLoad, PutsASavedDancerIntoOneSlotAndKeepsTheOthers) {
+  auto donor = Population::random(InputKind::audio, {}, 99);
+  for (std::size_t pick : {0u, 2u, 4u}) donor.mutate(pick, 0.9);  // grown: hidden nodes, new links
+  const Genome saved = donor.dancer(2).genome;
+
+  auto population = Population::random(InputKind::audio, {}, 5);
+  population.mutate(1);
+  const Generation before = population.current();
+  const std::size_t parent = population.current_index();
+  const Generation& loaded = population.load(3, saved);
+  EXPECT_EQ(loaded.breeding, Breeding::loaded);
+  EXPECT_EQ(loaded.parent, parent);
+  for (std::size_t s = 0; s < kPopulationSize; ++s) {
+    if (s == 3) continue;
+    EXPECT_EQ(loaded.dancers[s].genome, before.dancers[s].genome) << s;
+    EXPECT_EQ(loaded.dancers[s].parents, (std::vector<SlotRef>{{parent, s}}));
+  }
+  // Renumbered, yet the same network: the same structure and weights.
+  const Genome& in_slot = loaded.dancers[3].genome;
+  EXPECT_TRUE(loaded.dancers[3].parents.empty());
+  EXPECT_EQ(in_slot.nodes.size(), saved.nodes.size());
+  EXPECT_EQ(in_slot.connections.size(), saved.connections.size());
+  double sum_in = 0, sum_saved = 0;
+  for (const auto& c : in_slot.connections) sum_in += c.weight;
+  for (const auto& c : saved.connections) sum_saved += c.weight;
+  EXPECT_DOUBLE_EQ(sum_in, sum_saved);
+  // It breeds with the others, and the population stays valid for its file.
+  population.crossover(3);
+  EXPECT_FALSE(find_population_problem(population.state()).has_value());
+  const std::string text = format_population(PopulationFile{.population = population});
+  EXPECT_NE(text.find("\"loaded\""), std::string::npos);
+  EXPECT_EQ(parse_population(text).population, population);
+}
+
+TEST(PopulationLoad, RefusesOtherCountsAndBadSlots) {
+  auto population = Population::random(InputKind::audio, {}, 5);
+  const auto midi = Population::random(InputKind::midi, {4, 34}, 5);
+  EXPECT_THROW(population.load(0, midi.dancer(0).genome), std::invalid_argument);
+  EXPECT_THROW(population.load(5, population.dancer(0).genome), std::out_of_range);
+  EXPECT_EQ(population.generation_count(), 1u);
 }
 
 }  // namespace
