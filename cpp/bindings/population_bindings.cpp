@@ -152,6 +152,21 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           [](PopulationFile& f, std::size_t dancer) { f.population.crossover(dancer); },
           py::arg("dancer"), "Each other dancer becomes the child of dancer (0-4) and itself.")
       .def(
+          "load_dancer",
+          [](PopulationFile& f, std::size_t dancer, const std::string& text,
+             const std::string& name) {
+            const auto loaded = neat::parse_dancer(text, name);
+            if (loaded.kind != f.population.kind())
+              throw InputError(name, std::string("this dancer hears ") +
+                                         std::string(neat::input_kind_name(loaded.kind)) +
+                                         " songs, the population " +
+                                         std::string(neat::input_kind_name(f.population.kind())));
+            f.population.load(dancer, loaded.genome);
+          },
+          py::arg("dancer"), py::arg("text"), py::arg("name") = "<memory>",
+          "A saved dancer file's text into slot dancer (0-4), as a new generation; the others "
+          "stay.")
+      .def(
           "go_to", [](PopulationFile& f, std::size_t g) { f.population.go_to(g); },
           py::arg("generation"))
       .def(
