@@ -1,0 +1,9 @@
+"""The add-on's operators (bpy.ops.dancevo.*), registered automatically (see dance_evolution/__init__).
+
+- new_population(song, seed): hear the song, make the scene, a random population, key the five rigs
+- new_population_from_dancers(directory + files | filepaths, seed, song): start from saved dancers
+- mutate(dancer 1..5, power), crossover(dancer 1..5): breed from the picked dancer
+- generation_back(), generation_forward(): walk the generations (nothing is lost)
+- save_dancer(dancer 1..5, filepath), load_dancer(filepath, dancer 1..5): dancer files
+operators/breed_tool.py (the modal click-to-breed tool) lives here too.
+"""

@@ -1,0 +1,113 @@
+"""Breeding, as in the paper: pick a dancer to mutate or cross over; walk back and forward."""
+
+import bpy
+from bpy.props import FloatProperty
+
+from .. import state
+from . import common
+
+
+class DANCEVO_OT_mutate(bpy.types.Operator):
+    """Keep this dancer and replace the other four with its mutants"""
+    bl_idname = "dancevo.mutate"
+    bl_label = "Mutate"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    dancer: common.dancer_property("The dancer to keep and mutate (1 to 5)")
+    power: FloatProperty(name="Power", description="How far the mutants move from it (0 to 1); not set: "
+                                                    "the Mutation Power slider",
+                         default=0.5, min=0.0, max=1.0, subtype='FACTOR')
+
+    @classmethod
+    def poll(cls, context):
+        return common.poll_population(cls, context)
+
+    def execute(self, context):
+        return common.run(self, lambda: self._execute(context))
+
+    def _execute(self, context):
+        if self.properties.is_property_set("power"):
+            power = self.power
+        else:
+            power = common.settings(context).mutation_power
+        # Blender keeps float properties as float32 (0.3 becomes 0.30000001192...); six decimals give
+        # back the value typed or scripted, so mutate(power=0.3) breeds what the core's mutate(k, 0.3) does.
+        power = round(power, 6)
+        slot = self.dancer - 1
+        state.breed(context.scene, lambda population: population.mutate(slot, power))
+        self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: dancer {self.dancer} "
+                              f"kept, four mutants (power {power:.2f})")
+        return {'FINISHED'}
+
+
+class DANCEVO_OT_crossover(bpy.types.Operator):
+    """Keep this dancer; each other dancer becomes a child of it and itself"""
+    bl_idname = "dancevo.crossover"
+    bl_label = "Cross Over"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    dancer: common.dancer_property("The dancer to keep and cross with the others (1 to 5)")
+
+    @classmethod
+    def poll(cls, context):
+        return common.poll_population(cls, context)
+
+    def execute(self, context):
+        return common.run(self, lambda: self._execute(context))
+
+    def _execute(self, context):
+        slot = self.dancer - 1
+        state.breed(context.scene, lambda population: population.crossover(slot))
+        self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: dancer {self.dancer} "
+                              "crossed with the others")
+        return {'FINISHED'}
+
+
+def _walk(operator, context, forward):
+    population = state.require(context.scene)
+    target = population.child_generation if forward else population.parent_generation
+    if target is None:
+        operator.report({'WARNING'}, "No generation was bred from this one yet" if forward
+                        else "This is the first generation")
+        return {'CANCELLED'}
+    state.breed(context.scene, lambda p: p.go_to(target))
+    operator.report({'INFO'}, f"Generation {common.settings(context).generation + 1}")
+    return {'FINISHED'}
+
+
+class DANCEVO_OT_generation_back(bpy.types.Operator):
+    """Go back to the generation these dancers were bred from (breeding again there starts a branch)"""
+    bl_idname = "dancevo.generation_back"
+    bl_label = "Previous Generation"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        if not common.poll_population(cls, context):
+            return False
+        if common.population_of(context).parent_generation is None:
+            cls.poll_message_set("This is the first generation")
+            return False
+        return True
+
+    def execute(self, context):
+        return common.run(self, lambda: _walk(self, context, forward=False))
+
+
+class DANCEVO_OT_generation_forward(bpy.types.Operator):
+    """Go forward to the newest generation bred from this one"""
+    bl_idname = "dancevo.generation_forward"
+    bl_label = "Next Generation"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        if not common.poll_population(cls, context):
+            return False
+        if common.population_of(context).child_generation is None:
+            cls.poll_message_set("No generation was bred from this one yet")
+            return False
+        return True
+
+    def execute(self, context):
+        return common.run(self, lambda: _walk(self, context, forward=True))

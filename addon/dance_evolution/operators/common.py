@@ -1,0 +1,81 @@
+"""What the operators share: the dancer number property, the population poll, error reporting."""
+
+import os
+import traceback
+
+import bpy
+from bpy.props import IntProperty
+
+from .. import rigs, state
+
+DANCER_MIN, DANCER_MAX = 1, rigs.DANCER_COUNT
+DANCE_FILE_GLOB = "*.json"
+
+
+def dancer_property(description):
+    return IntProperty(name="Dancer", description=description, default=1, min=DANCER_MIN, max=DANCER_MAX)
+
+
+def settings(context):
+    return context.scene.dance_evolution
+
+
+def population_of(context):
+    """The context scene's live population, or None (and never an exception: polls call this)."""
+    scene = getattr(context, "scene", None)
+    if scene is None or not hasattr(scene, "dance_evolution"):
+        return None
+    try:
+        return state.current(scene)
+    except Exception:  # a poll must not raise
+        return None
+
+
+def poll_population(cls, context):
+    if population_of(context) is not None:
+        return True
+    scene = getattr(context, "scene", None)
+    why = state.problem(scene) if scene is not None and hasattr(scene, "dance_evolution") else ""
+    cls.poll_message_set(why or "No population yet: make a new population first")
+    return False
+
+
+def run(operator, action):
+    """Run action() -> set; a bad song, file or state becomes an ERROR report and {'CANCELLED'}."""
+    try:
+        return action()
+    except (ValueError, RuntimeError, OSError) as error:  # _core.InputError is a ValueError
+        operator.report({'ERROR'}, str(error))
+    except Exception as error:  # a bug: say so in the Info bar, keep the traceback for the console
+        traceback.print_exc()
+        operator.report({'ERROR'}, f"Dance Evolution: unexpected {type(error).__name__}: {error} "
+                                   "(details in the system console)")
+    return {'CANCELLED'}
+
+
+def read_text(path):
+    """A dancer file's text; OSError and UnicodeDecodeError become ValueError naming the file."""
+    full = os.path.abspath(bpy.path.abspath(path))
+    try:
+        with open(full, encoding="utf-8") as handle:
+            return full, handle.read()
+    except OSError as error:
+        raise ValueError(f"{full}: cannot read it ({error.strerror or error})") from error
+    except UnicodeDecodeError as error:
+        raise ValueError(f"{full}: not a dancer file (not UTF-8 text: {error.reason})") from error
+
+
+def progress_reporter(context):
+    """(begin, update(fraction), end) on the window manager's progress cursor/bar."""
+    wm = context.window_manager
+
+    def begin():
+        wm.progress_begin(0, 1000)
+
+    def update(fraction):
+        wm.progress_update(int(1000 * min(1.0, max(0.0, fraction))))
+
+    def end():
+        wm.progress_end()
+
+    return begin, update, end

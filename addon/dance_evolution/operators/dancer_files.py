@@ -1,0 +1,115 @@
+"""Dancer files: save one dancer of the current generation, load one into a slot.
+
+A dancer file is the core's dancer JSON (its genome and hearing). Saving writes a temporary file beside
+the target and renames it over the target (os.replace), so a crash never leaves half a file.
+"""
+
+import os
+import tempfile
+
+import bpy
+from bpy.props import StringProperty
+
+from .. import core, state
+from . import common
+
+
+def write_atomically(path, text):
+    directory = os.path.dirname(path) or "."
+    handle, temporary = tempfile.mkstemp(prefix=".dancer-", suffix=".tmp", dir=directory)
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+            stream.write(text)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+        raise
+
+
+def parse_dancer(_core, path, text):
+    """A one-dancer probe population: checks the file as the core reads it (raises InputError)."""
+    return _core.Population.from_dancers(0, [text], [path])
+
+
+class DANCEVO_OT_save_dancer(bpy.types.Operator):
+    """Save this dancer of the current generation to a dancer file (to load it later or elsewhere)"""
+    bl_idname = "dancevo.save_dancer"
+    bl_label = "Save Dancer"
+    bl_options = {'REGISTER'}
+
+    dancer: common.dancer_property("The dancer to save (1 to 5)")
+    filepath: StringProperty(name="File", description="The dancer file to write (.json)", subtype='FILE_PATH')
+    filter_glob: StringProperty(default=common.DANCE_FILE_GLOB, options={'HIDDEN'})
+
+    @classmethod
+    def poll(cls, context):
+        return common.poll_population(cls, context)
+
+    def invoke(self, context, _event):
+        if not self.filepath:
+            generation = common.settings(context).generation + 1  # as the panel counts
+            self.filepath = f"dancer_{self.dancer}_generation_{generation}.json"
+        context.window_manager.fileselect_add(self)
+        return {'RUNNING_MODAL'}
+
+    def execute(self, context):
+        return common.run(self, lambda: self._execute(context))
+
+    def _execute(self, context):
+        if not self.filepath:
+            raise ValueError("no file chosen to save the dancer to")
+        path = os.path.abspath(bpy.path.abspath(self.filepath))
+        if not os.path.splitext(path)[1]:
+            path += ".json"
+        population = state.require(context.scene)
+        name = os.path.splitext(os.path.basename(path))[0]
+        text = population.dancer_json(self.dancer - 1, name)
+        try:
+            write_atomically(path, text)
+        except OSError as error:
+            raise ValueError(f"{path}: cannot write it ({error.strerror or error})") from error
+        self.report({'INFO'}, f"Dancer {self.dancer} saved to {path}")
+        return {'FINISHED'}
+
+
+class DANCEVO_OT_load_dancer(bpy.types.Operator):
+    """Put a saved dancer into this place, as a new generation (the other four stay)"""
+    bl_idname = "dancevo.load_dancer"
+    bl_label = "Load Dancer"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    filepath: StringProperty(name="File", description="The dancer file to load (.json)", subtype='FILE_PATH')
+    dancer: common.dancer_property("The place the loaded dancer takes (1 to 5)")
+    filter_glob: StringProperty(default=common.DANCE_FILE_GLOB, options={'HIDDEN'})
+
+    @classmethod
+    def poll(cls, context):
+        return common.poll_population(cls, context)
+
+    def invoke(self, context, _event):
+        context.window_manager.fileselect_add(self)
+        return {'RUNNING_MODAL'}
+
+    def execute(self, context):
+        return common.run(self, lambda: self._execute(context))
+
+    def _execute(self, context):
+        _core = core.require()
+        population = state.require(context.scene)
+        path, text = common.read_text(self.filepath)
+        probe = parse_dancer(_core, path, text)
+        if probe.kind != population.kind:
+            raise ValueError(f"{path}: this dancer hears {probe.kind} songs, but the population hears "
+                             f"{population.kind} songs")
+        if not hasattr(_core.Population, "load_dancer"):
+            raise RuntimeError(f"{path}: loading a dancer into a place needs a newer core (this one, "
+                               f"version {getattr(_core, '__version__', '?')}, has no "
+                               "Population.load_dancer); rebuild and reinstall the add-on")
+        slot = self.dancer - 1
+        state.breed(context.scene, lambda p: p.load_dancer(slot, text, path))
+        self.report({'INFO'}, f"{os.path.basename(path)} is dancer {self.dancer} of generation "
+                              f"{common.settings(context).generation + 1}")
+        return {'FINISHED'}

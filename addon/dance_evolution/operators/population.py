@@ -1,0 +1,115 @@
+"""New populations: random from a seed, or from saved dancer files.
+
+Both hear and parse everything first and change the scene only after, so a bad song or dancer file
+leaves the scene exactly as it was.
+"""
+
+import os
+
+import bpy
+from bpy.props import CollectionProperty, IntProperty, StringProperty
+
+from .. import core, state
+from ..state import songs
+from . import common
+
+SONG_GLOB = "*.wav;*.flac;*.ogg;*.oga;*.mp3;*.mid;*.midi;*.kar"
+
+
+def _hear(context, path, hearing):
+    begin, update, end = common.progress_reporter(context)
+    begin()
+    try:
+        return songs.listen(path, hearing, progress=update)
+    finally:
+        end()
+
+
+class DANCEVO_OT_new_population(bpy.types.Operator):
+    """Hear the song and start five random dancers on it (replaces the scene's population)"""
+    bl_idname = "dancevo.new_population"
+    bl_label = "New Population"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    song: StringProperty(name="Song", description="The song to dance to: audio (WAV, FLAC, OGG, MP3) or "
+                                                   "MIDI; empty: the scene's song", subtype='FILE_PATH')
+    seed: IntProperty(name="Seed", description="Seed of the random population; not set: the scene's seed",
+                      default=1, min=0)
+    filepath: StringProperty(subtype='FILE_PATH', options={'HIDDEN', 'SKIP_SAVE'})
+    filter_glob: StringProperty(default=SONG_GLOB, options={'HIDDEN'})
+
+    def invoke(self, context, _event):
+        if not self.properties.is_property_set("song") and not common.settings(context).song_path:
+            context.window_manager.fileselect_add(self)
+            return {'RUNNING_MODAL'}
+        return self.execute(context)
+
+    def execute(self, context):
+        return common.run(self, lambda: self._execute(context))
+
+    def _execute(self, context):
+        scene = context.scene
+        options = common.settings(context)
+        song_path = self.song or self.filepath or options.song_path
+        seed = self.seed if self.properties.is_property_set("seed") else options.seed
+        hearing = state.hearing_from_settings(options)
+        song = _hear(context, song_path, hearing)
+        population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing)
+        state.start(scene, population, song, song_path)
+        options.seed = seed
+        self.report({'INFO'}, f"New population (seed {seed}) dancing to {os.path.basename(song_path)} "
+                              f"({song.kind}, {song.seconds:.1f} s)")
+        return {'FINISHED'}
+
+
+class DANCEVO_OT_new_population_from_dancers(bpy.types.Operator):
+    """Start a population from saved dancer files (1 to 5); mutants of them fill the free places"""
+    bl_idname = "dancevo.new_population_from_dancers"
+    bl_label = "New Population from Dancers"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    directory: StringProperty(name="Folder", description="Folder of the chosen dancer files",
+                              subtype='DIR_PATH')
+    files: CollectionProperty(name="Files", description="Dancer files in the folder",
+                              type=bpy.types.OperatorFileListElement)
+    filepaths: CollectionProperty(name="File Paths", description="Dancer files by full path (for scripts)",
+                                  type=bpy.types.OperatorFileListElement)
+    seed: IntProperty(name="Seed", description="Seed for the mutants; not set: the scene's seed",
+                      default=1, min=0)
+    song: StringProperty(name="Song", description="The song to dance to; empty: the scene's song",
+                         subtype='FILE_PATH')
+    filter_glob: StringProperty(default=common.DANCE_FILE_GLOB, options={'HIDDEN'})
+
+    def invoke(self, context, _event):
+        context.window_manager.fileselect_add(self)
+        return {'RUNNING_MODAL'}
+
+    def _paths(self):
+        paths = [item.name for item in self.filepaths if item.name]
+        paths += [os.path.join(self.directory, item.name) for item in self.files if item.name]
+        return paths
+
+    def execute(self, context):
+        return common.run(self, lambda: self._execute(context))
+
+    def _execute(self, context):
+        _core = core.require()
+        options = common.settings(context)
+        paths = self._paths()
+        if not 1 <= len(paths) <= 5:
+            raise ValueError(f"choose 1 to 5 dancer files, not {len(paths)}")
+        read = [common.read_text(path) for path in paths]
+        seed = self.seed if self.properties.is_property_set("seed") else options.seed
+        population = _core.Population.from_dancers(seed, [text for _, text in read],
+                                                   [name for name, _ in read])
+        song_path = self.song or options.song_path
+        song = _hear(context, song_path, population.hearing)
+        if song.kind != population.kind:
+            raise ValueError(f"{read[0][0]}: these dancers hear {population.kind} songs, but "
+                             f"{songs.absolute(song_path)} is {songs.kind_phrase(song.kind)}")
+        state.start(context.scene, population, song, song_path)
+        options.seed = seed
+        if population.kind == "audio":
+            state.show_hearing(options, population.hearing)
+        self.report({'INFO'}, f"New population from {len(paths)} dancer file(s)")
+        return {'FINISHED'}

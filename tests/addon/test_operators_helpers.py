@@ -1,0 +1,135 @@
+"""What the operator tests share: the packaged add-on, registered once; fresh files; key snapshots.
+
+The add-on is imported from the packaged folder (DANCEVO_ADDON_DIR, set by CTest; default build/addon),
+where the compiled core sits beside the Python code, exactly as an installed add-on. No TestCase here.
+"""
+
+import json
+import os
+import subprocess
+import sys
+
+import bpy
+import numpy as np
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+ADDON_DIR = os.path.abspath(os.environ.get("DANCEVO_ADDON_DIR") or os.path.join(ROOT, "build", "addon"))
+BLENDER = os.environ.get("DANCEVO_BLENDER") or bpy.app.binary_path or "blender"
+SONG = os.path.join(ROOT, "samples", "demo_dnb.wav")
+MIDI_SONG = os.path.join(ROOT, "samples", "demo_dnb.mid")
+CORRUPT_SONG = os.path.join(ROOT, "tests", "data", "codec", "random.mp3")
+
+if not os.path.isdir(os.path.join(ADDON_DIR, "dance_evolution")):
+    raise RuntimeError(f"{ADDON_DIR}: no packaged add-on (build the addon_package target, or set "
+                       "DANCEVO_ADDON_DIR)")
+sys.path.insert(0, ADDON_DIR)
+
+import dance_evolution  # noqa: E402
+from dance_evolution import core, rigs, state  # noqa: E402
+from dance_evolution.rigs import keying  # noqa: E402
+
+if not os.path.abspath(dance_evolution.__file__).startswith(ADDON_DIR + os.sep):
+    raise RuntimeError(f"imported {dance_evolution.__file__}, not the packaged add-on in {ADDON_DIR}")
+if core.problem:
+    raise RuntimeError(core.problem)
+_core = core.native
+
+
+def ensure_registered():
+    if not hasattr(bpy.types.Scene, "dance_evolution"):
+        dance_evolution.register()
+
+
+def fresh_scene():
+    """An empty file, the add-on registered, no cached population or song (like a new session)."""
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    ensure_registered()
+    state.forget()
+    return bpy.context.scene
+
+
+def settings(scene=None):
+    return (scene or bpy.context.scene).dance_evolution
+
+
+def dancer_rigs():
+    found = rigs.find_dancers()
+    assert all(rig is not None for rig in found), found
+    return found
+
+
+def all_keys():
+    """(5, frames, 34) degrees as stored in the five rigs' F-curves."""
+    return np.stack([keying.read_keys(rig) for rig in dancer_rigs()])
+
+
+def genome(population, slot):
+    return json.loads(population.dancer_json(slot, "probe"))["genome"]
+
+
+def weights(genome_json):
+    return {c["innovation"]: c["weight"] for c in genome_json["connections"]}
+
+
+def expected_keys(population, song, fps):
+    """What the keys must be: each dancer performed alone from its dancer file, as Blender stores it."""
+    choreographer = _core.Choreographer()
+    dances = [choreographer.perform_dancer(population.dancer_json(slot, "probe"), song, fps)
+              for slot in range(5)]
+    return keying.stored_degrees(np.stack(dances))
+
+
+def scene_fps(scene=None):
+    scene = scene or bpy.context.scene
+    return scene.render.fps / scene.render.fps_base
+
+
+def snapshot(scene=None):
+    """Everything a failed operator must leave as it was."""
+    scene = scene or bpy.context.scene
+    data = settings(scene)
+    keys = {}
+    for rig in rigs.find_dancers():
+        if rig is not None and rig.animation_data and rig.animation_data.action:
+            keys[rig.name] = keying.read_keys(rig).tobytes()
+    strips = []
+    if scene.sequence_editor is not None:
+        strips = sorted((s.name, s.type, getattr(s, "sound", None) and s.sound.filepath)
+                        for s in scene.sequence_editor.sequences_all)
+    return {
+        "objects": sorted(o.name for o in bpy.data.objects),
+        "actions": sorted(a.name for a in bpy.data.actions),
+        "keys": keys,
+        "json": data.population_json,
+        "token": data.population_token,
+        "generation": (data.generation, data.generation_count),
+        "song": (data.song_path, data.song_description),
+        "frames": (scene.frame_start, scene.frame_end),
+        "strips": strips,
+    }
+
+
+def call_failing(test, operator, **arguments):
+    """Run an operator that must fail with an ERROR report; returns the report's text.
+
+    In background mode Blender raises RuntimeError("Error: <report>") for an operator that reported an
+    error; a traceback would be another exception type or text."""
+    with test.assertRaises(RuntimeError) as caught:
+        operator(**arguments)
+    text = str(caught.exception)
+    test.assertTrue(text.startswith("Error: "), text)
+    test.assertNotIn("Traceback", text)
+    return text
+
+
+def run_blender(script, *arguments, blend=None, factory=True, env=None, timeout=300):
+    """Run `script` (Python text) in a new background Blender; returns the CompletedProcess."""
+    command = [BLENDER, "-b"]
+    if factory:
+        command.append("--factory-startup")
+    if blend:
+        command.append(blend)
+    command += ["--python-exit-code", "1", "--python-expr", script, "--", *arguments]
+    environment = dict(os.environ)
+    environment.update(env or {})
+    return subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=environment)
