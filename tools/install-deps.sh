@@ -15,6 +15,8 @@ packages=(
   pybind11-dev python3-dev python3-numpy  # the compiled module the Blender add-on imports
   libgtest-dev libbenchmark-dev          # tests and benchmarks
   aubio-tools          # the onset detector our hearing is compared with
+  blender              # the add-on's host (Debian 12: Blender 3.4.1 on Python 3.11)
+  xvfb xauth xdotool   # a virtual display and mouse clicks for the add-on's window tests
   "$@"
 )
 

@@ -147,7 +147,7 @@ def steps(driver):
         if os.path.exists(old):
             os.remove(old)
     window_driver.screenshot(window, SCREENSHOT_EMPTY)
-    yield until(lambda: os.path.isfile(SCREENSHOT_EMPTY), "the first screenshot is written", 20.0)
+    yield until(lambda: os.path.isfile(SCREENSHOT_EMPTY), "the first screenshot is written", 60.0)
     print(f"screenshot: {SCREENSHOT_EMPTY}")
 
     # -- a population, seen through the camera --------------------------------------------------
@@ -208,7 +208,7 @@ def steps(driver):
     screen.move(x, y)
     yield 1.5
     window_driver.screenshot(window, SCREENSHOT)
-    yield until(lambda: os.path.isfile(SCREENSHOT), "the screenshot is written", 20.0)
+    yield until(lambda: os.path.isfile(SCREENSHOT), "the screenshot is written", 60.0)
     print(f"screenshot: {SCREENSHOT}")
     yield from breed_by_click(3, 1, "left-click (mutate)")
     live_scene().frame_set(POSE_FRAME + 37)  # new poses: the pick must follow them
@@ -216,13 +216,13 @@ def steps(driver):
     before_crossover = yield from breed_by_click(5, 3, "right-click (cross over)")
     yield 1.0
     window_driver.screenshot(window, SCREENSHOT_AFTER)  # generation 3 of 3, Back enabled
-    yield until(lambda: os.path.isfile(SCREENSHOT_AFTER), "the second screenshot is written", 20.0)
+    yield until(lambda: os.path.isfile(SCREENSHOT_AFTER), "the second screenshot is written", 60.0)
     print(f"screenshot: {SCREENSHOT_AFTER}")
 
     # Ctrl+Z passes through the tool: Blender's undo brings the dancers from before the cross-over back.
     count = generation_count()
     screen.key("ctrl+z")
-    yield until(lambda: generation_count() == count - 1, "Ctrl+Z undoes the cross-over", 20.0)
+    yield until(lambda: generation_count() == count - 1, "Ctrl+Z undoes the cross-over", 60.0)
     check("after undo the dancers are those before the cross-over", genomes() == before_crossover)
     check("the tool still runs after undo", breed_tool.is_running())
 

@@ -28,7 +28,7 @@ class Until:
         self.condition, self.label, self.timeout = condition, label, timeout
 
 
-def until(condition, label, timeout=30.0):
+def until(condition, label, timeout=60.0):  # generous: CI machines are shared and slow
     return Until(condition, label, timeout)
 
 
