@@ -244,12 +244,8 @@ const Generation& Population::mutate(std::size_t pick, double power) {
   }
   MutationParameters mutation = parameters_.mutation;
   mutation.power = power;
-  history_.begin_generation();
+  Generation next = begin_child(Breeding::mutation, pick);
   const Genome& picked = current().dancers[pick].genome;
-  Generation next;
-  next.parent = current_;
-  next.breeding = Breeding::mutation;
-  next.pick = pick;
   next.power = power;
   for (std::size_t slot = 0; slot < kPopulationSize; ++slot) {
     next.dancers[slot].genome =
@@ -261,12 +257,8 @@ const Generation& Population::mutate(std::size_t pick, double power) {
 
 const Generation& Population::crossover(std::size_t pick) {
   check_pick(pick);
-  history_.begin_generation();
+  Generation next = begin_child(Breeding::crossover, pick);
   const Generation& from = current();
-  Generation next;
-  next.parent = current_;
-  next.breeding = Breeding::crossover;
-  next.pick = pick;
   for (std::size_t slot = 0; slot < kPopulationSize; ++slot) {
     if (slot == pick) {
       next.dancers[slot] = {from.dancers[pick].genome, {SlotRef{current_, pick}}};
@@ -277,6 +269,17 @@ const Generation& Population::crossover(std::size_t pick) {
     next.dancers[slot].parents = {SlotRef{current_, pick}, SlotRef{current_, slot}};
   }
   return append(std::move(next));
+}
+
+Generation Population::begin_child(Breeding breeding, std::size_t pick) {
+  // One generation, one set of innovation numbers: the same structural change
+  // made twice while breeding it gets the same number.
+  history_.begin_generation();
+  Generation next;
+  next.parent = current_;
+  next.breeding = breeding;
+  next.pick = pick;
+  return next;
 }
 
 const Generation& Population::append(Generation generation) {
@@ -291,11 +294,7 @@ const Generation& Population::load(std::size_t slot, const Genome& dancer) {
   if (dancer.shape() != shape_) {
     throw std::invalid_argument("the dancer has other input or output counts than the population");
   }
-  history_.begin_generation();
-  Generation next;
-  next.parent = current_;
-  next.breeding = Breeding::loaded;
-  next.pick = slot;
+  Generation next = begin_child(Breeding::loaded, slot);
   for (std::size_t s = 0; s < kPopulationSize; ++s) {
     if (s == slot) {
       next.dancers[s].genome = renumber(dancer, shape_, history_);

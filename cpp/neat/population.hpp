@@ -151,6 +151,8 @@ class Population {
  private:
   Population(InputKind kind, const GenomeShape& shape, const NeatParameters& parameters,
              std::uint64_t seed);
+  // A new generation bred from the current one (its dancers still to fill).
+  Generation begin_child(Breeding breeding, std::size_t pick);
   const Generation& append(Generation generation);
 
   InputKind kind_;

@@ -75,39 +75,37 @@ def _walk(operator, context, forward):
     return {'FINISHED'}
 
 
-class DANCEVO_OT_generation_back(bpy.types.Operator):
+class _GenerationWalk:
+    """Back and Forward share everything but their direction."""
+    forward = False
+    blocked = ""
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        if not common.poll_population(cls, context):
+            return False
+        population = common.population_of(context)
+        if (population.child_generation if cls.forward else population.parent_generation) is None:
+            cls.poll_message_set(cls.blocked)
+            return False
+        return True
+
+    def execute(self, context):
+        return common.run(self, lambda: _walk(self, context, forward=self.forward))
+
+
+class DANCEVO_OT_generation_back(_GenerationWalk, bpy.types.Operator):
     """Go back to the generation these dancers were bred from (breeding again there starts a branch)"""
     bl_idname = "dancevo.generation_back"
     bl_label = "Previous Generation"
-    bl_options = {'REGISTER', 'UNDO'}
-
-    @classmethod
-    def poll(cls, context):
-        if not common.poll_population(cls, context):
-            return False
-        if common.population_of(context).parent_generation is None:
-            cls.poll_message_set("This is the first generation")
-            return False
-        return True
-
-    def execute(self, context):
-        return common.run(self, lambda: _walk(self, context, forward=False))
+    forward = False
+    blocked = "This is the first generation"
 
 
-class DANCEVO_OT_generation_forward(bpy.types.Operator):
+class DANCEVO_OT_generation_forward(_GenerationWalk, bpy.types.Operator):
     """Go forward to the newest generation bred from this one"""
     bl_idname = "dancevo.generation_forward"
     bl_label = "Next Generation"
-    bl_options = {'REGISTER', 'UNDO'}
-
-    @classmethod
-    def poll(cls, context):
-        if not common.poll_population(cls, context):
-            return False
-        if common.population_of(context).child_generation is None:
-            cls.poll_message_set("No generation was bred from this one yet")
-            return False
-        return True
-
-    def execute(self, context):
-        return common.run(self, lambda: _walk(self, context, forward=True))
+    forward = True
+    blocked = "No generation was bred from this one yet"
