@@ -7,37 +7,14 @@
 #include <sstream>
 #include <string>
 
-#include "cli/subprocess.hpp"
+#include "command_fixture.hpp"
 
 namespace dancevo::cli {
 namespace {
 
-const std::filesystem::path kData = DANCEVO_TEST_DATA;
-const std::filesystem::path kSamples =
-    std::filesystem::path(DANCEVO_TEST_DATA) / ".." / ".." / "samples";
+const std::filesystem::path kData = kTestData;
 
-class DancevoCommand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("dancevo_cli_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  ProcessResult dancevo(std::vector<std::string> args) {
-    args.insert(args.begin(), DANCEVO_BINARY);
-    return run_process(args, /*merge_stderr=*/true);
-  }
-  static std::string read(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-  std::filesystem::path dir_;
-};
+class DancevoCommand : public CommandTest {};
 
 TEST_F(DancevoCommand, PulsesCsvHasANamedHeaderAndOneRowPerStep) {
   const auto csv = dir_ / "pulses.csv";

@@ -6,41 +6,18 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/subprocess.hpp"
+#include "command_fixture.hpp"
 
 namespace dancevo::cli {
 namespace {
 
-const std::filesystem::path kSamples =
-    std::filesystem::path(DANCEVO_TEST_DATA) / ".." / ".." / "samples";
-
-class PopulationCommand : public ::testing::Test {
+class PopulationCommand : public CommandTest {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("dancevo_pop_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  ProcessResult dancevo(std::vector<std::string> args) {
-    args.insert(args.begin(), DANCEVO_BINARY);
-    return run_process(args, true);
-  }
-  std::string path(const char* name) const { return (dir_ / name).string(); }
-  static std::string read(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
   nlohmann::json show(const std::string& file) {
     const auto run = dancevo({"population", "show", file, "--json"});
     EXPECT_EQ(run.exit_code, 0) << run.output;
     return nlohmann::json::parse(run.output);
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(PopulationCommand, BreedsAndShowsTheCurrentGeneration) {
