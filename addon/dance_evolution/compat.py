@@ -1,9 +1,10 @@
 """Everything in bpy that differs between the Blender versions the add-on supports, in one place.
 
-Only Blender 3.4 is installed on the development machine; the branches for the layered actions of
-Blender 4.4+ and 5.x follow the API reference and BLENDER-NOTES.md and are untested here. Other modules
-must reach F-curves, action slots and sequencer strips only through these functions, so that a new
-Blender version is a change to this file alone.
+Tested (tools/blender-matrix.sh) in Blender 3.4.1, 4.3.2 and 5.2.2; the 4.4/4.5 branch (layered actions
+without `group_name=`) follows the API reference and is untested. Other modules must reach F-curves,
+action slots and sequencer strips only through these functions, so that a new Blender version is a
+change to this file alone. The add-on uses no armature layers or bone collections (4.0), so there is no
+function for them.
 
 - Blender < 4.4: an Action owns its F-curves directly (`Action.fcurves`), grouped with `action_group=`.
 - Blender 4.4 and 4.5: layered actions: F-curves live in the channel bag of an action slot on a keyframe
@@ -17,8 +18,22 @@ import bpy
 
 BLENDER_VERSION = tuple(bpy.app.version)
 
+# The oldest Blender the add-on is tested in (Debian 12's). Older ones lack APIs it uses.
+MINIMUM_VERSION = (3, 4, 0)
+
 # Layered actions (slots, layers, strips, channel bags) appeared in 4.4.
 HAS_LAYERED_ACTIONS = BLENDER_VERSION >= (4, 4, 0)
+
+
+def unsupported_reason(version=BLENDER_VERSION):
+    """None if the add-on supports this Blender, else a one-line message to show at enable time."""
+    version = tuple(version)
+    if version < MINIMUM_VERSION:
+        have = ".".join(str(n) for n in version)
+        need = ".".join(str(n) for n in MINIMUM_VERSION)
+        return (f"Dance Evolution needs Blender {need} or newer; this is Blender {have}. "
+                f"Install a newer Blender (see the README).")
+    return None
 
 
 def assign_action(obj, action):
@@ -112,6 +127,12 @@ def sequencer_strips(scene):
     editor = scene.sequence_editor or scene.sequence_editor_create()
     strips = getattr(editor, "strips", None)
     return strips if strips is not None else editor.sequences
+
+
+def meta_strip_children(strip):
+    """The strips inside a meta strip (`sequences` before 4.4, `strips` since), or None for another strip."""
+    children = getattr(strip, "strips", None)
+    return children if children is not None else getattr(strip, "sequences", None)
 
 
 def all_sequencer_strips(scene):

@@ -150,9 +150,7 @@ def set_song(scene, path, seconds, fps=None):
 def _remove_nested(scene, strip):
     """Remove a strip of ours that a user moved into a meta strip."""
     for meta in compat.all_sequencer_strips(scene):
-        children = getattr(meta, "strips", None)
-        if children is None:
-            children = getattr(meta, "sequences", None)
+        children = compat.meta_strip_children(meta)
         if children is not None and strip in list(children):
             children.remove(strip)
             return
