@@ -30,7 +30,7 @@ import pkgutil
 
 import bpy
 
-from . import core
+from . import compat, core
 
 SUBPACKAGES = ("properties", "operators", "panels")
 NEEDS_NO_CORE = ("properties",)  # registered even when the compiled core is missing
@@ -116,6 +116,11 @@ def ordered_classes(classes):
 
 
 def register():
+    # An unsupported Blender is told so in the Dance tab, like a missing core,
+    # rather than failing somewhere inside with a traceback.
+    too_old = compat.unsupported_reason()
+    if too_old is not None:
+        core.problem = too_old
     packages = SUBPACKAGES if core.problem is None else NEEDS_NO_CORE
     modules = [m for name in packages for m in _modules(name)]
     bases = _bpy_base_types()

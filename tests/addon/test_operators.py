@@ -52,7 +52,7 @@ class NewPopulationTests(unittest.TestCase):
         self.assertIn("WAV", h.settings().song_description)
 
     def test_the_song_is_a_sound_strip(self):
-        strips = list(self.scene.sequence_editor.sequences_all)
+        strips = h.compat.all_sequencer_strips(self.scene)
         self.assertEqual(len(strips), 1)
         self.assertEqual(strips[0].type, 'SOUND')
         self.assertEqual(bpy.path.abspath(strips[0].sound.filepath), h.SONG)

@@ -12,6 +12,7 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import textwrap
 import unittest
@@ -340,7 +341,7 @@ class MissingCoreTests(TemporaryFolder):
         self.check_panel_only(report)
         first = report["problem"].splitlines()[0]
         self.assertIn("Python 3.9", first)
-        self.assertIn("Python 3.11", first)
+        self.assertIn("Python %d.%d" % sys.version_info[:2], first)
 
     def test_diagnose_finds_each_problem(self):
         module, problem = core.diagnose(self.folder, python=(3, 11), suffixes=[".cpython-311-x86_64-linux-gnu.so"])

@@ -25,7 +25,7 @@ if not os.path.isdir(os.path.join(ADDON_DIR, "dance_evolution")):
 sys.path.insert(0, ADDON_DIR)
 
 import dance_evolution  # noqa: E402
-from dance_evolution import core, rigs, state  # noqa: E402
+from dance_evolution import compat, core, rigs, state  # noqa: E402
 from dance_evolution.rigs import keying  # noqa: E402
 
 if not os.path.abspath(dance_evolution.__file__).startswith(ADDON_DIR + os.sep):
@@ -92,10 +92,8 @@ def snapshot(scene=None):
     for rig in rigs.find_dancers():
         if rig is not None and rig.animation_data and rig.animation_data.action:
             keys[rig.name] = keying.read_keys(rig).tobytes()
-    strips = []
-    if scene.sequence_editor is not None:
-        strips = sorted((s.name, s.type, getattr(s, "sound", None) and s.sound.filepath)
-                        for s in scene.sequence_editor.sequences_all)
+    strips = sorted((s.name, s.type, getattr(s, "sound", None) and s.sound.filepath)
+                    for s in compat.all_sequencer_strips(scene))
     return {
         "objects": sorted(o.name for o in bpy.data.objects),
         "actions": sorted(a.name for a in bpy.data.actions),
