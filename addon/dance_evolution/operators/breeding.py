@@ -7,7 +7,7 @@ from .. import state
 from . import common
 
 
-class DANCEVO_OT_mutate(bpy.types.Operator):
+class DANCEVO_OT_mutate(common.NeedsPopulation, bpy.types.Operator):
     """Keep this dancer and replace the other four with its mutants"""
     bl_idname = "dancevo.mutate"
     bl_label = "Mutate"
@@ -17,13 +17,6 @@ class DANCEVO_OT_mutate(bpy.types.Operator):
     power: FloatProperty(name="Power", description="How far the mutants move from it (0 to 1); not set: "
                                                     "the Mutation Power slider",
                          default=0.5, min=0.0, max=1.0, subtype='FACTOR')
-
-    @classmethod
-    def poll(cls, context):
-        return common.poll_population(cls, context)
-
-    def execute(self, context):
-        return common.run(self, lambda: self._execute(context))
 
     def _execute(self, context):
         if self.properties.is_property_set("power"):
@@ -40,20 +33,13 @@ class DANCEVO_OT_mutate(bpy.types.Operator):
         return {'FINISHED'}
 
 
-class DANCEVO_OT_crossover(bpy.types.Operator):
+class DANCEVO_OT_crossover(common.NeedsPopulation, bpy.types.Operator):
     """Keep this dancer; each other dancer becomes a child of it and itself"""
     bl_idname = "dancevo.crossover"
     bl_label = "Cross Over"
     bl_options = {'REGISTER', 'UNDO'}
 
     dancer: common.dancer_property("The dancer to keep and cross with the others (1 to 5)")
-
-    @classmethod
-    def poll(cls, context):
-        return common.poll_population(cls, context)
-
-    def execute(self, context):
-        return common.run(self, lambda: self._execute(context))
 
     def _execute(self, context):
         slot = self.dancer - 1
@@ -75,7 +61,7 @@ def _walk(operator, context, forward):
     return {'FINISHED'}
 
 
-class _GenerationWalk:
+class _GenerationWalk(common.NeedsPopulation):
     """Back and Forward share everything but their direction."""
     forward = False
     blocked = ""
@@ -83,7 +69,7 @@ class _GenerationWalk:
 
     @classmethod
     def poll(cls, context):
-        if not common.poll_population(cls, context):
+        if not super().poll(context):
             return False
         population = common.population_of(context)
         if (population.child_generation if cls.forward else population.parent_generation) is None:
@@ -91,8 +77,8 @@ class _GenerationWalk:
             return False
         return True
 
-    def execute(self, context):
-        return common.run(self, lambda: _walk(self, context, forward=self.forward))
+    def _execute(self, context):
+        return _walk(self, context, forward=self.forward)
 
 
 class DANCEVO_OT_generation_back(_GenerationWalk, bpy.types.Operator):

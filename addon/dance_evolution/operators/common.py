@@ -79,3 +79,19 @@ def progress_reporter(context):
         wm.progress_end()
 
     return begin, update, end
+
+
+class Reported:
+    """Operator mixin: execute() runs the operator's _execute(context) under run(), so that any
+    failure becomes an ERROR report and {'CANCELLED'}."""
+
+    def execute(self, context):
+        return run(self, lambda: self._execute(context))
+
+
+class NeedsPopulation(Reported):
+    """Operator mixin: available only once the scene has a population (poll says why not)."""
+
+    @classmethod
+    def poll(cls, context):
+        return poll_population(cls, context)

@@ -34,7 +34,7 @@ def parse_dancer(_core, path, text):
     return _core.Population.from_dancers(0, [text], [path])
 
 
-class DANCEVO_OT_save_dancer(bpy.types.Operator):
+class DANCEVO_OT_save_dancer(common.NeedsPopulation, bpy.types.Operator):
     """Save this dancer of the current generation to a dancer file (to load it later or elsewhere)"""
     bl_idname = "dancevo.save_dancer"
     bl_label = "Save Dancer"
@@ -44,19 +44,12 @@ class DANCEVO_OT_save_dancer(bpy.types.Operator):
     filepath: StringProperty(name="File", description="The dancer file to write (.json)", subtype='FILE_PATH')
     filter_glob: StringProperty(default=common.DANCE_FILE_GLOB, options={'HIDDEN'})
 
-    @classmethod
-    def poll(cls, context):
-        return common.poll_population(cls, context)
-
     def invoke(self, context, _event):
         if not self.filepath:
             generation = common.settings(context).generation + 1  # as the panel counts
             self.filepath = f"dancer_{self.dancer}_generation_{generation}.json"
         context.window_manager.fileselect_add(self)
         return {'RUNNING_MODAL'}
-
-    def execute(self, context):
-        return common.run(self, lambda: self._execute(context))
 
     def _execute(self, context):
         if not self.filepath:
@@ -75,7 +68,7 @@ class DANCEVO_OT_save_dancer(bpy.types.Operator):
         return {'FINISHED'}
 
 
-class DANCEVO_OT_load_dancer(bpy.types.Operator):
+class DANCEVO_OT_load_dancer(common.NeedsPopulation, bpy.types.Operator):
     """Put a saved dancer into this place, as a new generation (the other four stay)"""
     bl_idname = "dancevo.load_dancer"
     bl_label = "Load Dancer"
@@ -85,16 +78,9 @@ class DANCEVO_OT_load_dancer(bpy.types.Operator):
     dancer: common.dancer_property("The place the loaded dancer takes (1 to 5)")
     filter_glob: StringProperty(default=common.DANCE_FILE_GLOB, options={'HIDDEN'})
 
-    @classmethod
-    def poll(cls, context):
-        return common.poll_population(cls, context)
-
     def invoke(self, context, _event):
         context.window_manager.fileselect_add(self)
         return {'RUNNING_MODAL'}
-
-    def execute(self, context):
-        return common.run(self, lambda: self._execute(context))
 
     def _execute(self, context):
         _core = core.require()

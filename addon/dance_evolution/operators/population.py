@@ -25,7 +25,7 @@ def _hear(context, path, hearing):
         end()
 
 
-class DANCEVO_OT_new_population(bpy.types.Operator):
+class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
     """Hear the song and start five random dancers on it (replaces the scene's population)"""
     bl_idname = "dancevo.new_population"
     bl_label = "New Population"
@@ -44,9 +44,6 @@ class DANCEVO_OT_new_population(bpy.types.Operator):
             return {'RUNNING_MODAL'}
         return self.execute(context)
 
-    def execute(self, context):
-        return common.run(self, lambda: self._execute(context))
-
     def _execute(self, context):
         scene = context.scene
         options = common.settings(context)
@@ -62,7 +59,7 @@ class DANCEVO_OT_new_population(bpy.types.Operator):
         return {'FINISHED'}
 
 
-class DANCEVO_OT_new_population_from_dancers(bpy.types.Operator):
+class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator):
     """Start a population from saved dancer files (1 to 5); mutants of them fill the free places"""
     bl_idname = "dancevo.new_population_from_dancers"
     bl_label = "New Population from Dancers"
@@ -88,9 +85,6 @@ class DANCEVO_OT_new_population_from_dancers(bpy.types.Operator):
         paths = [item.name for item in self.filepaths if item.name]
         paths += [os.path.join(self.directory, item.name) for item in self.files if item.name]
         return paths
-
-    def execute(self, context):
-        return common.run(self, lambda: self._execute(context))
 
     def _execute(self, context):
         _core = core.require()
