@@ -39,14 +39,12 @@ py::list summary(const neat::Population& population) {
   py::list dancers;
   for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
     const auto& dancer = population.dancer(slot);
-    std::size_t enabled = 0;
-    for (const auto& c : dancer.genome.connections) enabled += c.enabled ? 1 : 0;
     py::list parents;
     for (const auto& p : dancer.parents) parents.append(py::make_tuple(p.generation, p.slot));
     py::dict d;
     d["nodes"] = dancer.genome.nodes.size();
     d["connections"] = dancer.genome.connections.size();
-    d["enabled_connections"] = enabled;
+    d["enabled_connections"] = dancer.genome.enabled_connection_count();
     d["parents"] = parents;
     dancers.append(d);
   }

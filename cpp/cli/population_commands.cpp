@@ -90,15 +90,13 @@ nlohmann::json describe(const neat::PopulationFile& file) {
   nlohmann::json dancers = nlohmann::json::array();
   for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
     const auto& dancer = population.dancer(slot);
-    std::size_t enabled = 0;
-    for (const auto& c : dancer.genome.connections) enabled += c.enabled ? 1 : 0;
     nlohmann::json parents = nlohmann::json::array();
     for (const auto& p : dancer.parents)
       parents.push_back({{"generation", p.generation}, {"dancer", p.slot + 1}});
     dancers.push_back({{"dancer", slot + 1},
                        {"nodes", dancer.genome.nodes.size()},
                        {"connections", dancer.genome.connections.size()},
-                       {"enabled_connections", enabled},
+                       {"enabled_connections", dancer.genome.enabled_connection_count()},
                        {"parents", parents}});
   }
   return {{"kind", neat::input_kind_name(population.kind())},
