@@ -31,3 +31,23 @@ add_custom_command(
   COMMENT "Packaging the Blender add-on into ${DANCEVO_ADDON_ZIP}"
   VERBATIM)
 add_custom_target(addon_package ALL DEPENDS ${DANCEVO_ADDON_ZIP})
+
+# The Blender 4.2+ extension, for this build's Python (extension.cmake says which Blenders that
+# serves): build/dance_evolution-<version>-extension-cp3XY-linux_x64.zip. Built with everything.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # the one _core was built for (same cache)
+string(REPLACE "." "" DANCEVO_PYTHON_TAG "cp${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}")
+set(DANCEVO_EXTENSION_ZIP
+  ${PROJECT_BINARY_DIR}/dance_evolution-${PROJECT_VERSION}-extension-${DANCEVO_PYTHON_TAG}-linux_x64.zip
+  CACHE INTERNAL "The installable Blender 4.2+ extension zip")
+add_custom_command(
+  OUTPUT ${DANCEVO_EXTENSION_ZIP}
+  COMMAND ${CMAKE_COMMAND} -DPACKAGE=${DANCEVO_ADDON_DIR}/dance_evolution
+          -DMANIFEST=${CMAKE_CURRENT_SOURCE_DIR}/blender_manifest.toml
+          -DPYTHON_VERSION=${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}
+          -DSTAGE=${PROJECT_BINARY_DIR}/extension -DZIP=${DANCEVO_EXTENSION_ZIP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/extension.cmake
+  DEPENDS ${DANCEVO_ADDON_ZIP} ${CMAKE_CURRENT_SOURCE_DIR}/blender_manifest.toml
+          ${CMAKE_CURRENT_SOURCE_DIR}/extension.cmake
+  COMMENT "Packaging the Blender extension into ${DANCEVO_EXTENSION_ZIP}"
+  VERBATIM)
+add_custom_target(extension_package ALL DEPENDS ${DANCEVO_EXTENSION_ZIP})

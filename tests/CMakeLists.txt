@@ -21,6 +21,7 @@ endfunction()
 add_subdirectory(core)
 if(DANCEVO_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/addon/CMakeLists.txt)
   add_subdirectory(addon)  # in a real Blender
+  add_subdirectory(package)  # the installable zips
 endif()
 if(DANCEVO_BENCHMARKS)
   add_subdirectory(bench)
