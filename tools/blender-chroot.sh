@@ -13,11 +13,12 @@
 #   tools/blender-chroot.sh check-module SUITE [FOREIGN.so...]
 #                                               its module imports in its Blender; modules built
 #                                               for other Pythons (paths under the repo) are refused
-#   tools/blender-chroot.sh extension SUITE     build the 4.2+ extension zip (addon/blender_manifest.toml
-#                                               + the packaged add-on), validate, install and enable it
+#   tools/blender-chroot.sh extension SUITE     validate the 4.2+ extension zip that 'build' made
+#                                               (CMake target extension_package), install and enable it
 #   tools/blender-chroot.sh all SUITE           setup + build
 #
-# SUITE is trixie or sid. The chroots live in $DANCEVO_CHROOT_CACHE (default
+# SUITE is trixie or sid, or bullseye (Blender 2.83, Python 3.9: too old for the add-on, kept to
+# check that it says so at enable time; Blender only, no compiler, so 'build' refuses it). The chroots live in $DANCEVO_CHROOT_CACHE (default
 # /var/cache/dancevo-chroots/SUITE), never in the repository; the build directory is
 # /var/build/dancevo inside the chroot, its packaged add-on /var/build/dancevo/addon.
 # Every step leaves a stamp, so a second run does nothing when all is there. Each step prints
@@ -51,9 +52,18 @@ usage() {
 
 check_suite() {
   case ${1:-} in
-    trixie | sid) ;;
-    *) die "SUITE must be trixie or sid, not '${1:-}'" ;;
+    trixie | sid | bullseye) ;;
+    *) die "SUITE must be trixie, sid or bullseye, not '${1:-}'" ;;
   esac
+}
+
+# What an old suite lacks: bullseye's Blender has no extension system, and it only runs the
+# 'unsupported Blender' check, which needs no compiler.
+suite_packages() {
+  if [[ $suite == bullseye ]]; then
+    extension_packages=()
+    build_packages=()
+  fi
 }
 
 stamp_dir() { echo "$chroot/var/lib/dancevo-chroot"; }
@@ -151,7 +161,11 @@ in_namespace() {
 
 bootstrap() {
   [[ $(id -u) == 0 ]] || die "debootstrap needs root"
-  command -v debootstrap > /dev/null || die "debootstrap is missing: apt-get install debootstrap"
+  if ! command -v debootstrap > /dev/null; then
+    say "installing debootstrap"
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq debootstrap \
+      || die "debootstrap is missing and could not be installed: apt-get install debootstrap"
+  fi
   local partial=$chroot.partial
   if [[ -e $partial ]]; then
     findmnt -rn -o TARGET | grep -q "^$partial" && die "$partial has mounts; unmount them first"
@@ -207,6 +221,7 @@ install_render() {
 }
 
 install_compiler() {
+  ((${#build_packages[@]} > 0)) || return 0
   apt_update
   apt_install "${build_packages[@]}"
 }
@@ -228,6 +243,7 @@ setup() {
 # --- build --------------------------------------------------------------------------------
 
 build() {
+  ((${#build_packages[@]} > 0)) || die "$suite is only for the 'unsupported Blender' check: nothing to build"
   has_stamp compiler || die "run '$0 setup $suite' first"
   in_namespace build "$suite"
   mount_chroot
@@ -241,7 +257,7 @@ build() {
     -DPython3_EXECUTABLE=/usr/bin/python3 > "$cache/$suite.configure.log" 2>&1 \
     || { tail -40 "$cache/$suite.configure.log" >&2; die "configure failed (log: $cache/$suite.configure.log)"; }
   say "building _core and addon_package"
-  in_chroot cmake --build "$build_in_chroot" --parallel "$(nproc)" --target _core addon_package \
+  in_chroot cmake --build "$build_in_chroot" --parallel "$(nproc)" --target _core addon_package extension_package \
     2>&1 | tee "$cache/$suite.build.log" | grep -E '^FAILED|error:' >&2 || true
   [[ ${PIPESTATUS[0]} == 0 ]] || die "build failed (log: $cache/$suite.build.log)"
   end=$(date +%s.%N)
@@ -271,23 +287,16 @@ check_module() {
 }
 
 extension() {
-  [[ -d $chroot$build_in_chroot/addon/dance_evolution ]] || die "run '$0 build $suite' first"
+  local zip
+  zip=$(cd "$chroot$build_in_chroot" 2> /dev/null && ls dance_evolution-*-extension-*.zip 2> /dev/null | head -n 1)
+  [[ -n $zip ]] || die "run '$0 build $suite' first (it builds the extension zip, target extension_package)"
   in_namespace extension "$suite"
   mount_chroot
-  local stage=$build_in_chroot/extension/dance_evolution out=$build_in_chroot/extension
-  rm -rf "$chroot$out"
-  mkdir -p "$chroot$stage"
-  cp -a "$chroot$build_in_chroot/addon/dance_evolution/." "$chroot$stage/"
-  cp "$root/addon/blender_manifest.toml" "$chroot$stage/"
-  say "blender --command extension validate $stage"
-  in_chroot blender --command extension validate "$stage"
-  say "blender --command extension build --source-dir $stage --output-dir $out"
-  in_chroot blender --command extension build --source-dir "$stage" --output-dir "$out"
-  local zip
-  zip=$(cd "$chroot$out" && ls dance_evolution-*.zip)
-  in_chroot blender --command extension validate "$out/$zip"
+  zip=$build_in_chroot/$zip
+  say "blender --command extension validate $zip"
+  in_chroot blender --command extension validate "$zip"
   # Install into a throw-away user folder and check that Blender enables it with its operators.
-  say "installing $zip into a fresh user folder and enabling it"
+  say "installing $(basename "$zip") into a fresh user folder and enabling it"
   in_chroot sh -c 'export HOME=$(mktemp -d) && cd "$HOME" &&
     blender --command extension install-file --repo user_default --enable "$1" &&
     blender -b --python-exit-code 1 --python-expr "
@@ -296,9 +305,9 @@ names = [a.module for a in bpy.context.preferences.addons]
 ours = [n for n in names if n.endswith(\"dance_evolution\")]
 ok = bool(ours) and hasattr(bpy.types, \"DANCEVO_OT_mutate\")
 print(\"EXTENSION\", ours, \"operators registered\" if ok else \"NOT WORKING\")
-sys.exit(0 if ok else 3)"' sh "$out/$zip" 2>&1 | grep -E '^(EXTENSION|Error|error)|Traceback' || true
+sys.exit(0 if ok else 3)"' sh "$zip" 2>&1 | grep -E '^(EXTENSION|Error|error)|Traceback' || true
   [[ ${PIPESTATUS[0]} == 0 ]] || die "the installed extension did not work"
-  say "extension: $chroot$out/$zip ($(du -h "$chroot$out/$zip" | cut -f1))"
+  say "extension: $chroot$zip ($(du -h "$chroot$zip" | cut -f1))"
 }
 
 # --- run ----------------------------------------------------------------------------------
@@ -331,6 +340,7 @@ main() {
   suite=$2
   shift 2
   check_suite "$suite"
+  suite_packages
   chroot=$cache/$suite
   case $command in
     setup) setup ;;

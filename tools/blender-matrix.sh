@@ -1,23 +1,29 @@
 #!/usr/bin/env bash
 # The headless add-on tests in every Blender we support: this machine's (Debian 12: 3.4, Python
 # 3.11) and the ones in the trixie (4.3, Python 3.13) and sid (5.x, Python 3.14) chroots of
-# tools/blender-chroot.sh. Prints a table: Blender, Python, test file, passed, failed, seconds.
+# tools/blender-chroot.sh; and, in the bullseye chroot, Blender 2.83 (Python 3.9), which the
+# add-on does not support: there it must refuse cleanly (tools/blender/check_unsupported.py).
+# Prints a table: Blender, Python, test file, passed, failed, seconds.
 #
-#   tools/blender-matrix.sh [TEST_FILE...]        default: tests/addon/test_compat.py,
-#                                                 test_rigs_scene_keys.py,
-#                                                 test_operators.py, test_operators_files.py
+#   tools/blender-matrix.sh [TEST_FILE...]        default: every tests/addon/test_*.py but the
+#                                                 window tests (test_window*.py need a display)
 #
-# DANCEVO_MATRIX="native trixie sid" chooses the Blenders (default: all three). Before testing,
-# each one's module is built for its Python (incrementally): natively in $DANCEVO_NATIVE_BUILD
-# (default build-blender/), in a chroot by 'blender-chroot.sh build'; DANCEVO_MATRIX_SETUP=1 also
-# sets missing chroots up first (minutes each). Each file runs in its own Blender, as under CTest;
-# logs go to $DANCEVO_MATRIX_LOGS (default /tmp/dancevo-matrix-<time>/). Exit status 1 if any
-# test failed or a Blender could not be run.
+# DANCEVO_MATRIX="native trixie sid bullseye" chooses the Blenders (default: all four). Before
+# testing, each one's module is built for its Python (incrementally): natively in
+# $DANCEVO_NATIVE_BUILD (default build-blender/), in a chroot by 'blender-chroot.sh build';
+# DANCEVO_MATRIX_SETUP=1 also sets missing chroots up first (about 10 minutes each from nothing).
+# DANCEVO_MATRIX_DEADLINE (seconds since the epoch) is a time budget: a chroot that is not set up
+# yet is skipped, and said so in the table, when setting it up would end past it (CI uses this).
+# Each file runs in its own Blender, as under CTest; logs go to $DANCEVO_MATRIX_LOGS (default
+# /tmp/dancevo-matrix-<time>/). Exit status 1 if any test failed or a Blender could not be run.
 set -uo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 chroot_tool=$root/tools/blender-chroot.sh
-blenders=${DANCEVO_MATRIX:-native trixie sid}
+blenders=${DANCEVO_MATRIX:-native trixie sid bullseye}
+cache=${DANCEVO_CHROOT_CACHE:-/var/cache/dancevo-chroots}
+deadline=${DANCEVO_MATRIX_DEADLINE:-}
+setup_estimate=900  # seconds to set a chroot up from nothing (measured: 8 to 12 minutes)
 native_build=${DANCEVO_NATIVE_BUILD:-$root/build-blender}
 logs=${DANCEVO_MATRIX_LOGS:-/tmp/dancevo-matrix-$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$logs"
@@ -25,8 +31,10 @@ mkdir -p "$logs"
 if (($# > 0)); then
   files=("$@")
 else
-  files=(tests/addon/test_compat.py tests/addon/test_rigs_scene_keys.py tests/addon/test_operators.py
-    tests/addon/test_operators_files.py)
+  files=()
+  for file in "$root"/tests/addon/test_*.py; do
+    [[ $(basename "$file") == test_window* ]] || files+=("$file")
+  done
 fi
 for i in "${!files[@]}"; do  # paths relative to the repository: the same in a chroot (/src)
   file=$(realpath -m "${files[i]}")
@@ -37,6 +45,24 @@ done
 say() { printf '[blender-matrix] %s\n' "$*" >&2; }
 now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.0f", b - a }'; }
+
+# result_row BLENDER PYTHON FILE LOG CODE START: a table row from a log's "N passed, N failed" line.
+result_row() {
+  local seconds summary passed failed note
+  seconds=$(elapsed "$6" "$(now)")
+  summary=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$4" | tail -n 1)
+  if [[ -n $summary ]]; then
+    passed=${summary%% passed*}
+    failed=${summary#*passed, }
+    failed=${failed%% failed}
+    note=$([[ $5 == 0 ]] && echo ok || echo "FAILED, see $4")
+  else
+    passed=-
+    failed=-
+    note="did not finish (exit $5), see $4"
+  fi
+  echo "$1|$2|$3|$passed|$failed|${seconds}s|$note"
+}
 
 version_probe='import bpy, sys; print("VERSION %s %d.%d.%d" % (bpy.app.version_string.split()[0], *sys.version_info[:3]))'
 
@@ -51,6 +77,12 @@ prepare() {  # prepare BLENDER: build its module; 0 if it can be tested
     fi
     cmake --build "$native_build" --target _core addon_package > "$logs/native.build.log" 2>&1 \
       || { say "native: build failed, see $logs/native.build.log"; return 1; }
+  elif [[ $which == bullseye ]]; then  # only needs the native zip and its Blender
+    prepare native || return 1
+    if [[ ${DANCEVO_MATRIX_SETUP:-0} == 1 ]]; then
+      "$chroot_tool" setup "$which" 2>> "$logs/$which.setup.log" \
+        || { say "$which: setup failed, see $logs/$which.setup.log"; return 1; }
+    fi
   else
     if [[ ${DANCEVO_MATRIX_SETUP:-0} == 1 ]]; then
       "$chroot_tool" setup "$which" 2>> "$logs/$which.setup.log" \
@@ -72,10 +104,37 @@ run_blender() {  # run_blender BLENDER ARGS...: blender -b --factory-startup ARG
   fi
 }
 
+# out_of_time BLENDER: true if BLENDER's chroot is not set up and setting it up would end past the
+# deadline.
+out_of_time() {
+  [[ $1 != native && -n $deadline && ! -d $cache/$1 ]] || return 1
+  (($(date +%s) + setup_estimate > deadline))
+}
+
+# The legacy zip, installed the way a user would, must refuse cleanly in an old Blender.
+check_unsupported() {  # check_unsupported BLENDER LOG
+  local out
+  out=$(mktemp -d)
+  cp "$native_build"/dance_evolution-*.zip "$out/" 2> /dev/null || { echo "no native zip" > "$2"; return 1; }
+  local zip
+  zip=/out/$(basename "$(ls "$out"/dance_evolution-*.zip | grep -v extension | head -n 1)")
+  DANCEVO_CHROOT_OUTPUT=$out "$chroot_tool" run "$1" sh -c 'export HOME=$(mktemp -d) && cd /src &&
+    exec blender -b --factory-startup --python-exit-code 1 --python tools/blender/check_unsupported.py -- "$1"' \
+    sh "$zip" > "$2" 2>&1
+  local code=$?
+  rm -rf "$out"
+  return "$code"
+}
+
 rows=()
 status=0
 matrix_start=$(now)
 for which in $blenders; do
+  if out_of_time "$which"; then
+    say "$which: not set up, and there is no time left to set it up before the deadline"
+    rows+=("$which|?|(all)|-|-|-|SKIPPED: not set up, no time left in the budget")
+    continue
+  fi
   say "$which: building its module"
   if ! prepare "$which"; then
     rows+=("$which|?|(all)|-|-|-|not run")
@@ -84,6 +143,15 @@ for which in $blenders; do
   fi
   version=$(run_blender "$which" --python-expr "$version_probe" 2> /dev/null | awk '/^VERSION /{print $2, $3}')
   read -r blender_version python_version <<< "${version:-? ?}"
+  if [[ $which == bullseye ]]; then
+    log=$logs/$which.check_unsupported.log
+    start=$(now)
+    check_unsupported "$which" "$log"
+    code=$?
+    rows+=("$(result_row "Blender $blender_version" "Python $python_version" check_unsupported.py "$log" "$code" "$start")")
+    ((code == 0)) || status=1
+    continue
+  fi
   for file in "${files[@]}"; do
     log=$logs/$which.$(basename "$file" .py).log
     say "$which (Blender $blender_version): $file"
@@ -91,21 +159,18 @@ for which in $blenders; do
     run_blender "$which" --python-exit-code 1 --python tests/addon/blender_test_runner.py -- "$file" \
       > "$log" 2>&1
     code=$?
-    seconds=$(elapsed "$start" "$(now)")
-    summary=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1)
-    if [[ -n $summary ]]; then
-      passed=${summary%% passed*}
-      failed=${summary#*passed, }
-      failed=${failed%% failed}
-      note=$([[ $code == 0 ]] && echo ok || echo "FAILED, see $log")
-    else
-      passed=-
-      failed=-
-      note="did not finish (exit $code), see $log"
-    fi
     ((code == 0)) || status=1
-    rows+=("Blender $blender_version|Python $python_version|$(basename "$file")|$passed|$failed|${seconds}s|$note")
+    rows+=("$(result_row "Blender $blender_version" "Python $python_version" "$(basename "$file")" "$log" "$code" "$start")")
   done
+  if [[ $which != native ]]; then  # 4.2+: the extension zip validates, installs and enables
+    log=$logs/$which.extension.log
+    start=$(now)
+    "$chroot_tool" extension "$which" > "$log" 2>&1
+    code=$?
+    echo "$((code == 0 ? 1 : 0)) passed, $((code == 0 ? 0 : 1)) failed" >> "$log"
+    ((code == 0)) || status=1
+    rows+=("$(result_row "Blender $blender_version" "Python $python_version" "extension install" "$log" "$code" "$start")")
+  fi
 done
 total=$(elapsed "$matrix_start" "$(now)")
 

@@ -3,9 +3,19 @@
 # warnings as errors, and run the whole suite through CTest.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+started=$(date +%s)
 "$root/tools/install-deps.sh"
 "$root/tools/build.sh"
 ctest --test-dir "$root/build" --output-on-failure --parallel "$(nproc)"
+
+# CI (CI=true), or anyone who sets DANCEVO_FULL_MATRIX=1: the headless add-on tests in every
+# Blender (4.3 and 5.2 in chroots, set up here if missing, and 2.83's refusal), within a time
+# budget that keeps the whole run well inside CI's 90 minutes: a chroot that would be set up
+# after minute 50 is skipped and said so (tools/blender-matrix.sh).
+if [[ ${CI:-} == true || ${DANCEVO_FULL_MATRIX:-0} == 1 ]]; then
+  DANCEVO_MATRIX_SETUP=1 DANCEVO_MATRIX_DEADLINE=$((started + 50 * 60)) \
+    DANCEVO_NATIVE_BUILD=$root/build "$root/tools/blender-matrix.sh"
+fi
 
 # The core's tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer:
 # any invalid read, leak or undefined behaviour fails them.

@@ -12,7 +12,9 @@ After the classes, each module's optional `register()` function runs (for Scene 
 operators/ registers without editing this file; a module must not register its own classes again.
 
 If the compiled core cannot be used (missing, built for another Python, another ABI: see core.py), only
-the properties and core.ProblemPanel, which says what is wrong and how to fix it, are registered.
+the properties and core.ProblemPanel, which says what is wrong and how to fix it, are registered. In a
+Blender older than compat.MINIMUM_VERSION only ProblemPanel is (this file, compat.py and core.py are
+kept importable by the Python 3.9 of Blender 2.83, which tools/blender-matrix.sh checks).
 """
 
 bl_info = {
@@ -118,10 +120,13 @@ def ordered_classes(classes):
 def register():
     # An unsupported Blender is told so in the Dance tab, like a missing core,
     # rather than failing somewhere inside with a traceback.
+    # Nothing else is registered there: an old Blender's API may lack what even the properties use.
     too_old = compat.unsupported_reason()
     if too_old is not None:
         core.problem = too_old
-    packages = SUBPACKAGES if core.problem is None else NEEDS_NO_CORE
+        packages = ()
+    else:
+        packages = SUBPACKAGES if core.problem is None else NEEDS_NO_CORE
     modules = [m for name in packages for m in _modules(name)]
     bases = _bpy_base_types()
     classes = ordered_classes([c for m in modules for c in _classes_of(m, bases)])
