@@ -78,3 +78,15 @@ class Choreographer:
     def perform(self, population: Population, song: Song, fps: float,
                 out: Optional[np.ndarray] = None) -> np.ndarray: ...   # float64 (5, frames, 34) degrees
     def perform_dancer(self, dancer_json: str, song: Song, fps: float) -> np.ndarray: ...  # (frames, 34)
+
+
+# Baking onto other rigs (cpp/motion/bone_map*, retarget*; cpp/bindings/retarget_bindings.cpp).
+# Bone maps are "dancevo-bone-map" v1 JSON texts (cpp/motion/BONE_MAPS.md).
+def bone_map_preset_names() -> list[str]: ...
+def bone_map_preset_json(name: str) -> str: ...
+def check_bone_map(text: str, source: str = "<memory>") -> str: ...        # normalised JSON text
+def bone_map_target_bones(text: str, source: str = "<memory>") -> list[str]: ...
+def retarget(bone_map_json: str, source: str, degrees: np.ndarray, rests: np.ndarray,
+             ancestors: np.ndarray) -> np.ndarray: ...   # (frames,34),(bones,3,3),(bones,) -> (frames,bones,4)
+def quaternions_to_mode(quaternions: np.ndarray, mode: str) -> np.ndarray: ...  # (frames,4) -> (frames,3|4)
+def simplify_keys(samples: np.ndarray, quaternion: bool, tolerance: float) -> np.ndarray: ...  # int64 frames

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, m) {
   dancevo::bindings::bind_hearing(m);
   dancevo::bindings::bind_population(m);
   dancevo::bindings::bind_dance(m);
+  dancevo::bindings::bind_retarget(m);
 }

@@ -7,5 +7,6 @@ namespace dancevo::bindings {
 void bind_hearing(pybind11::module_& m);
 void bind_population(pybind11::module_& m);
 void bind_dance(pybind11::module_& m);
+void bind_retarget(pybind11::module_& m);
 
 }  // namespace dancevo::bindings

@@ -39,6 +39,7 @@ dancevo_blender_test(blender_rigs_scene_keys test_rigs_scene_keys.py)
 dancevo_blender_test(blender_operators test_operators.py)
 dancevo_blender_test(blender_operators_files test_operators_files.py)
 dancevo_blender_test(blender_compat test_compat.py)
+dancevo_blender_test(blender_baking test_baking.py)
 
 # Tests that need a window (the panels, the modal breeding tool): Blender under
 # a virtual X server. Every tests/addon/test_window*.py is one such test.

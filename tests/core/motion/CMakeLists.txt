@@ -4,3 +4,10 @@ dancevo_test(motion_tests
   SOURCES channel_map_test.cpp motor_test.cpp perform_test.cpp sine_test.cpp)
 target_compile_definitions(motion_tests PRIVATE
   DANCEVO_MOTION_SOURCE="${PROJECT_SOURCE_DIR}/cpp/motion")
+
+# Bone maps and retargeting onto other rigs: suites BoneMap* and Retarget*.
+dancevo_test(bake_tests
+  LIBRARIES dancevo_motion dancevo_common nlohmann_json::nlohmann_json
+  SOURCES bone_map_test.cpp retarget_test.cpp retarget_keys_test.cpp)
+target_compile_definitions(bake_tests PRIVATE
+  DANCEVO_MOTION_SOURCE="${PROJECT_SOURCE_DIR}/cpp/motion")

@@ -1,0 +1,26 @@
+"""Baking a dance onto any armature: bone maps, rest-relative retargeting (in the core), bulk keys.
+
+The API other parts of the add-on (export/, farm.py) call; contract in /tmp/dancevo/bake_api.md, the
+bone-map format and the rotation math in cpp/motion/BONE_MAPS.md. Every function validates everything
+before it changes anything and raises ValueError naming the object or file and the problem.
+
+- preset_names() -> list[str]; load_preset(name) -> dict; read_bone_map(path) -> dict;
+  write_bone_map(path, bone_map) (atomic); missing_bones(target, bone_map) -> list[str]
+- dance_of_dancer(scene, number) -> (frames, 34) degrees; dance_from_file(dancer_path, song_path, fps)
+- bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_range=None,
+  song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False) -> bpy.types.Action
+- start_preview(target, degrees, bone_map, **bake_options) / end_preview(target) (cancel) /
+  discard_preview(target) (after a real bake) / preview_of(target)
+"""
+
+from .bake import bake
+from .dances import dance_from_file, dance_of_dancer
+from .maps import (check_bone_map, load_preset, missing_bones, preset_names, read_bone_map,
+                   write_bone_map)
+from .preview import discard_preview, end_preview, preview_of, start_preview
+
+__all__ = [
+    "bake", "check_bone_map", "dance_from_file", "dance_of_dancer", "discard_preview", "end_preview",
+    "load_preset",
+    "missing_bones", "preset_names", "preview_of", "read_bone_map", "start_preview", "write_bone_map",
+]

@@ -1,0 +1,117 @@
+"""bake(): a dance onto any armature as a named Action, through a bone map (BONE_MAPS.md).
+
+Order matters: everything is checked and every number is computed (the core retargets all frames in one
+call) before the first change to the scene, so a bad map, a missing bone or a bad option leaves the file
+exactly as it was.
+"""
+
+import json
+import math
+
+import bpy
+import numpy as np
+
+from .. import compat, core
+from . import keys, maps, rest, timing
+
+BAKE_PROP = "dancevo_bake"  # on baked actions: JSON {map, fps, frames, keys}
+
+
+def _check_target(target):
+    if target is None or getattr(target, "type", None) != 'ARMATURE':
+        raise ValueError(f"{getattr(target, 'name', target)!r} is not an armature object")
+    if target.library is not None:
+        raise ValueError(f"{target.name}: linked from a library; make it local to bake onto it")
+
+
+def _check_bones(target, bone_map):
+    problems = [f"bone {name!r} is missing" for name in maps.missing_bones(target, bone_map)]
+    problems += [f"pose bone property {name} is missing" for name in maps.missing_properties(target, bone_map)]
+    if problems:
+        raise ValueError(f"{target.name}: bone map {bone_map.get('name', '?')!r} does not fit this armature; "
+                         "nothing was written:\n" + "\n".join(f"- {p}" for p in problems))
+
+
+def _key_subsets(bone_names, modes, values, count, step, simplify_error_degrees):
+    """For each bone, which of the `count` frames to key."""
+    error = timing._finite(simplify_error_degrees, "simplify_error_degrees")
+    if error < 0:
+        raise ValueError(f"the simplify error bound must be >= 0 degrees, not {error}")
+    base = timing.stepped(count, step)
+    if error == 0:
+        return [base] * len(bone_names)
+    _core = core.require()
+    subsets = []
+    for name, mode, bone_values in zip(bone_names, modes, values):
+        kept = _core.simplify_keys(np.ascontiguousarray(bone_values[base]), mode == 'QUATERNION',
+                                   math.radians(error))
+        subsets.append(base[kept])
+    return subsets
+
+
+def _action_for(name):
+    action = bpy.data.actions.get(name)
+    if action is None:
+        action = bpy.data.actions.new(name)
+        try:  # only a hint for the UI; absent on some versions
+            action.id_root = 'OBJECT'
+        except (AttributeError, TypeError):
+            pass
+    return action
+
+
+def _push_to_nla(target, action, start):
+    anim = target.animation_data
+    track = anim.nla_tracks.new()
+    track.name = action.name
+    track.strips.new(action.name, int(start), action)
+    anim.action = None
+
+
+def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_range=None,
+         song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False):
+    """Key `degrees` (frames, 34; row f at song time f / fps) onto `target` through `bone_map`.
+
+    Returns the Action (assigned to the target, or on a new NLA track with push_to_nla). An Action of
+    that name is reused: its keys are replaced. Raises ValueError, listing every missing bone, before
+    anything is written.
+    """
+    _check_target(target)
+    if not isinstance(action_name, str) or not action_name.strip():
+        raise ValueError(f"the action name must be a non-empty string, not {action_name!r}")
+    bone_map = maps.check_bone_map(bone_map)
+    _check_bones(target, bone_map)
+    dance = timing.validated_dance(degrees)
+    frames, poses = timing.frames_and_poses(dance, fps, frame_start, frame_range, song_offset_seconds)
+
+    _core = core.require()
+    names = maps.target_bones(bone_map)
+    rests, ancestors = rest.rests_and_ancestors(target, names)
+    quaternions = _core.retarget(json.dumps(bone_map), target.name, poses, rests, ancestors)
+    modes = [target.pose.bones[name].rotation_mode for name in names]
+    values = [_core.quaternions_to_mode(np.ascontiguousarray(quaternions[:, t]), mode)
+              for t, mode in enumerate(modes)]
+    subsets = _key_subsets(names, modes, values, len(frames), step, simplify_error_degrees)
+    if push_to_nla and target.animation_data is not None and \
+            any(track.name == action_name for track in target.animation_data.nla_tracks):
+        raise ValueError(f"{target.name}: an NLA track named {action_name!r} already exists")
+
+    # Nothing has changed so far; from here on, only writing.
+    action = _action_for(action_name)
+    compat.assign_action(target, action)
+    compat.clear_fcurves(action, target)
+    for name, mode, bone_values, kept in zip(names, modes, values, subsets):
+        keys.write_bone(action, target, name, mode, frames[kept].astype(np.float32), bone_values[kept])
+    for item in bone_map.get("properties", []):
+        target.pose.bones[item["bone"]][item["property"]] = item["value"]
+        keys.write_curve(action, target, keys.property_path(item["bone"], item["property"]), 0,
+                         item["bone"], np.array([frames[0]], dtype=np.float32),
+                         np.array([item["value"]]), keys.CONSTANT)
+    action[BAKE_PROP] = json.dumps({"map": bone_map["name"], "fps": float(fps),
+                                    "frames": [int(frames[0]), int(frames[-1])],
+                                    "keys": int(sum(len(k) for k in subsets))})
+    action.update_tag()
+    if push_to_nla:
+        _push_to_nla(target, action, frames[0])
+    target.update_tag(refresh={'OBJECT', 'DATA', 'TIME'})
+    return action

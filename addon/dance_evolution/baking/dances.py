@@ -1,0 +1,49 @@
+"""Where a dance comes from: a dancer of the scene's population, or a dancer file and a song."""
+
+import os
+
+import numpy as np
+
+from .. import core, rigs, state
+
+
+def _fps(fps):
+    if not (isinstance(fps, (int, float)) and np.isfinite(fps) and fps > 0):
+        raise ValueError(f"fps must be a positive number, not {fps!r}")
+    return float(fps)
+
+
+def dance_of_dancer(scene, number):
+    """Dancer `number` (1..5) of the scene's current generation over the whole song, at the scene's
+    fps: float64 degrees (frames, 34), row f at time f / fps."""
+    if not (isinstance(number, int) and 1 <= number <= rigs.DANCER_COUNT):
+        raise ValueError(f"dancer number must be 1 to {rigs.DANCER_COUNT}, not {number!r}")
+    from .. import scene as dance_scene
+    population = state.require(scene)
+    song = state.heard_song(scene, population)
+    fps = dance_scene.scene_fps(scene)
+    degrees = state.choreographer().perform(population, song, fps)
+    return np.array(degrees[number - 1], dtype=np.float64, copy=True)
+
+
+def dance_from_file(dancer_path, song_path, fps):
+    """A dancer file's dance over a song (heard the way the dancer was bred to hear), no population
+    needed: float64 degrees (frames, 34)."""
+    fps = _fps(fps)
+    _core = core.require()
+    full = os.path.abspath(dancer_path)
+    try:
+        with open(full, encoding="utf-8") as handle:
+            text = handle.read()
+    except OSError as error:
+        raise ValueError(f"{full}: cannot read it ({error.strerror or error})") from error
+    except UnicodeDecodeError as error:
+        raise ValueError(f"{full}: not a dancer file (not UTF-8 text: {error.reason})") from error
+    probe = _core.Population.from_dancers(0, [text], [full])  # checks the file; carries its hearing
+    song_full = os.path.abspath(song_path)
+    if not os.path.isfile(song_full):
+        raise ValueError(f"{song_full}: no such song file")
+    song = _core.listen(song_full, probe.hearing)
+    if song.kind != probe.kind:
+        raise ValueError(f"{song_full}: the dancer in {full} hears {probe.kind} songs, this is {song.kind}")
+    return np.asarray(state.choreographer().perform_dancer(text, song, fps), dtype=np.float64)

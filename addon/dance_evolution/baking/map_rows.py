@@ -1,0 +1,43 @@
+"""The Bake panel's custom map (properties/bone_map.py) <-> a bone-map dict (BONE_MAPS.md)."""
+
+from . import maps
+
+
+def map_from_settings(settings):
+    """The scene's custom map as a bone-map dict, checked by the core (ValueError names the row)."""
+    rows = [{"channel": row.channel, "bone": row.bone.strip() or None, "axis": row.axis,
+             "sign": int(row.sign), "min_degrees": row.min_degrees, "max_degrees": row.max_degrees}
+            for row in settings.rows]
+    document = {"format": "dancevo-bone-map", "version": 1, "name": settings.map_name.strip() or "custom",
+                "description": settings.map_description, "rest": settings.rest.lower(),
+                "channels": rows}
+    keep = [name.strip() for name in settings.keep_rest.split(",") if name.strip()]
+    if keep:
+        document["keep_rest"] = keep
+    if len(settings.pose_properties):
+        document["properties"] = [{"bone": p.bone, "property": p.prop, "value": p.value}
+                                  for p in settings.pose_properties]
+    return maps.check_bone_map(document, f"the custom bone map '{document['name']}'")
+
+
+def fill_settings(settings, bone_map):
+    """Replace the scene's custom map with `bone_map` (checked first: a bad map changes nothing)."""
+    checked = maps.check_bone_map(bone_map)
+    settings.rows.clear()
+    for item in checked["channels"]:
+        row = settings.rows.add()
+        row.channel = item["channel"]
+        row.bone = item["bone"] or ""
+        row.axis = item["axis"]
+        row.sign = str(item["sign"])
+        row.min_degrees, row.max_degrees = item["min_degrees"], item["max_degrees"]
+    settings.map_name = checked["name"]
+    settings.map_description = checked.get("description", "")
+    settings.rest = checked.get("rest", "dancer").upper()
+    settings.keep_rest = ", ".join(checked.get("keep_rest", []))
+    settings.pose_properties.clear()
+    for item in checked.get("properties", []):
+        prop = settings.pose_properties.add()
+        prop.bone, prop.prop, prop.value = item["bone"], item["property"], item["value"]
+    settings.row_index = 0
+    return checked

@@ -1,0 +1,15 @@
+"""The Bake panel's options (properties/bone_map.py) as keyword arguments of bake()."""
+
+
+def bake_options(settings, fps):
+    options = {
+        "fps": fps,
+        "action_name": settings.action_name.strip(),
+        "frame_start": settings.frame_start,
+        "frame_range": (settings.frame_start, settings.frame_end) if settings.use_frame_range else None,
+        "song_offset_seconds": settings.song_offset,
+        "step": settings.step if settings.reduction == 'STEP' else 1,
+        "simplify_error_degrees": settings.simplify_error if settings.reduction == 'SIMPLIFY' else 0.0,
+        "push_to_nla": settings.push_to_nla,
+    }
+    return options

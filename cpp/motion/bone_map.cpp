@@ -1,0 +1,292 @@
+#include "motion/bone_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "common/errors.hpp"
+
+namespace dancevo::motion {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr std::string_view kAxisLetters = "XYZ";
+
+// Every problem becomes an InputError naming the file and the place, so that a
+// hand-edited map points its author at the mistake.
+class Reader {
+ public:
+  explicit Reader(std::filesystem::path source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& problem) const { throw InputError(source_, problem); }
+
+  void only_fields(const json& object, const std::string& where,
+                   std::initializer_list<std::string_view> allowed) const {
+    for (const auto& [key, value] : object.items())
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        fail(where + ": unknown field \"" + key + "\"");
+  }
+
+  const json& field(const json& object, const std::string& where, const char* key) const {
+    const auto found = object.find(key);
+    if (found == object.end()) fail(where + ": missing field \"" + key + "\"");
+    return *found;
+  }
+
+  std::string text(const json& object, const std::string& where, const char* key) const {
+    const json& value = field(object, where, key);
+    if (!value.is_string()) fail(where + "." + key + " must be a string");
+    return value.get<std::string>();
+  }
+
+  std::string name(const json& object, const std::string& where, const char* key) const {
+    std::string value = text(object, where, key);
+    if (value.empty()) fail(where + "." + key + " must not be empty");
+    return value;
+  }
+
+  double number(const json& object, const std::string& where, const char* key) const {
+    const json& value = field(object, where, key);
+    if (!value.is_number()) fail(where + "." + key + " must be a number");
+    const double result = value.get<double>();
+    if (!std::isfinite(result)) fail(where + "." + key + " must be finite");
+    return result;
+  }
+
+ private:
+  std::filesystem::path source_;
+};
+
+void read_header(const Reader& reader, const json& document, BoneMap& map) {
+  if (!document.is_object()) reader.fail("a bone map must be a JSON object");
+  reader.only_fields(
+      document, "document",
+      {"format", "version", "name", "description", "rest", "keep_rest", "channels", "properties"});
+  if (reader.text(document, "document", "format") != kBoneMapFormat)
+    reader.fail("format must be \"" + std::string(kBoneMapFormat) + "\"");
+  const json& version = reader.field(document, "document", "version");
+  if (!version.is_number_integer()) reader.fail("version must be an integer");
+  if (version.get<long long>() != kBoneMapVersion)
+    reader.fail("version " + std::to_string(version.get<long long>()) +
+                " is not supported (this build reads version " + std::to_string(kBoneMapVersion) +
+                ")");
+  map.name = reader.name(document, "document", "name");
+  if (document.contains("description"))
+    map.description = reader.text(document, "document", "description");
+  if (document.contains("rest")) {
+    const std::string rest = reader.text(document, "document", "rest");
+    if (rest == "dancer")
+      map.rest = RestAlignment::dancer;
+    else if (rest == "target")
+      map.rest = RestAlignment::target;
+    else
+      reader.fail("rest must be \"dancer\" or \"target\", not \"" + rest + "\"");
+  }
+}
+
+BoneMapChannel read_row(const Reader& reader, const json& row, const std::string& where,
+                        const ChannelMap& body, std::size_t& channel_index) {
+  if (!row.is_object()) reader.fail(where + " must be an object");
+  reader.only_fields(row, where, {"channel", "bone", "axis", "sign", "min_degrees", "max_degrees"});
+  BoneMapChannel result;
+  result.channel = reader.name(row, where, "channel");
+  const auto index = body.channel_index(result.channel);
+  if (!index) reader.fail(where + ": \"" + result.channel + "\" is not a channel of " + body.name);
+  channel_index = *index;
+  const std::string here = where + " (\"" + result.channel + "\")";
+  const json& bone = reader.field(row, here, "bone");
+  if (bone.is_null()) {
+    result.bone.clear();
+  } else if (bone.is_string() && !bone.get<std::string>().empty()) {
+    result.bone = bone.get<std::string>();
+  } else {
+    reader.fail(here + ".bone must be a bone name, or null to leave the channel out");
+  }
+  const std::string axis = reader.text(row, here, "axis");
+  if (axis.size() != 1 || kAxisLetters.find(axis[0]) == std::string_view::npos)
+    reader.fail(here + ".axis must be \"X\", \"Y\" or \"Z\", not \"" + axis + "\"");
+  result.axis = kAxisLetters.find(axis[0]);
+  const json& sign = reader.field(row, here, "sign");
+  if (!sign.is_number_integer() || (sign.get<long long>() != 1 && sign.get<long long>() != -1))
+    reader.fail(here + ".sign must be 1 or -1, not " + sign.dump());
+  result.sign = static_cast<int>(sign.get<long long>());
+  result.min_degrees = reader.number(row, here, "min_degrees");
+  result.max_degrees = reader.number(row, here, "max_degrees");
+  for (const double limit : {result.min_degrees, result.max_degrees})
+    if (limit < -180.0 || limit > 180.0)
+      reader.fail(here + ": limit " + json(limit).dump() + " is outside [-180, 180]");
+  if (result.min_degrees >= result.max_degrees)
+    reader.fail(here + ": min_degrees " + json(result.min_degrees).dump() + " >= max_degrees " +
+                json(result.max_degrees).dump());
+  return result;
+}
+
+// One target bone takes the channels of one dancer bone, each axis once: the
+// rest-relative math (BONE_MAPS.md) needs one dancer rest frame per target bone.
+void check_targets(const Reader& reader, const BoneMap& map, const ChannelMap& body) {
+  std::map<std::string, std::string> dancer_bone_of;
+  std::set<std::pair<std::string, std::size_t>> axes;
+  std::set<std::string> driven_dancer_bones;
+  for (std::size_t i = 0; i < map.channels.size(); ++i) {
+    const BoneMapChannel& row = map.channels[i];
+    if (row.bone.empty()) continue;
+    const std::string& dancer_bone = body.channels[i].bone;
+    const std::string where = "channel \"" + row.channel + "\"";
+    const auto [found, fresh] = dancer_bone_of.emplace(row.bone, dancer_bone);
+    if (!fresh && found->second != dancer_bone)
+      reader.fail(where + ": target bone \"" + row.bone + "\" already takes the channels of \"" +
+                  found->second + "\"; one target bone follows one dancer bone");
+    if (!axes.emplace(row.bone, row.axis).second)
+      reader.fail(where + ": two channels turn \"" + row.bone + "\" about " +
+                  std::string(1, kAxisLetters[row.axis]));
+  }
+  std::map<std::string, std::string> target_of;
+  for (const auto& [target, dancer_bone] : dancer_bone_of) {
+    const auto [found, fresh] = target_of.emplace(dancer_bone, target);
+    if (!fresh)
+      reader.fail("dancer bone \"" + dancer_bone + "\" is mapped onto two target bones, \"" +
+                  found->second + "\" and \"" + target + "\"");
+  }
+}
+
+std::vector<BoneMapProperty> read_properties(const Reader& reader, const json& document) {
+  std::vector<BoneMapProperty> result;
+  if (!document.contains("properties")) return result;
+  const json& list = document["properties"];
+  if (!list.is_array()) reader.fail("properties must be an array");
+  std::set<std::pair<std::string, std::string>> seen;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "properties[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) reader.fail(where + " must be an object");
+    reader.only_fields(list[i], where, {"bone", "property", "value"});
+    BoneMapProperty property{reader.name(list[i], where, "bone"),
+                             reader.name(list[i], where, "property"),
+                             reader.number(list[i], where, "value")};
+    if (!seen.emplace(property.bone, property.property).second)
+      reader.fail(where + ": \"" + property.bone + "\" [\"" + property.property +
+                  "\"] is set twice");
+    result.push_back(std::move(property));
+  }
+  return result;
+}
+
+std::vector<std::string> read_keep_rest(const Reader& reader, const json& document,
+                                        const BoneMap& map) {
+  std::vector<std::string> result;
+  if (!document.contains("keep_rest")) return result;
+  const json& list = document["keep_rest"];
+  if (!list.is_array()) reader.fail("keep_rest must be an array of target bone names");
+  const auto targets = map.target_bones();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "keep_rest[" + std::to_string(i) + "]";
+    if (!list[i].is_string()) reader.fail(where + " must be a string");
+    const std::string bone = list[i].get<std::string>();
+    if (std::find(targets.begin(), targets.end(), bone) == targets.end())
+      reader.fail(where + ": \"" + bone + "\" is not a target bone of this map");
+    if (std::find(result.begin(), result.end(), bone) != result.end())
+      reader.fail(where + ": \"" + bone + "\" is listed twice");
+    result.push_back(bone);
+  }
+  return result;
+}
+
+}  // namespace
+
+bool BoneMap::aligns_to_dancer(std::string_view bone) const {
+  return rest == RestAlignment::dancer &&
+         std::find(keep_rest.begin(), keep_rest.end(), bone) == keep_rest.end();
+}
+
+std::vector<std::string> BoneMap::target_bones() const {
+  std::vector<std::string> bones;
+  for (const auto& row : channels)
+    if (!row.bone.empty() && std::find(bones.begin(), bones.end(), row.bone) == bones.end())
+      bones.push_back(row.bone);
+  return bones;
+}
+
+std::string_view rest_alignment_name(RestAlignment rest) noexcept {
+  return rest == RestAlignment::dancer ? "dancer" : "target";
+}
+
+BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& source,
+                       const ChannelMap& body) {
+  const Reader reader(source);
+  json document;
+  try {
+    document = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::parse_error& error) {
+    reader.fail(std::string("not JSON: ") + error.what());
+  }
+  BoneMap map;
+  read_header(reader, document, map);
+  const json& rows = reader.field(document, "document", "channels");
+  if (!rows.is_array()) reader.fail("channels must be an array");
+  std::vector<std::optional<BoneMapChannel>> ordered(body.channels.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::size_t index = 0;
+    BoneMapChannel row =
+        read_row(reader, rows[i], "channels[" + std::to_string(i) + "]", body, index);
+    if (ordered[index])
+      reader.fail("channels[" + std::to_string(i) + "]: channel \"" + row.channel +
+                  "\" is listed twice");
+    ordered[index] = std::move(row);
+  }
+  std::string missing;
+  for (std::size_t i = 0; i < ordered.size(); ++i)
+    if (!ordered[i]) missing += (missing.empty() ? "\"" : ", \"") + body.channels[i].name + "\"";
+  if (!missing.empty())
+    reader.fail("channels: no row for " + missing +
+                " (every channel needs a row; bone null "
+                "leaves it out)");
+  for (auto& row : ordered) map.channels.push_back(std::move(*row));
+  check_targets(reader, map, body);
+  map.properties = read_properties(reader, document);
+  map.keep_rest = read_keep_rest(reader, document, map);
+  return map;
+}
+
+BoneMap load_bone_map(const std::filesystem::path& path, const ChannelMap& body) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path, "cannot open the bone map");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw InputError(path, "cannot read the bone map");
+  return parse_bone_map(text.str(), path, body);
+}
+
+std::string bone_map_to_json(const BoneMap& map) {
+  json rows = json::array();
+  for (const auto& row : map.channels)
+    rows.push_back({{"channel", row.channel},
+                    {"bone", row.bone.empty() ? json(nullptr) : json(row.bone)},
+                    {"axis", std::string(1, kAxisLetters[row.axis])},
+                    {"sign", row.sign},
+                    {"min_degrees", row.min_degrees},
+                    {"max_degrees", row.max_degrees}});
+  json properties = json::array();
+  for (const auto& property : map.properties)
+    properties.push_back(
+        {{"bone", property.bone}, {"property", property.property}, {"value", property.value}});
+  json document = {{"format", kBoneMapFormat},
+                   {"version", kBoneMapVersion},
+                   {"name", map.name},
+                   {"description", map.description},
+                   {"rest", rest_alignment_name(map.rest)},
+                   {"channels", rows}};
+  if (!properties.empty()) document["properties"] = properties;
+  if (!map.keep_rest.empty()) document["keep_rest"] = map.keep_rest;
+  return document.dump(2) + "\n";
+}
+
+}  // namespace dancevo::motion

@@ -1,0 +1,46 @@
+#pragma once
+// Small rotation helpers for the retargeting (quaternions as w, x, y, z).
+#include <array>
+#include <cmath>
+#include <string_view>
+
+#include "motion/retarget.hpp"
+
+namespace dancevo::motion::rotation {
+
+using Vec3 = std::array<double, 3>;
+using Mat3 = std::array<double, 9>;  // row-major
+
+inline Quaternion multiply(const Quaternion& a, const Quaternion& b) noexcept {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+
+inline Quaternion conjugate(const Quaternion& q) noexcept { return {q[0], -q[1], -q[2], -q[3]}; }
+
+inline Quaternion axis_angle(std::size_t axis, double radians) noexcept {
+  Quaternion q{std::cos(0.5 * radians), 0.0, 0.0, 0.0};
+  q[1 + axis] = std::sin(0.5 * radians);
+  return q;
+}
+
+inline Vec3 rotate(const Quaternion& q, const Vec3& v) noexcept {
+  const Quaternion p = multiply(multiply(q, {0.0, v[0], v[1], v[2]}), conjugate(q));
+  return {p[1], p[2], p[3]};
+}
+
+Mat3 to_matrix(const Quaternion& q) noexcept;
+// `m` must be a proper rotation (orthonormal, det +1).
+Quaternion from_matrix(const Mat3& m) noexcept;
+// The shortest-arc rotation taking unit vector `from` onto unit vector `to`;
+// for opposite vectors, a half turn about `fallback_axis` (unit, across them).
+Quaternion between(const Vec3& from, const Vec3& to, const Vec3& fallback_axis) noexcept;
+// Euler angles (X, Y, Z) of rotation `m` for Blender's `order` (axes in the order
+// they apply), with the middle angle in [-pi/2, pi/2].
+Vec3 euler_from_matrix(const Mat3& m, const std::array<std::size_t, 3>& order) noexcept;
+// "YXZ" -> {1, 0, 2}; false if `order` is not a permutation of XYZ.
+bool parse_order(std::string_view order, std::array<std::size_t, 3>& axes) noexcept;
+
+}  // namespace dancevo::motion::rotation

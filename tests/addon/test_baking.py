@@ -1,0 +1,317 @@
+"""Baking a dance onto other rigs, in a real Blender: a Rigify-generated rig (made here from the Human
+metarig) and a Mixamo-named rig built here (T-pose, rolled bones, armature rotated 90 degrees about X
+with Y-up bones, as an FBX import makes it) receive a dance through the presets. Checked: keys for
+every mapped bone over the range; world-space bone directions equal to the dancer rig's at sample
+frames; a missing bone reported bone by bone with nothing written; bone-map files round trip; step,
+simplify (within its bound at every frame), NLA push, preview and cancel; the dancer rig gets its own
+angles back; the panel's operators.
+"""
+
+import math
+import os
+import tempfile
+import unittest
+
+import bpy
+import numpy as np
+from mathutils import Euler, Quaternion, Vector
+
+import test_operators_helpers as h
+from baking_helpers import (DANCER_TO_MIXAMO, DANCER_TO_RIGIFY, DANCER_TO_RIGIFY_ORG, build_mixamo_rig,
+                            build_rigify_rig, direction, fcurves, key_frames, snapshot, worst_angle)
+from dance_evolution import baking  # noqa: E402  (h puts the packaged add-on on sys.path)
+from dance_evolution.baking import keys, map_rows
+from dance_evolution.scene import scene_fps
+
+SEED = 11
+DANCER = 2
+# Largest angle, in degrees, between a baked bone and the dancer's bone it follows (every frame keyed):
+# float32 keys and Blender's matrix round trips only (measured 4e-5).
+DIRECTION_TOLERANCE = 0.01
+# The same through Rigify's FK chains, their MCH parents and the ORG bones that follow them.
+RIGIFY_TOLERANCE = 0.01
+
+class BakeScene:
+    """A population to dance from: one per test class (making it hears the demo song)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.scene = h.fresh_scene()
+        assert bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED) == {'FINISHED'}
+        cls.degrees = baking.dance_of_dancer(cls.scene, DANCER)
+        cls.fps = scene_fps(cls.scene)
+        cls.dancer = h.dancer_rigs()[DANCER - 1]
+
+
+class MixamoTests(BakeScene, unittest.TestCase):
+    def setUp(self):
+        for obj in [o for o in bpy.data.objects if o.name.startswith("Mixamo")]:
+            bpy.data.objects.remove(obj)
+        self.rig = build_mixamo_rig()
+        self.map = baking.load_preset("mixamo")
+
+    def bake(self, **options):
+        options.setdefault("fps", self.fps)
+        options.setdefault("action_name", "Mixamo Dance")
+        return baking.bake(self.rig, self.degrees, self.map, **options)
+
+    def test_dance_of_dancer_is_what_the_dancer_rig_is_keyed_with(self):
+        keyed = h.keying.read_keys(self.dancer)
+        np.testing.assert_allclose(h.keying.stored_degrees(self.degrees), keyed, atol=1e-4)
+
+    def test_keys_for_every_mapped_bone_over_the_range(self):
+        action = self.bake(frame_range=(5, 60))
+        curves = fcurves(self.rig, action)
+        for bone in baking.maps.target_bones(self.map):
+            mode = self.rig.pose.bones[bone].rotation_mode
+            width = 3 if mode not in ('QUATERNION', 'AXIS_ANGLE') else 4
+            for index in range(width):
+                fcurve = curves.get((keys.rotation_path(bone, mode), index))
+                self.assertIsNotNone(fcurve, f"{bone}[{index}]")
+                np.testing.assert_array_equal(key_frames(fcurve), np.arange(5, 61))
+        self.assertEqual(len(curves), sum(3 if self.rig.pose.bones[b].rotation_mode == 'ZXY' else 4
+                                          for b in baking.maps.target_bones(self.map)))
+
+    def test_world_directions_match_the_dancer(self):
+        self.bake()
+        frames = [1, 17, 40, 77, 120]
+        worst = worst_angle(self.scene, {k: "mixamorig:" + v for k, v in DANCER_TO_MIXAMO.items()},
+                            self.dancer, self.rig, frames)
+        print(f"mixamo: worst direction difference {worst:.2e} degrees")
+        self.assertLess(worst, DIRECTION_TOLERANCE)
+
+    def test_target_rest_keeps_the_t_pose_at_angle_zero(self):
+        self.map["rest"] = "target"
+        self.bake(frame_range=(1, 2), song_offset_seconds=0.0)
+        zero = np.zeros_like(self.degrees[:2])
+        baking.bake(self.rig, zero, self.map, fps=self.fps, action_name="Zero")
+        self.scene.frame_set(1)
+        arm = direction(self.rig, "mixamorig:LeftArm")
+        self.assertLess(arm.angle(Vector((1, 0, 0))), 1e-4)  # still the T-pose
+
+    def test_missing_bones_are_reported_one_by_one_and_nothing_is_written(self):
+        bpy.data.objects.remove(self.rig)
+        self.rig = build_mixamo_rig(skip=("LeftHand", "RightFoot"))
+        self.assertEqual(baking.missing_bones(self.rig, self.map), ["mixamorig:LeftHand", "mixamorig:RightFoot"])
+        before = snapshot()
+        with self.assertRaises(ValueError) as caught:
+            self.bake(push_to_nla=True, action_name="Never Written")
+        message = str(caught.exception)
+        self.assertIn("'mixamorig:LeftHand' is missing", message)
+        self.assertIn("'mixamorig:RightFoot' is missing", message)
+        self.assertIn("nothing was written", message)
+        self.assertEqual(snapshot(), before)
+
+    def test_bad_options_write_nothing(self):
+        before = snapshot()
+        for options in ({"frame_range": (1, 100000)}, {"song_offset_seconds": -1.0}, {"step": 0},
+                        {"simplify_error_degrees": -1.0}, {"action_name": ""}, {"fps": 0}):
+            with self.assertRaises(ValueError, msg=str(options)):
+                self.bake(**options)
+            self.assertEqual(snapshot(), before, str(options))
+        with self.assertRaises(ValueError):
+            baking.bake(self.rig, self.degrees[:, :30], self.map, fps=self.fps, action_name="X")
+        self.assertEqual(snapshot(), before)
+
+    def test_step_keeps_every_kth_frame_and_the_last(self):
+        action = self.bake(frame_range=(1, 50), step=4)
+        for fcurve in fcurves(self.rig, action).values():
+            np.testing.assert_array_equal(key_frames(fcurve), list(range(1, 50, 4)) + [50])
+
+    def test_simplify_stays_within_its_bound_at_every_frame(self):
+        bound = 1.0
+        full = self.bake(action_name="Full", frame_range=(1, 200))
+        reference = {}
+        for bone in baking.maps.target_bones(self.map):
+            reference[bone] = self.evaluate(full, bone, range(1, 201))
+        simple = self.bake(action_name="Simple", frame_range=(1, 200), simplify_error_degrees=bound)
+        total_keys = sum(len(fc.keyframe_points) for fc in fcurves(self.rig, simple).values())
+        full_keys = sum(len(fc.keyframe_points) for fc in fcurves(self.rig, full).values())
+        coarse = self.bake(action_name="Coarse", frame_range=(1, 200), simplify_error_degrees=5 * bound)
+        coarse_keys = sum(len(fc.keyframe_points) for fc in fcurves(self.rig, coarse).values())
+        print(f"simplify: {full_keys} keys every frame, {total_keys} within {bound} degree, "
+              f"{coarse_keys} within {5 * bound} degrees")
+        self.assertLess(total_keys, full_keys)
+        self.assertLess(coarse_keys, total_keys)
+        for bone, want in reference.items():
+            got = self.evaluate(simple, bone, range(1, 201))
+            if self.rig.pose.bones[bone].rotation_mode == 'QUATERNION':
+                for a, b in zip(want, got):
+                    angle = math.degrees(Quaternion(a).normalized().rotation_difference(
+                        Quaternion(b).normalized()).angle)
+                    self.assertLessEqual(angle, bound + 0.01, bone)
+            else:
+                self.assertLessEqual(math.degrees(np.max(np.abs(np.array(want) - np.array(got)))),
+                                     bound + 0.01, bone)
+
+    def evaluate(self, action, bone, frames):
+        curves = fcurves(self.rig, action)
+        mode = self.rig.pose.bones[bone].rotation_mode
+        path = 'pose.bones["{}"].{}'.format(bone, "rotation_quaternion" if mode == 'QUATERNION'
+                                             else "rotation_euler")
+        width = 4 if mode == 'QUATERNION' else 3
+        return [[curves[(path, i)].evaluate(f) for i in range(width)] for f in frames]
+
+    def test_song_offset_shifts_the_dance(self):
+        offset_frames = 12
+        self.bake(action_name="Late", frame_range=(1, 30), song_offset_seconds=offset_frames / self.fps)
+        late = self.evaluate(self.rig.animation_data.action, "mixamorig:LeftArm", [1, 10])
+        self.bake(action_name="Early", frame_range=(1, 60))
+        early = self.evaluate(self.rig.animation_data.action, "mixamorig:LeftArm",
+                              [1 + offset_frames, 10 + offset_frames])
+        np.testing.assert_allclose(late, early, atol=1e-5)
+
+    def test_push_to_nla_puts_the_action_on_a_track(self):
+        action = self.bake(action_name="Pushed", push_to_nla=True, frame_range=(1, 80))
+        anim = self.rig.animation_data
+        self.assertIsNone(anim.action)
+        tracks = [t for t in anim.nla_tracks if t.name == "Pushed"]
+        self.assertEqual(len(tracks), 1)
+        self.assertEqual(tracks[0].strips[0].action, action)
+        self.assertEqual(int(tracks[0].strips[0].frame_start), 1)
+        worst = worst_angle(self.scene, {k: "mixamorig:" + v for k, v in DANCER_TO_MIXAMO.items()},
+                            self.dancer, self.rig, [20, 60])
+        self.assertLess(worst, DIRECTION_TOLERANCE)
+
+    def test_preview_then_cancel_leaves_the_scene_as_it_was(self):
+        before = snapshot()
+        action = baking.start_preview(self.rig, self.degrees, self.map, fps=self.fps, action_name="Try")
+        self.assertEqual(self.rig.animation_data.action, action)
+        self.assertIsNotNone(baking.preview_of(self.rig))
+        # A second preview (other options) replaces the first; cancelling still goes back to before both.
+        again = baking.start_preview(self.rig, self.degrees, self.map, fps=self.fps, action_name="Try 2",
+                                     step=3)
+        self.assertIsNone(bpy.data.actions.get("Try (preview)"))
+        self.assertEqual(self.rig.animation_data.action, again)
+        self.assertTrue(baking.end_preview(self.rig))
+        self.assertEqual(snapshot(), before)
+        self.assertIsNone(bpy.data.actions.get("Try (preview)"))
+        self.assertFalse(baking.end_preview(self.rig))
+
+
+class RigifyTests(BakeScene, unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.rig = build_rigify_rig()
+        cls.map = baking.load_preset("rigify")
+        cls.action = baking.bake(cls.rig, cls.degrees, cls.map, fps=cls.fps, action_name="Rigify Dance",
+                                 frame_range=(1, 150))
+
+    def test_limbs_switched_to_fk_and_keyed(self):
+        curves = fcurves(self.rig, self.action)
+        for bone in ("upper_arm_parent.L", "upper_arm_parent.R", "thigh_parent.L", "thigh_parent.R"):
+            self.assertEqual(self.rig.pose.bones[bone]["IK_FK"], 1.0)
+            self.assertIn((f'pose.bones["{bone}"]["IK_FK"]', 0), curves)
+
+    def test_keys_for_every_mapped_bone_over_the_range(self):
+        curves = fcurves(self.rig, self.action)
+        for bone in baking.maps.target_bones(self.map):
+            for index in range(4):
+                fcurve = curves[(f'pose.bones["{bone}"].rotation_quaternion', index)]
+                np.testing.assert_array_equal(key_frames(fcurve), np.arange(1, 151))
+
+    def test_controls_and_deforming_chain_point_like_the_dancer(self):
+        frames = [1, 30, 75, 150]
+        controls = worst_angle(self.scene, DANCER_TO_RIGIFY, self.dancer, self.rig, frames)
+        chain = worst_angle(self.scene, DANCER_TO_RIGIFY_ORG, self.dancer, self.rig, frames)
+        print(f"rigify: worst direction difference {controls:.2e} (controls), {chain:.2e} (ORG chain) degrees")
+        self.assertLess(controls, RIGIFY_TOLERANCE)
+        self.assertLess(chain, RIGIFY_TOLERANCE)
+
+
+class DancerAndFilesTests(BakeScene, unittest.TestCase):
+    def test_the_dancer_preset_gives_a_dancer_rig_its_own_angles(self):
+        other = h.dancer_rigs()[3]
+        baking.bake(other, self.degrees, baking.load_preset("dancer"), fps=self.fps, action_name="Own")
+        keyed = h.keying.read_keys(other, h.state.channel_map())
+        # The same angles, except where a joint sits at 90 degrees of its middle Euler axis (the thighs'
+        # pitch limit): there the other two angles trade off (gimbal lock); the rotation is the same.
+        close = np.abs(keyed - self.degrees) < 2e-3
+        self.assertGreater(close.mean(), 0.99)
+        targets = h.keying.channels.channel_targets(h.state.channel_map())
+        worst = 0.0
+        for bone in dict.fromkeys(b for b, _axis in targets):
+            columns = [[j for j, (b, axis) in enumerate(targets) if b == bone and axis == a] for a in range(3)]
+            for frame in range(len(self.degrees)):
+                def euler(row):
+                    return Euler([math.radians(row[c[0]]) if c else 0.0 for c in columns], 'YXZ')
+                want, got = euler(self.degrees[frame]), euler(keyed[frame])
+                worst = max(worst, want.to_quaternion().rotation_difference(got.to_quaternion()).angle)
+        self.assertLess(math.degrees(worst), 0.01)
+
+    def test_preset_names(self):
+        self.assertEqual(baking.preset_names(), ["dancer", "rigify-metarig", "rigify", "mixamo"])
+        with self.assertRaises(ValueError):
+            baking.load_preset("maya")
+
+    def test_bone_map_files_round_trip(self):
+        with tempfile.TemporaryDirectory() as directory:
+            path = os.path.join(directory, "map.json")
+            for name in baking.preset_names():
+                baking.write_bone_map(path, baking.load_preset(name))
+                self.assertEqual(baking.read_bone_map(path), baking.load_preset(name))
+            # A bad map never replaces a good file, and leaves no temporary file behind.
+            bad = baking.load_preset("mixamo")
+            bad["channels"][3]["sign"] = 3
+            with self.assertRaises(ValueError) as caught:
+                baking.write_bone_map(path, bad)
+            self.assertIn("sign", str(caught.exception))
+            self.assertEqual(baking.read_bone_map(path), baking.load_preset("mixamo"))
+            self.assertEqual(os.listdir(directory), ["map.json"])
+            with open(path, "w") as handle:
+                handle.write("{ nope")
+            with self.assertRaises(ValueError) as caught:
+                baking.read_bone_map(path)
+            self.assertIn(path, str(caught.exception))
+
+    def test_custom_map_in_the_scene_round_trips_through_a_file(self):
+        settings = self.scene.dance_evolution_bake
+        map_rows.fill_settings(settings, baking.load_preset("rigify"))
+        settings.rows[4].sign = '-1'
+        settings.rows[5].bone = ""
+        settings.rows[12].min_degrees = -30.0
+        settings.map_name = "mine"
+        custom = map_rows.map_from_settings(settings)
+        self.assertIsNone(custom["channels"][5]["bone"])
+        with tempfile.TemporaryDirectory() as directory:
+            path = os.path.join(directory, "mine.json")
+            self.assertEqual(bpy.ops.dancevo.bone_map_save(filepath=path), {'FINISHED'})
+            settings.rows.clear()
+            self.assertEqual(bpy.ops.dancevo.bone_map_load(filepath=path), {'FINISHED'})
+        self.assertEqual(map_rows.map_from_settings(settings), custom)
+        self.assertEqual(settings.rows[4].sign, '-1')
+
+    def test_operators_bake_from_the_panel_settings(self):
+        settings = self.scene.dance_evolution_bake
+        rig = build_mixamo_rig("Mixamo Operator")
+        settings.target = rig
+        settings.preset = 'mixamo'
+        self.assertEqual(bpy.ops.dancevo.bone_map_fill(preset='mixamo'), {'FINISHED'})
+        self.assertEqual(bpy.ops.dancevo.bone_map_check(), {'FINISHED'})
+        settings.action_name = "From Panel"
+        settings.reduction = 'STEP'
+        settings.step = 5
+        self.assertEqual(bpy.ops.dancevo.bake_preview(), {'FINISHED'})
+        self.assertEqual(rig.animation_data.action.name, "From Panel (preview)")
+        self.assertEqual(bpy.ops.dancevo.bake_preview_cancel(), {'FINISHED'})
+        self.assertIsNone(rig.animation_data.action)
+        self.assertIsNone(bpy.data.actions.get("From Panel (preview)"))
+        self.assertEqual(bpy.ops.dancevo.bake_preview(), {'FINISHED'})
+        self.assertEqual(bpy.ops.dancevo.bake(), {'FINISHED'})  # straight from a preview
+        self.assertEqual(rig.animation_data.action.name, "From Panel")
+        self.assertIsNone(bpy.data.actions.get("From Panel (preview)"))
+        self.assertIsNone(baking.preview_of(rig))
+        # A map naming a bone the rig lacks: check and bake refuse (in the background an ERROR report
+        # raises RuntimeError), nothing written.
+        for row in settings.rows:
+            if row.bone == "mixamorig:Hips":
+                row.bone = "mixamorig:Pelvis"
+        before = snapshot()
+        with self.assertRaises(RuntimeError) as caught:
+            bpy.ops.dancevo.bone_map_check()
+        self.assertIn("mixamorig:Pelvis", str(caught.exception))
+        with self.assertRaises(RuntimeError) as caught:
+            bpy.ops.dancevo.bake()
+        self.assertIn("'mixamorig:Pelvis' is missing", str(caught.exception))
+        self.assertEqual(snapshot(), before)
