@@ -17,8 +17,13 @@ packages=(
   aubio-tools          # the onset detector our hearing is compared with
   blender              # the add-on's host (Debian 12: Blender 3.4.1 on Python 3.11)
   xvfb xauth xdotool   # a virtual display and mouse clicks for the add-on's window tests
+  ffmpeg               # `ffprobe`, an outside reader of the preview MP4 (tests/addon/test_pictures.py)
+  assimp-utils         # `assimp`, an outside reader of the exported FBX (tests/addon/test_export.py)
   "$@"
 )
+# node and npm run the Khronos glTF-Validator; a NodeSource nodejs brings its own npm.
+command -v node > /dev/null || packages+=(nodejs)
+command -v npm > /dev/null || packages+=(npm)
 
 missing=()
 for package in "${packages[@]}"; do
@@ -31,4 +36,14 @@ if ((${#missing[@]})); then
   [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The glTF-Validator, at the version pinned in tests/addon/validator/package-lock.json (not in git:
+# node_modules). Checked by its package.json, so nothing runs when it is there.
+validator=$(cd "$(dirname "$0")/.." && pwd)/tests/addon/validator
+wanted=$(sed -n 's/.*"gltf-validator": "\(.*\)".*/\1/p' "$validator/package.json")
+have=$(sed -n 's/^ *"version": "\(.*\)".*/\1/p' "$validator/node_modules/gltf-validator/package.json" 2>/dev/null || true)
+if [[ "$have" != "$wanted" ]]; then
+  echo "Installing gltf-validator $wanted into $validator/node_modules"
+  npm ci --prefix "$validator" --no-audit --no-fund --silent
 fi

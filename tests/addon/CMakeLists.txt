@@ -40,6 +40,8 @@ dancevo_blender_test(blender_operators test_operators.py)
 dancevo_blender_test(blender_operators_files test_operators_files.py)
 dancevo_blender_test(blender_compat test_compat.py)
 dancevo_blender_test(blender_baking test_baking.py)
+dancevo_blender_test(blender_export test_export.py)
+dancevo_blender_test(blender_farm test_farm.py)
 
 # Tests that need a window (the panels, the modal breeding tool): Blender under
 # a virtual X server. Every tests/addon/test_window*.py is one such test.

@@ -1,0 +1,270 @@
+"""The headless entry point: bake a saved dancer onto an armature of a .blend and write the results,
+for pipelines and render farms. No UI, one line per error, an exit code a job scheduler can act on.
+
+    blender -b SCENE.blend --addons dance_evolution --python-expr \
+        "import sys, dance_evolution.farm as f; sys.exit(f.main())" -- \
+        --dancer D.json --song S --armature NAME --map mixamo|FILE.json [--action NAME] [--frames A:B]
+        [--offset S] [--step K] [--simplify DEG] [--nla] [--blend OUT.blend] [--glb OUT.glb]
+        [--fbx OUT.fbx] [--contact-sheet OUT.png] [--preview OUT.mp4]
+
+(tools/farm-bake.sh runs exactly that with the packaged add-on.) The dancer is danced to the song by the
+core at the scene's frame rate (baking.dance_from_file), baked onto NAME through the bone map as the
+Action (default "<dancer file name> Dance") over the song (or --frames A:B; frame 1 is song time 0),
+then the song becomes the scene's sound strip and frame range, and the outputs are written, each
+atomically (a temporary file beside it, renamed over it when complete).
+
+Exit codes: 0 done; 2 usage (unknown or missing option, no output asked for); 3 bad input (dancer file,
+song, armature, bone map, a bone the map names that the armature lacks, frames); 4 failure while writing
+an output (unwritable folder, an exporter or render failing); 1 an unexpected error (a bug: traceback on
+stderr). Everything is checked before the scene changes, so a run with bad input writes nothing.
+"""
+
+import argparse
+import os
+import sys
+import traceback
+
+import bpy
+
+PROGRAM = "dancevo-farm"
+OK, BUG, USAGE, BAD_INPUT, WRITE_FAILED = 0, 1, 2, 3, 4
+
+
+class UsageError(Exception):
+    pass
+
+
+class BadInput(Exception):
+    pass
+
+
+class WriteFailed(Exception):
+    pass
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse would print usage and exit; we return our own code
+        raise UsageError(message)
+
+
+def parser():
+    p = _Parser(prog=PROGRAM, description="Bake a saved dancer onto an armature and export it.")
+    p.add_argument("--dancer", required=True, help="dancer file (.json) saved by the add-on or `dancevo`")
+    p.add_argument("--song", required=True, help="the song (WAV, FLAC, OGG, MP3 or MIDI)")
+    p.add_argument("--armature", required=True, help="name of the target armature object in the .blend")
+    p.add_argument("--map", required=True, help="a bone map preset name (e.g. mixamo) or a bone map .json")
+    p.add_argument("--action", help="name of the Action to write (default: '<dancer> Dance')")
+    p.add_argument("--frames", help="A:B, the scene frames to bake (default: the whole song)")
+    p.add_argument("--offset", type=float, default=0.0, help="song seconds at frame 1 (default 0)")
+    p.add_argument("--step", type=int, default=1, help="keep every K-th frame (default 1)")
+    p.add_argument("--simplify", type=float, default=0.0, help="simplify curves to this error in degrees")
+    p.add_argument("--nla", action="store_true", help="push the Action to the armature's NLA")
+    p.add_argument("--blend", help="write the .blend with the Action here")
+    p.add_argument("--glb", help="write a glTF binary of the armature and its skinned meshes")
+    p.add_argument("--fbx", help="write an FBX of the armature and its skinned meshes")
+    p.add_argument("--contact-sheet", dest="contact_sheet", help="write the PICTURES contact sheet (PNG)")
+    p.add_argument("--preview", help="write a Workbench preview with the song (MP4)")
+    return p
+
+
+OUTPUTS = ("blend", "glb", "fbx", "contact_sheet", "preview")
+
+
+def parse(argv):
+    options = parser().parse_args(argv)
+    if not any(getattr(options, name) for name in OUTPUTS):
+        raise UsageError("nothing to write: give at least one of --blend, --glb, --fbx, --contact-sheet, "
+                         "--preview")
+    if options.frames is not None:
+        try:
+            first, last = (int(part) for part in options.frames.split(":"))
+        except ValueError:
+            raise UsageError(f"--frames {options.frames!r}: expected A:B, two whole frame numbers") from None
+        options.frames = (first, last)
+    return options
+
+
+def script_arguments(argv=None):
+    """The arguments after Blender's own, i.e. after the first "--" (all of argv when given)."""
+    if argv is not None:
+        return list(argv)
+    return sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+
+
+def main(argv=None):
+    """Run a farm job; returns the exit code (and prints one line per error on stderr)."""
+    try:
+        options = parse(script_arguments(argv))
+        for line in run(options):
+            print(f"{PROGRAM}: {line}")
+        sys.stdout.flush()
+        return OK
+    except SystemExit as done:  # --help
+        return done.code if isinstance(done.code, int) else USAGE
+    except UsageError as error:
+        print(f"{PROGRAM}: usage error: {error} (see --help)", file=sys.stderr)
+        return USAGE
+    except BadInput as error:
+        _print_lines(error)
+        return BAD_INPUT
+    except WriteFailed as error:
+        _print_lines(error)
+        return WRITE_FAILED
+    except Exception:  # a bug: the traceback helps whoever reads the job's log
+        traceback.print_exc()
+        print(f"{PROGRAM}: unexpected error (a bug; traceback above)", file=sys.stderr)
+        return BUG
+
+
+def _print_lines(error):
+    for line in str(error).splitlines() or ["(no message)"]:
+        print(f"{PROGRAM}: error: {line}", file=sys.stderr)
+    sys.stderr.flush()
+
+
+def absolute(path):
+    return os.path.abspath(bpy.path.abspath(path))
+
+
+PREVIEW_SECONDS = 4.0  # a Workbench frame costs about 0.3 s: preview a stretch, not the song
+
+
+def _output_paths(options):
+    """{option: absolute path} of the outputs asked for, each with the right extension and a folder
+    that can be written (else WriteFailed, one line per output)."""
+    from .export import atomic
+    extensions = {"blend": ".blend", "glb": ".glb", "fbx": ".fbx", "contact_sheet": ".png", "preview": ".mp4"}
+    paths, problems = {}, []
+    for name in OUTPUTS:
+        value = getattr(options, name)
+        if not value:
+            continue
+        path = absolute(value)
+        if os.path.splitext(path)[1].lower() != extensions[name]:
+            problems.append(f"{path}: --{name.replace('_', '-')} needs a file name ending in {extensions[name]}")
+            continue
+        try:
+            atomic.check_writable_folder(path)
+        except ValueError as error:
+            problems.append(str(error))
+        paths[name] = path
+    if problems:
+        raise WriteFailed("\n".join(problems))
+    return paths
+
+
+def _bone_map(baking, name):
+    if name in baking.preset_names():
+        return baking.load_preset(name)
+    path = absolute(name)
+    if not os.path.isfile(path):
+        raise BadInput(f"{path}: no such bone map file, and {name!r} is not a preset "
+                       f"({', '.join(baking.preset_names())})")
+    try:
+        return baking.read_bone_map(path)
+    except ValueError as error:
+        raise BadInput(str(error)) from None
+
+
+def _check_inputs(options, scene):
+    """The dancer and song files, the armature, the bone map and its bones: every problem, one a line."""
+    from . import baking
+    problems = []
+    for what, value in (("dancer file", options.dancer), ("song", options.song)):
+        if not os.path.isfile(absolute(value)):
+            problems.append(f"{absolute(value)}: no such {what}")
+    scene_file = bpy.data.filepath or f"scene '{scene.name}'"
+    target = bpy.data.objects.get(options.armature)
+    if target is None or target.type != 'ARMATURE':
+        kind = "" if target is None else f" ({target.name!r} is a {target.type.lower()})"
+        problems.append(f"{scene_file}: no armature object named {options.armature!r}{kind}")
+        target = None
+    try:
+        bone_map = _bone_map(baking, options.map)
+    except BadInput as error:
+        problems.append(str(error))
+        bone_map = None
+    if target is not None and bone_map is not None:
+        label = options.map if options.map in baking.preset_names() else absolute(options.map)
+        problems += [f"{scene_file}: armature {target.name!r} has no bone {bone!r} (named by the bone map "
+                     f"{label})" for bone in baking.missing_bones(target, bone_map)]
+    if options.step < 1:
+        problems.append(f"--step {options.step}: keep every K-th frame needs K >= 1")
+    if not options.simplify >= 0.0:
+        problems.append(f"--simplify {options.simplify}: the error bound must be >= 0 degrees")
+    if options.frames is not None and not 1 <= options.frames[0] <= options.frames[1]:
+        problems.append(f"--frames {options.frames[0]}:{options.frames[1]}: need 1 <= A <= B")
+    if options.contact_sheet or options.preview:
+        try:
+            from .pictures import checks
+            checks.dancers_and_song(scene)
+        except ImportError:
+            problems.append("--contact-sheet/--preview: this add-on has no pictures module")
+        except ValueError as error:
+            problems.append(f"{scene_file}: --contact-sheet/--preview picture the scene's five dancers: {error}")
+    if problems:
+        raise BadInput("\n".join(problems))
+    return target, bone_map
+
+
+def _save_blend(path):
+    """save_as_mainfile(copy=True) to a temporary name beside `path`, then rename it over `path`."""
+    from .export import atomic
+    with atomic.atomic_output(path) as temporary:
+        os.remove(temporary)  # Blender would keep the empty file as a ".blend1" backup
+        if 'FINISHED' not in bpy.ops.wm.save_as_mainfile(filepath=temporary, copy=True):
+            raise ValueError(f"{path}: Blender did not save the file")
+
+
+def _write(name, path, action):
+    try:
+        action()
+    except (ValueError, RuntimeError, OSError) as error:
+        message = str(error)
+        raise WriteFailed(message if path in message else f"{path}: {message}") from None
+    return f"wrote {path}"
+
+
+def run(options):
+    """Check, dance, bake, write. Returns the lines to print (what was written)."""
+    from . import baking, export
+    from . import scene as dance_scene
+    scene = bpy.context.scene
+    target, bone_map = _check_inputs(options, scene)
+    paths = _output_paths(options)
+    dancer, song = absolute(options.dancer), absolute(options.song)
+    fps = dance_scene.scene_fps(scene)
+    try:
+        degrees = baking.dance_from_file(dancer, song, fps)
+        frames = int(degrees.shape[0])
+        strip = dance_scene.set_song(scene, song, frames / fps)["strip"]
+        name = options.action or f"{os.path.splitext(os.path.basename(dancer))[0]} Dance"
+        action = baking.bake(target, degrees, bone_map, fps=fps, action_name=name, frame_start=1,
+                             frame_range=options.frames, song_offset_seconds=options.offset,
+                             step=options.step, simplify_error_degrees=options.simplify,
+                             push_to_nla=options.nla)
+    except ValueError as error:
+        raise BadInput(str(error)) from None
+    if strip is not None and options.offset:
+        strip.frame_start = 1 - round(options.offset * fps)  # the music at frame 1 is song time `offset`
+    # The baked keys' span: the whole song from frame 1, less what --offset skips, or --frames.
+    start, end = options.frames or (round(action.frame_range[0]), round(action.frame_range[1]))
+    scene.frame_start, scene.frame_end = start, end
+    lines = [f"baked {dancer} onto {target.name!r} as action {action.name!r}, frames {start}..{end} "
+             f"at {fps:g} fps"]
+    if "glb" in paths:
+        lines.append(_write("glb", paths["glb"], lambda: export.export_glb([target], paths["glb"], start, end)))
+    if "fbx" in paths:
+        lines.append(_write("fbx", paths["fbx"], lambda: export.export_fbx(target, paths["fbx"], start, end)))
+    if "contact_sheet" in paths or "preview" in paths:
+        from . import pictures
+        if "contact_sheet" in paths:
+            lines.append(_write("contact_sheet", paths["contact_sheet"],
+                                lambda: pictures.contact_sheet(scene, paths["contact_sheet"])))
+        if "preview" in paths:
+            seconds = min(PREVIEW_SECONDS, frames / fps)
+            lines.append(_write("preview", paths["preview"],
+                                lambda: pictures.preview_mp4(scene, paths["preview"], 0.0, seconds)))
+    if "blend" in paths:  # last, so that it holds the scene exactly as exported
+        lines.append(_write("blend", paths["blend"], lambda: _save_blend(paths["blend"])))
+    return lines

@@ -1,0 +1,69 @@
+"""The outside tools the export tests run: the Khronos glTF-Validator (node, tests/addon/validator/),
+assimp (Debian's assimp-utils), and fresh Blenders that import an exported file again (this machine's,
+or Blender 5.2 in the Debian sid chroot of tools/blender-chroot.sh). No TestCase here.
+"""
+
+import json
+import os
+import shutil
+import subprocess
+
+import export_helpers as e
+import test_operators_helpers as h
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+VALIDATE_JS = os.path.join(HERE, "validator", "validate.js")
+INSTALL_HINT = "run tools/install-deps.sh, which installs node, assimp-utils and the validator"
+
+
+def validator_report(path):
+    if not os.path.isdir(os.path.join(HERE, "validator", "node_modules", "gltf-validator")):
+        raise AssertionError(f"the glTF-Validator is not installed in {HERE}/validator: {INSTALL_HINT}")
+    run = subprocess.run(["node", VALIDATE_JS, path], capture_output=True, text=True, timeout=300)
+    if run.returncode not in (0, 1):
+        raise AssertionError(f"the validator did not run on {path}: {run.stderr}")
+    return json.loads(run.stdout)
+
+
+def assimp_animation(path, folder):
+    """assimp's reading of an FBX, as its own JSON export ("assjson"): the list of animations."""
+    if shutil.which("assimp") is None:
+        raise AssertionError(f"assimp is not installed: {INSTALL_HINT}")
+    out = os.path.join(folder, os.path.basename(path) + ".assjson")
+    run = subprocess.run(["assimp", "export", path, out, "-fassjson"], capture_output=True, text=True,
+                         timeout=300)
+    if run.returncode != 0:
+        raise AssertionError(f"assimp could not read {path}: {run.stdout[-2000:]} {run.stderr[-2000:]}")
+    with open(out) as handle:
+        return json.load(handle)["animations"]
+
+
+CHROOT = os.path.join(os.environ.get("DANCEVO_CHROOT_CACHE", "/var/cache/dancevo-chroots"), "sid")
+
+
+def reimport(kind, path, frames, folder, fps, in_chroot=False):
+    """Import `path` into a fresh Blender (a subprocess, without the add-on) and read its poses at the
+    exported `frames`; fps: (render.fps, fps_base). With in_chroot, Debian sid's Blender 5.2
+    (tools/blender-chroot.sh: the project at /src, `folder` at /out). Blender's glTF importer puts time t
+    at frame t * fps, and the .glb has song time 0 (exported frame 1) at t = 0: so exported frame f is
+    imported frame f - 1. FBX keeps frame numbers (imported with anim_offset=0)."""
+    shift = -1 if kind == "glb" else 0
+    out = os.path.join(folder, f"reimport-{os.path.basename(path)}.json")
+    if in_chroot:
+        shutil.copy(path, folder)
+        script = e.REIMPORT_SCRIPT.format(helpers_dir="/src/tests/addon", kind=kind, fps=fps, frames=list(frames),
+                                          path="/out/" + os.path.basename(path), out="/out/" + os.path.basename(out),
+                                          shift=shift)
+        with open(os.path.join(folder, "reimport.py"), "w") as handle:
+            handle.write(script)
+        run = subprocess.run([os.path.join(h.ROOT, "tools", "blender-chroot.sh"), "blender", "sid", "--python",
+                              "/out/reimport.py"], capture_output=True, text=True, timeout=600,
+                             env=dict(os.environ, DANCEVO_CHROOT_OUTPUT=folder))
+    else:
+        script = e.REIMPORT_SCRIPT.format(helpers_dir=HERE, kind=kind, path=path, frames=list(frames), out=out,
+                                          fps=fps, shift=shift)
+        run = h.run_blender(script)
+    if run.returncode != 0 or not os.path.exists(out):
+        raise AssertionError(f"the re-import of {path} failed: {run.stdout[-3000:]} {run.stderr[-3000:]}")
+    with open(out) as handle:
+        return json.load(handle)
