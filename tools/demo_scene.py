@@ -4,10 +4,10 @@
     blender -b --factory-startup --python tools/demo_scene.py -- --preview DIR   # no display: renders
 
 With a window it opens the 3D View through the camera with the sidebar shown and starts playback
-(music and dance in sync). In background mode it renders a short preview instead: SECONDS (default 4)
-of Workbench frames at 640x360 into DIR/preview.mp4 with the song's audio, plus a still of the middle
-frame as DIR/preview.png; if the video cannot be written it makes DIR/contact_sheet.png (the five
-dancers at a few moments) instead. It prints the paths it wrote.
+(music and dance in sync). In background mode it renders a short preview instead, with the add-on's
+own pictures (dance_evolution.pictures): SECONDS (default 4) of Workbench frames at 640x360 into
+DIR/preview.mp4 with the song's audio; if the video cannot be written it makes DIR/contact_sheet.png
+(the five dancers at a few moments) instead. It prints the paths it wrote.
 
 The add-on is found where tools/install-addon.sh installed it (Blender's user scripts), else in
 DANCEVO_ADDON_DIR (default build/addon, the packaged build).
@@ -23,7 +23,6 @@ import bpy
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 DEFAULT_SONG = os.path.join(ROOT, "samples", "demo_dnb.wav")
-SHEET_MOMENTS = 4  # rows of the contact sheet
 
 
 def parse_args():
@@ -103,81 +102,20 @@ def show_and_play(args):
 # -- without a display --------------------------------------------------------------------------
 
 def render_preview(args):
+    """The add-on's own pictures (dance_evolution.pictures): the preview MP4, else a contact sheet."""
+    from dance_evolution import pictures, state
     clear_factory_objects()
     scene = make_population(args)
     out = os.path.abspath(args.preview)
     os.makedirs(out, exist_ok=True)
-    render = scene.render
-    render.resolution_x, render.resolution_y, render.resolution_percentage = 640, 360, 100
-    fps = render.fps / render.fps_base
-    last = min(scene.frame_end, scene.frame_start + round(args.seconds * fps) - 1)
-    scene.frame_end = last
-    middle = (scene.frame_start + last) // 2
-    still = os.path.join(out, "preview.png")
-    render_still(scene, middle, still)
-    print(f"demo: a still of frame {middle}: {still}")
-    video = os.path.join(out, "preview.mp4")
-    scene.display.render_aa = 'FXAA'  # about half the time of 8 samples a frame; fine for a preview
+    seconds = min(args.seconds, state.heard_song(scene).seconds)  # a preview inside the song
     try:
-        render_video(scene, video)
-        print(f"demo: the preview ({args.seconds:g} s with the song): {video}")
-    except (RuntimeError, TypeError, ValueError) as error:
+        video, per_frame = pictures.preview_mp4(scene, os.path.join(out, "preview.mp4"), 0.0, seconds)
+        print(f"demo: the preview ({seconds:g} s with the song, {per_frame:.2f} s a frame): {video}")
+    except ValueError as error:  # e.g. a Blender without FFmpeg
         print(f"demo: no video ({error}); making a contact sheet instead", file=sys.stderr)
-        sheet = os.path.join(out, "contact_sheet.png")
-        contact_sheet(scene, sheet)
-        print(f"demo: the contact sheet: {sheet}")
-
-
-def render_still(scene, frame, path):
-    scene.frame_set(frame)
-    settings = scene.render.image_settings
-    settings.file_format = 'PNG'
-    scene.render.filepath = path
-    bpy.ops.render.render(write_still=True)
-
-
-def render_video(scene, path):
-    if os.path.exists(path):
-        os.remove(path)
-    render = scene.render
-    settings = render.image_settings
-    if hasattr(settings, "media_type"):  # Blender 5.x: choose video before the container
-        settings.media_type = 'VIDEO'
-    settings.file_format = 'FFMPEG'
-    render.ffmpeg.format = 'MPEG4'
-    render.ffmpeg.codec = 'H264'
-    render.ffmpeg.constant_rate_factor = 'MEDIUM'
-    render.ffmpeg.audio_codec = 'AAC'
-    render.ffmpeg.audio_bitrate = 192
-    render.filepath = path
-    render.use_file_extension = False
-    bpy.ops.render.render(animation=True)
-    if not os.path.isfile(path) or os.path.getsize(path) == 0:
-        raise RuntimeError(f"Blender wrote no video to {path}")
-
-
-def contact_sheet(scene, path, moments=SHEET_MOMENTS):
-    """Stills at a few moments of the preview, stacked top to bottom into one PNG."""
-    import numpy as np
-    # Evenly spread, leaving out frame 1 (song time 0), where every dancer still stands in its rest pose.
-    frames = np.linspace(scene.frame_start, scene.frame_end, moments + 1)[1:].round().astype(int)
-    rows = []
-    for frame in frames:
-        still = f"{path}.frame{frame}.png"
-        render_still(scene, int(frame), still)
-        image = bpy.data.images.load(still)
-        width, height = image.size
-        pixels = np.empty(width * height * 4, dtype=np.float32)
-        image.pixels.foreach_get(pixels)
-        rows.append(pixels.reshape(height, width, 4))
-        bpy.data.images.remove(image)
-        os.remove(still)
-    sheet = np.concatenate(rows[::-1], axis=0)  # images are stored bottom row first
-    image = bpy.data.images.new("Dance Evolution contact sheet", sheet.shape[1], sheet.shape[0], alpha=True)
-    image.pixels.foreach_set(sheet.ravel())
-    image.filepath_raw = path
-    image.file_format = 'PNG'
-    image.save()
+        sheet, per_cell = pictures.contact_sheet_timed(scene, os.path.join(out, "contact_sheet.png"))
+        print(f"demo: the contact sheet ({per_cell:.2f} s a render): {sheet}")
 
 
 def main():

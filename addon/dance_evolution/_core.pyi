@@ -79,6 +79,15 @@ class Choreographer:
                 out: Optional[np.ndarray] = None) -> np.ndarray: ...   # float64 (5, frames, 34) degrees
     def perform_dancer(self, dancer_json: str, song: Song, fps: float) -> np.ndarray: ...  # (frames, 34)
 
+# Pictures (cpp/figures, cpp/bindings/figure_bindings.cpp): uint8 RGBA arrays (height, width, 4),
+# rows top to bottom. The stretch is in seconds (None: the song's start / end; an end past the song's
+# is cut); a stretch outside the song, or an audio Song heard without traces=True, raises ValueError.
+def figure2(song: Song, from_seconds: Optional[float] = None, to_seconds: Optional[float] = None,
+            hearing: HearingParams = ..., title: str = "") -> np.ndarray: ...   # the paper's Figure 2
+def figure2_png(song: Song, from_seconds: Optional[float] = None, to_seconds: Optional[float] = None,
+                hearing: HearingParams = ..., title: str = "") -> bytes: ...
+def draw_label(text: str, width: int, height: int) -> np.ndarray: ...   # white text on near-black
+def encode_png(rgba: np.ndarray) -> bytes: ...
 
 # Baking onto other rigs (cpp/motion/bone_map*, retarget*; cpp/bindings/retarget_bindings.cpp).
 # Bone maps are "dancevo-bone-map" v1 JSON texts (cpp/motion/BONE_MAPS.md).

@@ -142,3 +142,10 @@ def all_sequencer_strips(scene):
         return []
     strips = getattr(editor, "strips_all", None)
     return list(strips if strips is not None else editor.sequences_all)
+
+
+def choose_media_type(image_settings, media_type):
+    """Blender 5.x: say 'IMAGE' or 'VIDEO' before choosing a file format (the formats offered depend on
+    it); earlier versions have no media type and offer every format at once."""
+    if hasattr(image_settings, "media_type"):
+        image_settings.media_type = media_type

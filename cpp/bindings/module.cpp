@@ -15,4 +15,5 @@ PYBIND11_MODULE(_core, m) {
   dancevo::bindings::bind_population(m);
   dancevo::bindings::bind_dance(m);
   dancevo::bindings::bind_retarget(m);
+  dancevo::bindings::bind_figures(m);
 }

@@ -8,5 +8,6 @@ void bind_hearing(pybind11::module_& m);
 void bind_population(pybind11::module_& m);
 void bind_dance(pybind11::module_& m);
 void bind_retarget(pybind11::module_& m);
+void bind_figures(pybind11::module_& m);
 
 }  // namespace dancevo::bindings

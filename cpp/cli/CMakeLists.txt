@@ -3,13 +3,12 @@
 dancevo_library(cli_commands
   hearing_options.cpp
   matrix_csv.cpp
-  figure2.cpp
   subprocess.cpp
   pulses_command.cpp
   eval_onsets_command.cpp
   population_commands.cpp
   dancer_commands.cpp)
-target_link_libraries(dancevo_cli_commands PUBLIC dancevo_core CLI11::CLI11 PRIVATE PkgConfig::CAIRO)
+target_link_libraries(dancevo_cli_commands PUBLIC dancevo_core CLI11::CLI11)
 
 add_executable(dancevo main.cpp)
 target_link_libraries(dancevo PRIVATE dancevo_cli_commands dancevo_warnings)

@@ -42,6 +42,7 @@ dancevo_blender_test(blender_compat test_compat.py)
 dancevo_blender_test(blender_baking test_baking.py)
 dancevo_blender_test(blender_export test_export.py)
 dancevo_blender_test(blender_farm test_farm.py)
+dancevo_blender_test(blender_pictures test_pictures.py)
 
 # Tests that need a window (the panels, the modal breeding tool): Blender under
 # a virtual X server. Every tests/addon/test_window*.py is one such test.

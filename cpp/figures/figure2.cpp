@@ -1,4 +1,4 @@
-#include "cli/figure2.hpp"
+#include "figures/figure2.hpp"
 
 #include <cairo.h>
 
@@ -7,21 +7,20 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "figures/cairo_canvas.hpp"
 
-namespace dancevo::cli {
+namespace dancevo::figures {
 
 namespace {
 
 constexpr double kWidth = 1400;
 constexpr double kLeft = 110, kRight = 20, kTop = 50, kLaneHeight = 18, kRowGap = 60;
-
-using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 
 // A value of one input at one step, already scaled to [0, 1] for its lane.
 using LaneValue = std::function<double(std::size_t step, std::size_t input)>;
@@ -113,12 +112,16 @@ LaneValue energy_lanes(const InputMatrix& pulses, const audio::PulseTraces& trac
 
 }  // namespace
 
-void write_figure2_png(const std::filesystem::path& png, const InputMatrix& pulses,
-                       const audio::PulseTraces& traces, double beta, Stretch stretch,
-                       const std::string& title) {
+Picture draw_figure2(const InputMatrix& pulses, const audio::PulseTraces& traces, double beta,
+                     Stretch stretch, const std::string& title) {
   const std::size_t lanes = pulses.channels();
+  if (stretch.end_step > pulses.steps() || stretch.first_step >= stretch.end_step)
+    throw std::invalid_argument("the stretch of steps " + std::to_string(stretch.first_step) +
+                                " to " + std::to_string(stretch.end_step) +
+                                " is not inside the song's " + std::to_string(pulses.steps()));
   std::vector<Row> rows;
-  const bool has_traces = traces.energy.size() == pulses.values.size() && !pulses.values.empty();
+  const bool has_traces = traces.energy.size() == pulses.values.size() &&
+                          traces.ratio.size() == pulses.values.size() && !pulses.values.empty();
   if (has_traces) {
     rows.push_back({"Energy per input (dB, each lane scaled to its own range)",
                     energy_lanes(pulses, traces, stretch)});
@@ -134,30 +137,32 @@ void write_figure2_png(const std::filesystem::path& png, const InputMatrix& puls
 
   const double row_height = static_cast<double>(lanes + 1) * kLaneHeight + kRowGap;
   const double height = kTop + static_cast<double>(rows.size()) * row_height + 30;
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(kWidth),
-                                             static_cast<int>(height)),
-                  &cairo_surface_destroy);
-  Context cr(cairo_create(surface.get()), &cairo_destroy);
-  cairo_set_source_rgb(cr.get(), 1, 1, 1);
-  cairo_paint(cr.get());
-  cairo_set_source_rgb(cr.get(), 0, 0, 0);
-  cairo_select_font_face(cr.get(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  draw_text(cr.get(), kLeft, 24, title, 16);
+  Canvas canvas(static_cast<int>(kWidth), static_cast<int>(height));
+  cairo_t* cr = canvas.cr();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  draw_text(cr, kLeft, 24, title, 16);
   double top = kTop + 10;
   for (const Row& row : rows) {
-    const double bottom = draw_row(cr.get(), top, row, pulses, stretch);
-    draw_time_axis(cr.get(), bottom, pulses, stretch);
+    const double bottom = draw_row(cr, top, row, pulses, stretch);
+    draw_time_axis(cr, bottom, pulses, stretch);
     top += row_height;
   }
+  return canvas.picture();
+}
 
+void write_figure2_png(const std::filesystem::path& png, const InputMatrix& pulses,
+                       const audio::PulseTraces& traces, double beta, Stretch stretch,
+                       const std::string& title) {
   std::string bytes;
-  const auto sink = [](void* closure, const unsigned char* data, unsigned int length) {
-    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-    return CAIRO_STATUS_SUCCESS;
-  };
-  if (cairo_surface_write_to_png_stream(surface.get(), sink, &bytes) != CAIRO_STATUS_SUCCESS)
-    throw InputError(png, "the picture could not be encoded");
+  try {
+    bytes = encode_png(draw_figure2(pulses, traces, beta, stretch, title));
+  } catch (const std::runtime_error& error) {
+    throw InputError(png, error.what());
+  }
   write_file_atomically(png, bytes);
 }
 
-}  // namespace dancevo::cli
+}  // namespace dancevo::figures

@@ -1,0 +1,33 @@
+"""Pictures of the dancers and of what they hear, for the animator and for farm jobs.
+
+Public API (the contract in /tmp/dancevo/bake_api.md; every function validates all its input first and
+raises ValueError naming the object or file and the problem, leaving the scene as it was):
+- contact_sheet(scene, path, times_seconds=None) -> path: a PNG grid, one row per moment of the song
+  (default: SHEET_MOMENTS moments spread over the song), one column per dancer (1 to 5), each cell a
+  Workbench render of that dancer alone, framed by its own camera, captioned "Dancer N · T s".
+  contact_sheet_timed: the same, returning (path, seconds per render); default_times(song, moments).
+- preview_mp4(scene, path, start_seconds, seconds) -> (path, seconds_per_frame): H.264 video with the
+  song's audio (AAC; a scene without an unmuted sound strip, e.g. a MIDI song, gets no audio track),
+  Workbench, PREVIEW_SIZE pixels, through the scene's camera. seconds_per_frame is measured: the
+  render's wall time / frames.
+- pulses_image(scene, from_seconds, to_seconds) -> bpy.types.Image: the paper's Figure 2 (energies,
+  ratios, pulses) of the population's song over the stretch, drawn by the core. show_image(image)
+  puts it in every open Image Editor.
+
+Nothing is left behind: every render setting, the camera, the frame and the objects' visibility are
+restored exactly afterwards (keep.py); renders go to a private temporary folder that is removed (only
+Blender's own "Render Result" image stays, as after any render); files are written under a temporary
+name in the target's folder, then renamed over it. The pulses image is a generated image PACKED into the
+.blend with a fake user (PULSES_IMAGE_NAME, about 0.5 MB for 16 inputs): saved with the file, never
+written beside it; drawing it again for another stretch replaces its pixels.
+"""
+
+from .contact_sheet import (CELL_SIZE, LABEL_HEIGHT, SHEET_MOMENTS, contact_sheet, contact_sheet_timed,
+                            default_times)
+from .preview import PREVIEW_SIZE, preview_mp4
+from .pulses import PULSES_IMAGE_NAME, pulses_image, show_image
+
+__all__ = [
+    "CELL_SIZE", "LABEL_HEIGHT", "PREVIEW_SIZE", "PULSES_IMAGE_NAME", "SHEET_MOMENTS", "contact_sheet",
+    "contact_sheet_timed", "default_times", "preview_mp4", "pulses_image", "show_image",
+]

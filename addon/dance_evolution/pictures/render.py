@@ -1,0 +1,72 @@
+"""Workbench renders into numpy, and files written atomically."""
+
+import os
+import tempfile
+
+import bpy
+import numpy as np
+
+from .. import compat
+
+
+def use_workbench(scene, width, height, antialiasing):
+    """Workbench at exactly width x height pixels (the caller restores the scene: keep.py)."""
+    render = scene.render
+    render.engine = 'BLENDER_WORKBENCH'
+    render.resolution_x, render.resolution_y = width, height
+    render.resolution_percentage = 100
+    render.pixel_aspect_x = render.pixel_aspect_y = 1.0
+    render.use_border = False
+    scene.display.render_aa = antialiasing
+
+
+def render_still(scene, frame, folder):
+    """Render `frame` of `scene` through its camera: uint8 RGBA (height, width, 4), top row first.
+
+    Blender cannot hand a background render's pixels to Python (the Render Result has none there), so
+    the still goes through a PNG in `folder` (a private temporary folder), read back and deleted.
+    """
+    scene.frame_set(frame)
+    settings = scene.render.image_settings
+    compat.choose_media_type(settings, 'IMAGE')
+    settings.file_format = 'PNG'
+    settings.color_mode = 'RGBA'
+    settings.color_depth = '8'
+    path = os.path.join(folder, f"frame{frame}.png")
+    scene.render.filepath = path
+    scene.render.use_file_extension = False
+    bpy.ops.render.render(write_still=True, scene=scene.name)
+    image = bpy.data.images.load(path)
+    try:
+        width, height = image.size
+        pixels = np.empty(width * height * 4, dtype=np.float32)
+        image.pixels.foreach_get(pixels)  # a byte image: the file's values / 255, bottom row first
+    finally:
+        bpy.data.images.remove(image)
+        os.remove(path)
+    return np.flipud((pixels.reshape(height, width, 4) * 255.0 + 0.5).astype(np.uint8))
+
+
+def temporary_path(path):
+    """A name beside `path` (same folder, so that the rename is atomic) that nothing else uses."""
+    folder, name = os.path.split(path)
+    stem, extension = os.path.splitext(name)
+    handle, temporary = tempfile.mkstemp(prefix=f".{stem}.", suffix=f".tmp{extension}", dir=folder)
+    os.close(handle)
+    # mkstemp makes a private file (0600); the picture gets the mode any new file would (umask).
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(temporary, 0o666 & ~umask)
+    return temporary
+
+
+def write_atomically(path, data):
+    temporary = temporary_path(path)
+    try:
+        with open(temporary, "wb") as handle:
+            handle.write(data)
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+        raise
