@@ -3,8 +3,8 @@
 # (Blender 5.x, Python 3.14) in debootstrap chroots, the compiled core built against each one's
 # own Python, and Blender run headless inside.
 #
-#   tools/blender-chroot.sh setup SUITE         debootstrap, Blender, software GL, compiler
-#                                               (each step once)
+#   tools/blender-chroot.sh setup SUITE         debootstrap, Blender, software GL, compiler, the
+#                                               tests' outside tools (each step once)
 #   tools/blender-chroot.sh build SUITE         configure + build _core and the packaged add-on
 #   tools/blender-chroot.sh run SUITE CMD...    run CMD in the chroot (project at /src, read-only;
 #                                               ../shared at /shared; $DANCEVO_CHROOT_OUTPUT at /out)
@@ -39,6 +39,8 @@ blender_packages=(blender python3-numpy)
 extension_packages=(python3-cattr python3-requests)
 # Rendering without a GPU (Workbench, from 4.x on, goes through EGL): Mesa's software renderer.
 render_packages=(libegl1 libegl-mesa0 libgl1-mesa-dri libgl1 libopengl0)
+# The outside tools the add-on's tests check exported files with (as tools/install-deps.sh on the host).
+test_packages=(assimp-utils ffmpeg nodejs)
 build_packages=(build-essential cmake ninja-build pkg-config pybind11-dev python3-dev
   libsndfile1-dev libsoxr-dev libkissfft-dev nlohmann-json3-dev libcli11-dev libcairo2-dev)
 
@@ -63,6 +65,7 @@ suite_packages() {
   if [[ $suite == bullseye ]]; then
     extension_packages=()
     build_packages=()
+    test_packages=()
   fi
 }
 
@@ -75,6 +78,7 @@ step_key() {
     blender) echo "${blender_packages[*]} ${extension_packages[*]}" ;;
     render) echo "${render_packages[*]}" ;;
     compiler) echo "${build_packages[*]}" ;;
+    tools) echo "${test_packages[*]}" ;;
   esac
 }
 has_stamp() { [[ -e $(stamp_dir)/$1.done ]] && [[ $(sed -n 2p "$(stamp_dir)/$1.done") == "$(step_key "$1")" ]]; }
@@ -220,6 +224,12 @@ install_render() {
   [[ -e $chroot/etc/mtab ]] || ln -s ../proc/self/mounts "$chroot/etc/mtab"
 }
 
+install_tools() {
+  ((${#test_packages[@]} > 0)) || return 0
+  apt_update
+  apt_install "${test_packages[@]}"
+}
+
 install_compiler() {
   ((${#build_packages[@]} > 0)) || return 0
   apt_update
@@ -228,7 +238,7 @@ install_compiler() {
 
 setup() {
   if [[ -d $chroot ]] && has_stamp bootstrap && has_stamp blender && has_stamp render \
-    && has_stamp compiler; then
+    && has_stamp compiler && has_stamp tools; then
     say "all set up in $chroot ($(disk_of "$chroot")): nothing to do"
     return 0
   fi
@@ -238,6 +248,7 @@ setup() {
   step blender install_blender
   step render install_render
   step compiler install_compiler
+  step tools install_tools
 }
 
 # --- build --------------------------------------------------------------------------------

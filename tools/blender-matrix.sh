@@ -5,8 +5,8 @@
 # add-on does not support: there it must refuse cleanly (tools/blender/check_unsupported.py).
 # Prints a table: Blender, Python, test file, passed, failed, seconds.
 #
-#   tools/blender-matrix.sh [TEST_FILE...]        default: every tests/addon/test_*.py but the
-#                                                 window tests (test_window*.py need a display)
+#   tools/blender-matrix.sh [TEST_FILE...]        default: the headless test files of
+#                                                 tests/addon/CMakeLists.txt (not the window tests)
 #
 # DANCEVO_MATRIX="native trixie sid bullseye" chooses the Blenders (default: all four). Before
 # testing, each one's module is built for its Python (incrementally): natively in
@@ -31,10 +31,12 @@ mkdir -p "$logs"
 if (($# > 0)); then
   files=("$@")
 else
+  # The headless test files CTest runs (one dancevo_blender_test line each): one list for both.
   files=()
-  for file in "$root"/tests/addon/test_*.py; do
-    [[ $(basename "$file") == test_window* ]] || files+=("$file")
-  done
+  while read -r file; do
+    files+=("$root/tests/addon/$file")
+  done < <(sed -n 's/^dancevo_blender_test([a-z_0-9]* \([a-z_0-9]*\.py\)).*/\1/p' "$root/tests/addon/CMakeLists.txt")
+  ((${#files[@]} > 0)) || { echo "blender-matrix: no dancevo_blender_test in tests/addon/CMakeLists.txt" >&2; exit 2; }
 fi
 for i in "${!files[@]}"; do  # paths relative to the repository: the same in a chroot (/src)
   file=$(realpath -m "${files[i]}")
