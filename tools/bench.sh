@@ -23,3 +23,10 @@ for bench in "$root"/build/tests/bench/*_bench; do
   "$bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true 2>&1 |
     grep -E '_median|^Run on|CPU' || true
 done
+# Blender-side: baking a 4-minute dance onto other rigs (the script prints its own table of medians).
+if [[ -z ${1:-} || blender_bake_bench == *$1* ]] && command -v blender > /dev/null; then
+  echo "== blender_bake_bench"
+  blender -b --factory-startup --python-exit-code 1 --python "$root/tests/bench/blender_bake_bench.py" \
+    -- --addon-dir "${DANCEVO_BUILD_DIR:-$root/build}/addon" 2>&1 |
+    sed -n '/ fps: dancer /,$p' | grep -v '^Blender quit$'
+fi

@@ -30,7 +30,8 @@ std::string normalised_bone_map(const std::string& text, const std::string& sour
 }
 
 py::array_t<double> retarget(const std::string& map_json, const std::string& source,
-                             Doubles degrees, Doubles rests, Ints ancestors) {
+                             Doubles degrees, Doubles rests, Ints ancestors,
+                             double facing_degrees) {
   const auto map = motion::parse_bone_map(map_json, source, motion::humanoid_34());
   const auto bones = static_cast<py::ssize_t>(map.target_bones().size());
   if (degrees.ndim() != 2 || degrees.shape(1) != 34)
@@ -47,7 +48,7 @@ py::array_t<double> retarget(const std::string& map_json, const std::string& sou
           rests.data()[t * 9 + i];
     targets[static_cast<std::size_t>(t)].ancestor = ancestors.data()[t];
   }
-  const motion::Retargeter retargeter(motion::humanoid_34(), map, targets, source);
+  const motion::Retargeter retargeter(motion::humanoid_34(), map, targets, source, facing_degrees);
   const py::ssize_t frames = degrees.shape(0);
   py::array_t<double> out({frames, bones, py::ssize_t{4}});
   std::span<const double> in(degrees.data(), static_cast<std::size_t>(degrees.size()));
@@ -124,13 +125,15 @@ InputError naming `source` and the place of the problem.)doc");
       py::arg("text"), py::arg("source") = "<memory>",
       "The target bones a map drives, each once, in the order retarget() wants their rests.");
   m.def("retarget", &retarget, py::arg("bone_map_json"), py::arg("source"), py::arg("degrees"),
-        py::arg("rests"), py::arg("ancestors"),
+        py::arg("rests"), py::arg("ancestors"), py::arg("facing_degrees") = 0.0,
         R"doc(The dancer's angles as local rotations of the target rig's bones.
 
 degrees: float64 (frames, 34), the dancer's pose-bone Euler angles (degrees).
 rests: float64 (bones, 3, 3), each target bone's rest rotation in world space
 (columns: the bone's X, Y, Z axes), bones in bone_map_target_bones order.
 ancestors: int (bones,), index of each bone's nearest mapped ancestor, or -1.
+facing_degrees: the way the target faces, counter-clockwise about +Z from -Y
+(90: +X); the dance turns with it.
 Returns float64 (frames, bones, 4) quaternions (w, x, y, z), the pose bones'
 rotation_quaternion, sign-continuous over frames. GIL released.)doc");
   m.def("quaternions_to_mode", &to_mode, py::arg("quaternions"), py::arg("mode"),

@@ -79,7 +79,14 @@ Quaternion quaternion_from_euler(const std::array<double, 3>& radians, std::stri
 }
 
 Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
-                       std::span<const TargetRest> rests, const std::filesystem::path& source) {
+                       std::span<const TargetRest> rests, const std::filesystem::path& source,
+                       double facing_degrees) {
+  if (!std::isfinite(facing_degrees))
+    throw InputError(source, "the facing angle is not a finite number");
+  // Seen from the dancer's space, a target facing `facing_degrees` is turned
+  // back by that angle about +Z: its rests are brought into the dancer's facing,
+  // and the local rotations computed there turn it the same way in its own.
+  const Quaternion unturn = rotation::axis_angle(2, -facing_degrees * kRadiansPerDegree);
   if (!rotation::parse_order(body.rotation_mode, euler_order_))
     throw InputError(source, "channel map rotation_mode \"" + body.rotation_mode + "\" is invalid");
   for (const Bone& bone : body.bones) {
@@ -93,7 +100,7 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
                                  std::to_string(rests.size()) + " rests were given");
   for (std::size_t t = 0; t < names_.size(); ++t) {
     Target target;
-    target.rest = target_rest(rests[t].rotation, names_[t], source);
+    target.rest = rotation::multiply(unturn, target_rest(rests[t].rotation, names_[t], source));
     target.ancestor = rests[t].ancestor;
     if (target.ancestor < -1 || target.ancestor >= static_cast<int>(names_.size()) ||
         target.ancestor == static_cast<int>(t))

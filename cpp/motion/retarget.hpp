@@ -34,8 +34,12 @@ class Retargeter {
  public:
   // `rests` lists map.target_bones() in that order. InputError(source, ...)
   // names the bone whose rest is not a rotation or whose ancestor is wrong.
+  // `facing_degrees` is the way the target faces, counter-clockwise about the
+  // common space's +Z from -Y (the dancer's facing): 90 faces +X, 180 faces +Y.
+  // The common space is turned by it (BONE_MAPS.md, "Facing"), so the dance
+  // turns with the character instead of facing -Y.
   Retargeter(const ChannelMap& body, const BoneMap& map, std::span<const TargetRest> rests,
-             const std::filesystem::path& source);
+             const std::filesystem::path& source, double facing_degrees = 0.0);
 
   std::size_t bone_count() const noexcept { return targets_.size(); }
   const std::vector<std::string>& bone_names() const noexcept { return names_; }

@@ -1,6 +1,7 @@
 """The rigs and measurements the baking tests share: a Mixamo-named rig built here, a Rigify rig
 generated from the Human metarig, world-space bone directions, key frames, and a snapshot of everything
-a failed bake must leave unchanged. No TestCase here."""
+a failed bake must leave unchanged, and BakeScene, the mixin that makes the population every test class
+dances from. No TestCase here."""
 
 import json
 import math
@@ -11,7 +12,16 @@ import numpy as np
 from mathutils import Matrix, Vector
 
 import test_operators_helpers as h
-from dance_evolution import compat  # noqa: E402  (h puts the packaged add-on on sys.path)
+from dance_evolution import baking, compat  # noqa: E402  (h puts the packaged add-on on sys.path)
+from dance_evolution.scene import scene_fps  # noqa: E402
+
+SEED = 11
+DANCER = 2
+# Largest angle, in degrees, between a baked bone and the dancer's bone it follows (every frame keyed):
+# float32 keys and Blender's matrix round trips only (measured 4e-5).
+DIRECTION_TOLERANCE = 0.01
+# The same through Rigify's FK chains, their MCH parents and the ORG bones that follow them.
+RIGIFY_TOLERANCE = 0.01
 
 MIXAMO_BONES = [  # name, parent, head, tail (world, Z up, facing -Y, T-pose), roll (radians)
     ("Hips", None, (0, 0, 1.00), (0, 0, 1.10), 0.0),
@@ -39,9 +49,26 @@ DANCER_TO_RIGIFY = {"upper_arm.L": "upper_arm_fk.L", "forearm.L": "forearm_fk.L"
                     "spine": "spine_fk.002", "chest": "spine_fk.003", "neck": "neck", "head": "head"}
 DANCER_TO_RIGIFY.update({k.replace(".L", ".R"): v.replace(".L", ".R")
                          for k, v in list(DANCER_TO_RIGIFY.items()) if ".L" in k})
+# The metarig itself: the spine chain is named spine .. spine.006 (spine.003, spine.005 stay at rest).
+DANCER_TO_METARIG = {"hips": "spine", "spine": "spine.001", "chest": "spine.002", "neck": "spine.004",
+                     "head": "spine.006"}
+DANCER_TO_METARIG.update({f"{bone}.{side}": f"{bone}.{side}" for side in "LR"
+                          for bone in ("upper_arm", "forearm", "hand", "thigh", "shin", "foot")})
 DANCER_TO_RIGIFY_ORG = {"upper_arm.L": "ORG-upper_arm.L", "forearm.L": "ORG-forearm.L",
                         "thigh.L": "ORG-thigh.L", "shin.L": "ORG-shin.L", "upper_arm.R": "ORG-upper_arm.R",
                         "forearm.R": "ORG-forearm.R", "thigh.R": "ORG-thigh.R", "shin.R": "ORG-shin.R"}
+
+
+class BakeScene:
+    """A population to dance from: one per test class (making it hears the demo song)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.scene = h.fresh_scene()
+        assert bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED) == {'FINISHED'}
+        cls.degrees = baking.dance_of_dancer(cls.scene, DANCER)
+        cls.fps = scene_fps(cls.scene)
+        cls.dancer = h.dancer_rigs()[DANCER - 1]
 
 
 def mirrored(bones):
@@ -78,9 +105,17 @@ def build_mixamo_rig(name="Mixamo Guy", skip=()):
     return rig
 
 
-def build_rigify_rig():
+def build_rigify_metarig():
+    """Blender's Human metarig (Rigify add-on), active and in Object mode."""
     addon_utils.enable("rigify", default_set=True)
     bpy.ops.object.armature_human_metarig_add()
+    metarig = bpy.context.view_layer.objects.active
+    bpy.ops.object.mode_set(mode='OBJECT')
+    return metarig
+
+
+def build_rigify_rig():
+    build_rigify_metarig()
     bpy.ops.pose.rigify_generate()
     rig = bpy.context.view_layer.objects.active
     bpy.ops.object.mode_set(mode='OBJECT')

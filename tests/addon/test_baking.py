@@ -14,34 +14,15 @@ import unittest
 
 import bpy
 import numpy as np
-from mathutils import Euler, Quaternion, Vector
+from mathutils import Euler, Matrix, Quaternion, Vector
 
 import test_operators_helpers as h
-from baking_helpers import (DANCER_TO_MIXAMO, DANCER_TO_RIGIFY, DANCER_TO_RIGIFY_ORG, build_mixamo_rig,
-                            build_rigify_rig, direction, fcurves, key_frames, snapshot, worst_angle)
+from baking_helpers import (DANCER_TO_MIXAMO, DIRECTION_TOLERANCE, BakeScene, angle_degrees, build_mixamo_rig,
+                            direction, fcurves, key_frames, snapshot, worst_angle)
+# The Rigify rigs' classes run as part of this file (one CTest test, blender_baking).
+from baking_rig_tests import MetarigTests, RigifyTests  # noqa: F401
 from dance_evolution import baking  # noqa: E402  (h puts the packaged add-on on sys.path)
 from dance_evolution.baking import keys, map_rows
-from dance_evolution.scene import scene_fps
-
-SEED = 11
-DANCER = 2
-# Largest angle, in degrees, between a baked bone and the dancer's bone it follows (every frame keyed):
-# float32 keys and Blender's matrix round trips only (measured 4e-5).
-DIRECTION_TOLERANCE = 0.01
-# The same through Rigify's FK chains, their MCH parents and the ORG bones that follow them.
-RIGIFY_TOLERANCE = 0.01
-
-class BakeScene:
-    """A population to dance from: one per test class (making it hears the demo song)."""
-
-    @classmethod
-    def setUpClass(cls):
-        cls.scene = h.fresh_scene()
-        assert bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED) == {'FINISHED'}
-        cls.degrees = baking.dance_of_dancer(cls.scene, DANCER)
-        cls.fps = scene_fps(cls.scene)
-        cls.dancer = h.dancer_rigs()[DANCER - 1]
-
 
 class MixamoTests(BakeScene, unittest.TestCase):
     def setUp(self):
@@ -80,6 +61,23 @@ class MixamoTests(BakeScene, unittest.TestCase):
         print(f"mixamo: worst direction difference {worst:.2e} degrees")
         self.assertLess(worst, DIRECTION_TOLERANCE)
 
+    def test_facing_turns_the_dance_with_a_character_turned_in_the_scene(self):
+        self.rig.rotation_euler.z = math.radians(90)  # faces +X
+        bpy.context.view_layer.update()
+        turn = Matrix.Rotation(math.radians(90), 3, 'Z')
+        pairs = {k: "mixamorig:" + v for k, v in DANCER_TO_MIXAMO.items()}
+        for facing in ("OBJECT", 90.0):
+            self.bake(facing=facing, frame_range=(1, 80))
+            worst = 0.0
+            for frame in (1, 33, 80):
+                self.scene.frame_set(frame)
+                for dancer_bone, bone in pairs.items():
+                    worst = max(worst, angle_degrees(turn @ direction(self.dancer, dancer_bone),
+                                                     direction(self.rig, bone)))
+            self.assertLess(worst, DIRECTION_TOLERANCE, facing)
+        self.bake(frame_range=(1, 80))  # the default, -Y: the bones point as the dancer's, unturned
+        self.assertLess(worst_angle(self.scene, pairs, self.dancer, self.rig, [1, 33, 80]), DIRECTION_TOLERANCE)
+
     def test_target_rest_keeps_the_t_pose_at_angle_zero(self):
         self.map["rest"] = "target"
         self.bake(frame_range=(1, 2), song_offset_seconds=0.0)
@@ -105,7 +103,8 @@ class MixamoTests(BakeScene, unittest.TestCase):
     def test_bad_options_write_nothing(self):
         before = snapshot()
         for options in ({"frame_range": (1, 100000)}, {"song_offset_seconds": -1.0}, {"step": 0},
-                        {"simplify_error_degrees": -1.0}, {"action_name": ""}, {"fps": 0}):
+                        {"simplify_error_degrees": -1.0}, {"action_name": ""}, {"fps": 0},
+                        {"facing": float("nan")}, {"facing": "EAST"}):
             with self.assertRaises(ValueError, msg=str(options)):
                 self.bake(**options)
             self.assertEqual(snapshot(), before, str(options))
@@ -187,37 +186,6 @@ class MixamoTests(BakeScene, unittest.TestCase):
         self.assertEqual(snapshot(), before)
         self.assertIsNone(bpy.data.actions.get("Try (preview)"))
         self.assertFalse(baking.end_preview(self.rig))
-
-
-class RigifyTests(BakeScene, unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        super().setUpClass()
-        cls.rig = build_rigify_rig()
-        cls.map = baking.load_preset("rigify")
-        cls.action = baking.bake(cls.rig, cls.degrees, cls.map, fps=cls.fps, action_name="Rigify Dance",
-                                 frame_range=(1, 150))
-
-    def test_limbs_switched_to_fk_and_keyed(self):
-        curves = fcurves(self.rig, self.action)
-        for bone in ("upper_arm_parent.L", "upper_arm_parent.R", "thigh_parent.L", "thigh_parent.R"):
-            self.assertEqual(self.rig.pose.bones[bone]["IK_FK"], 1.0)
-            self.assertIn((f'pose.bones["{bone}"]["IK_FK"]', 0), curves)
-
-    def test_keys_for_every_mapped_bone_over_the_range(self):
-        curves = fcurves(self.rig, self.action)
-        for bone in baking.maps.target_bones(self.map):
-            for index in range(4):
-                fcurve = curves[(f'pose.bones["{bone}"].rotation_quaternion', index)]
-                np.testing.assert_array_equal(key_frames(fcurve), np.arange(1, 151))
-
-    def test_controls_and_deforming_chain_point_like_the_dancer(self):
-        frames = [1, 30, 75, 150]
-        controls = worst_angle(self.scene, DANCER_TO_RIGIFY, self.dancer, self.rig, frames)
-        chain = worst_angle(self.scene, DANCER_TO_RIGIFY_ORG, self.dancer, self.rig, frames)
-        print(f"rigify: worst direction difference {controls:.2e} (controls), {chain:.2e} (ORG chain) degrees")
-        self.assertLess(controls, RIGIFY_TOLERANCE)
-        self.assertLess(chain, RIGIFY_TOLERANCE)
 
 
 class DancerAndFilesTests(BakeScene, unittest.TestCase):

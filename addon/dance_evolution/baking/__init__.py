@@ -8,7 +8,8 @@ before it changes anything and raises ValueError naming the object or file and t
   write_bone_map(path, bone_map) (atomic); missing_bones(target, bone_map) -> list[str]
 - dance_of_dancer(scene, number) -> (frames, 34) degrees; dance_from_file(dancer_path, song_path, fps)
 - bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_range=None,
-  song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False) -> bpy.types.Action
+  song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False, facing=0.0)
+  -> bpy.types.Action   (facing: degrees counter-clockwise about +Z from -Y, or "OBJECT")
 - start_preview(target, degrees, bone_map, **bake_options) / end_preview(target) (cancel) /
   discard_preview(target) (after a real bake) / preview_of(target)
 """

@@ -49,6 +49,16 @@ def _key_subsets(bone_names, modes, values, count, step, simplify_error_degrees)
     return subsets
 
 
+def facing_degrees(target, facing):
+    """The way `target` faces, for the core: degrees counter-clockwise about world +Z from -Y (the
+    dancer's facing; 90 faces +X). A number is taken as is; "OBJECT" reads the armature object's world
+    rotation about Z: the last, outermost turn of its XYZ Euler, so a Mixamo import (90 degrees about X)
+    turned about Z in the scene dances turned with it."""
+    if facing == "OBJECT":
+        return math.degrees(target.matrix_world.to_euler('XYZ').z)
+    return timing._finite(facing, "facing")
+
+
 def _action_for(name):
     action = bpy.data.actions.get(name)
     if action is None:
@@ -69,10 +79,11 @@ def _push_to_nla(target, action, start):
 
 
 def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_range=None,
-         song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False):
+         song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False, facing=0.0):
     """Key `degrees` (frames, 34; row f at song time f / fps) onto `target` through `bone_map`.
 
-    Returns the Action (assigned to the target, or on a new NLA track with push_to_nla). An Action of
+    facing: the way the target faces (facing_degrees(): degrees from -Y, or "OBJECT"); the dance turns
+    with it. Returns the Action (assigned to the target, or on a new NLA track with push_to_nla). An Action of
     that name is reused: its keys are replaced. Raises ValueError, listing every missing bone, before
     anything is written.
     """
@@ -83,11 +94,13 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
     _check_bones(target, bone_map)
     dance = timing.validated_dance(degrees)
     frames, poses = timing.frames_and_poses(dance, fps, frame_start, frame_range, song_offset_seconds)
+    facing = facing_degrees(target, facing)
 
     _core = core.require()
     names = maps.target_bones(bone_map)
     rests, ancestors = rest.rests_and_ancestors(target, names)
-    quaternions = _core.retarget(json.dumps(bone_map), target.name, poses, rests, ancestors)
+    quaternions = _core.retarget(json.dumps(bone_map), target.name, poses, rests, ancestors,
+                                 facing_degrees=facing)
     modes = [target.pose.bones[name].rotation_mode for name in names]
     values = [_core.quaternions_to_mode(np.ascontiguousarray(quaternions[:, t]), mode)
               for t, mode in enumerate(modes)]

@@ -41,3 +41,17 @@ def fill_settings(settings, bone_map):
         prop.bone, prop.prop, prop.value = item["bone"], item["property"], item["value"]
     settings.row_index = 0
     return checked
+
+
+def missing_in_target(settings):
+    """The target bones the scene's custom map names that its target armature lacks (rows order, each
+    once); [] without a target. Plain names, no core call: cheap enough for the panel's every redraw."""
+    target = settings.target
+    if target is None or target.type != 'ARMATURE':
+        return []
+    have = target.data.bones
+    missing = []
+    for name in [row.bone.strip() for row in settings.rows] + [p.bone for p in settings.pose_properties]:
+        if name and name not in have and name not in missing:
+            missing.append(name)
+    return missing

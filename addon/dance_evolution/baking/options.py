@@ -1,6 +1,9 @@
 """The Bake panel's options (properties/bone_map.py) as keyword arguments of bake()."""
 
 
+FACING_DEGREES = {'-Y': 0.0, '+X': 90.0, '+Y': 180.0, '-X': -90.0}  # counter-clockwise about +Z from -Y
+
+
 def bake_options(settings, fps):
     options = {
         "fps": fps,
@@ -11,5 +14,6 @@ def bake_options(settings, fps):
         "step": settings.step if settings.reduction == 'STEP' else 1,
         "simplify_error_degrees": settings.simplify_error if settings.reduction == 'SIMPLIFY' else 0.0,
         "push_to_nla": settings.push_to_nla,
+        "facing": "OBJECT" if settings.facing == 'OBJECT' else FACING_DEGREES[settings.facing],
     }
     return options

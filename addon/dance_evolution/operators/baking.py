@@ -50,6 +50,9 @@ class _NeedsTarget(common.NeedsPopulation):
         if settings is None or settings.target is None:
             cls.poll_message_set("Choose a target armature first")
             return False
+        if len(settings.rows) == 0:
+            cls.poll_message_set("The bone map is empty: choose a preset and press Fill first")
+            return False
         return True
 
 

@@ -87,6 +87,14 @@ class DanceEvolutionBake(bpy.types.PropertyGroup):
     simplify_error: FloatProperty(name="Error", default=0.5, min=0.0, soft_max=5.0,
                                   description="Largest difference, in degrees, the simplified curves may "
                                               "have from the dance at any frame")
+    facing: EnumProperty(
+        name="Facing", default='-Y', description="The way the target character faces; the dance turns "
+                                                 "with it (the dancers face -Y)",
+        items=[('-Y', "-Y (Front View)", "Faces -Y, toward the Front view, like the dancers"),
+               ('+X', "+X", "Faces +X"), ('+Y', "+Y", "Faces +Y, away from the Front view"),
+               ('-X', "-X", "Faces -X"),
+               ('OBJECT', "Object's Z Rotation", "Faces -Y turned by the armature object's rotation about "
+                                                 "Z (a character turned in the scene)")])
     push_to_nla: BoolProperty(name="Push to NLA", default=False,
                               description="Put the Action on a new NLA track instead of leaving it active")
 

@@ -318,5 +318,36 @@ TEST(RetargetErrors, BadRestsNameTheBone) {
   EXPECT_THROW(Retargeter(body(), dancer_map(), rig.given, "A"), InputError);
 }
 
+TEST(RetargetFacing, ACharacterTurnedAboutZDancesTurnedWithIt) {
+  // The dancer's own rig turned as a whole about +Z: with its facing given, every
+  // posed bone is the dancer's pose turned the same way; without it (0), the
+  // bones point as the dancer's, i.e. the dance still faces -Y.
+  std::mt19937 random(7);
+  const auto degrees = random_dance(10, random);
+  for (const double facing : {90.0, 180.0, -37.5}) {
+    const Quaternion turn = rotation::axis_angle(2, facing * std::numbers::pi / 180.0);
+    const Rig rig = turned_rig([&](std::size_t) { return turn; });
+    const Retargeter turned(body(), dancer_map(), rig.given, "test", facing);
+    const Retargeter unturned(body(), dancer_map(), rig.given, "test");
+    std::vector<double> out(10 * turned.bone_count() * 4), plain(out.size());
+    turned.retarget(degrees, out);
+    unturned.retarget(degrees, plain);
+    for (std::size_t f = 0; f < 10; ++f) {
+      const auto want = dancer_pose(&degrees[f * kChannelCount]);
+      const auto got = target_pose(rig, &out[f * turned.bone_count() * 4]);
+      const auto as_before = target_pose(rig, &plain[f * turned.bone_count() * 4]);
+      for (std::size_t k = 0; k < want.size(); ++k) {
+        EXPECT_LT(rotation_angle(rotation::multiply(turn, want[k]), got[k]), 1e-9)
+            << facing << " " << body().bones[k].name;
+        EXPECT_LT(angle_between(rotation::rotate(want[k], {0, 1, 0}),
+                                rotation::rotate(as_before[k], {0, 1, 0})),
+                  1e-9);
+      }
+    }
+  }
+  const Rig rig = turned_rig([](std::size_t) { return Quaternion{1, 0, 0, 0}; });
+  EXPECT_THROW(Retargeter(body(), dancer_map(), rig.given, "A", std::nan("")), InputError);
+}
+
 }  // namespace
 }  // namespace dancevo::motion
