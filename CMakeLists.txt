@@ -30,6 +30,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(cpp)
+add_subdirectory(tests/fuzz)  # libFuzzer targets, only with -DDANCEVO_FUZZ=ON and clang (tools/fuzz.sh)
 if(DANCEVO_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/addon/CMakeLists.txt)
   add_subdirectory(addon)  # the Blender add-on, packaged with the compiled module
 endif()

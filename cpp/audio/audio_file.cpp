@@ -34,7 +34,12 @@ std::string open_problem() {
   std::string problem =
       "is not a WAV, FLAC, OGG/Vorbis or MP3 file that can be read, or it is damaged";
   const std::string detail = sf_strerror(nullptr);
-  if (detail.find("does not exist") == std::string::npos) problem += " (" + detail + ")";
+  if (detail.find("SF_INFO struct incomplete") != std::string::npos) {
+    // libsndfile's words for a 0 Hz header, which mean nothing to a user.
+    problem += " (its header declares a sample rate of 0 Hz or is incomplete)";
+  } else if (detail.find("does not exist") == std::string::npos) {
+    problem += " (" + detail + ")";
+  }
   return problem;
 }
 

@@ -1,6 +1,7 @@
 #include "neat/network.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -60,8 +61,11 @@ Network::Network(const Genome& genome) {
   std::vector<std::vector<std::pair<std::uint32_t, float>>> incoming(computed);
   for (const auto& c : genome.connections) {
     if (!c.enabled) continue;
-    incoming[index_of(c.target) - first].emplace_back(index_of(c.source),
-                                                      static_cast<float>(c.weight));
+    // Weights beyond float's range (a file may hold 1e300) become its largest
+    // value: converting them as they are would be undefined behaviour.
+    constexpr double kFloatMax = std::numeric_limits<float>::max();
+    incoming[index_of(c.target) - first].emplace_back(
+        index_of(c.source), static_cast<float>(std::clamp(c.weight, -kFloatMax, kFloatMax)));
     ++connections_;
   }
   topology_.first_computed = first;

@@ -18,7 +18,11 @@ inline constexpr float kSigmoidSlope = 4.9f;
 // 4.9 * 17 = 83.3 keeps exp's argument inside the normal float range.
 inline constexpr float kSigmoidInputLimit = 17.0f;
 
+// A sum that is not a number counts as 0, the sigmoid's middle: a file may hold
+// any finite weights, and two of +-3e38 into one node meet as inf - inf. So
+// every output stays in [0, 1] and exp below never sees NaN.
 inline float clamp_sigmoid_input(float x) noexcept {
+  x = x == x ? x : 0.0f;  // false only for NaN
   x = x < -kSigmoidInputLimit ? -kSigmoidInputLimit : x;
   return x > kSigmoidInputLimit ? kSigmoidInputLimit : x;
 }

@@ -1,1 +1,2 @@
 # Tests of cpp/common/.
+dancevo_test(common_tests LIBRARIES dancevo_common SOURCES atomic_file_test.cpp)

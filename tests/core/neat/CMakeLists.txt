@@ -8,4 +8,5 @@ dancevo_test(neat_tests LIBRARIES dancevo_neat SOURCES
   population_test.cpp
   dancer_file_test.cpp
   population_file_test.cpp
+  fuzz_regressions_test.cpp
 )
