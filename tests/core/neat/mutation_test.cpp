@@ -194,7 +194,7 @@ TEST(Mutate, EachPartFollowsItsSwitch) {
 // extra connections accumulate at the rates the probabilities give.
 TEST(Mutate, GrowsAsTheProbabilitiesSay) {
   const MutationParameters p;  // add node 15%, add connection 25%
-  const int n = 2000;
+  constexpr int n = 2000;  // constexpr: the lambda below reads it without a capture
   Random random(11);
   Genome g = minimal_genome({4, 34}, random, 1.0);
   InnovationHistory history(GenomeShape{4, 34});
@@ -206,7 +206,7 @@ TEST(Mutate, GrowsAsTheProbabilitiesSay) {
   const double hidden = static_cast<double>(g.count(NodeKind::hidden));
   // Each split adds one node and two connections; the rest are new links.
   const double added_links = static_cast<double>(g.connections.size()) - 170.0 - 2.0 * hidden;
-  const auto within_five_sigma = [n](double observed, double probability) {
+  const auto within_five_sigma = [](double observed, double probability) {
     const double mean = n * probability;
     const double sigma = std::sqrt(n * probability * (1.0 - probability));
     return std::abs(observed - mean) < 5.0 * sigma;
