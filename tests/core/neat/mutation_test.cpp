@@ -194,7 +194,7 @@ TEST(Mutate, EachPartFollowsItsSwitch) {
 // extra connections accumulate at the rates the probabilities give.
 TEST(Mutate, GrowsAsTheProbabilitiesSay) {
   const MutationParameters p;  // add node 15%, add connection 25%
-  constexpr int n = 2000;  // constexpr: the lambda below reads it without a capture
+  constexpr int n = 2000;      // constexpr: the lambda below reads it without a capture
   Random random(11);
   Genome g = minimal_genome({4, 34}, random, 1.0);
   InnovationHistory history(GenomeShape{4, 34});
