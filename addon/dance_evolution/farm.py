@@ -20,6 +20,7 @@ stderr). Everything is checked before the scene changes, so a run with bad input
 """
 
 import argparse
+import contextlib
 import os
 import sys
 import traceback
@@ -28,6 +29,7 @@ import bpy
 
 PROGRAM = "dancevo-farm"
 OK, BUG, USAGE, BAD_INPUT, WRITE_FAILED = 0, 1, 2, 3, 4
+PREVIEW_SECONDS = 4.0  # a Workbench frame costs about 0.3 s: preview a stretch, not the song
 
 
 class UsageError(Exception):
@@ -63,7 +65,8 @@ def parser():
     p.add_argument("--glb", help="write a glTF binary of the armature and its skinned meshes")
     p.add_argument("--fbx", help="write an FBX of the armature and its skinned meshes")
     p.add_argument("--contact-sheet", dest="contact_sheet", help="write the PICTURES contact sheet (PNG)")
-    p.add_argument("--preview", help="write a Workbench preview with the song (MP4)")
+    p.add_argument("--preview", help="write a Workbench preview of the scene over the first "
+                   f"{PREVIEW_SECONDS:g} s of the baked frames, with the song (MP4)")
     return p
 
 
@@ -124,9 +127,6 @@ def _print_lines(error):
 
 def absolute(path):
     return os.path.abspath(bpy.path.abspath(path))
-
-
-PREVIEW_SECONDS = 4.0  # a Workbench frame costs about 0.3 s: preview a stretch, not the song
 
 
 def _output_paths(options):
@@ -225,6 +225,21 @@ def _write(name, path, action):
     return f"wrote {path}"
 
 
+@contextlib.contextmanager
+def _exported_action(target, action):
+    """The exporters export the active action; with --nla the bake left none (the action is on an NLA
+    track): make it active while exporting, then leave the armature as the bake did."""
+    anim = target.animation_data
+    if anim.action is not None:
+        yield
+        return
+    anim.action = action
+    try:
+        yield
+    finally:
+        anim.action = None
+
+
 def run(options):
     """Check, dance, bake, write. Returns the lines to print (what was written)."""
     from . import baking, export
@@ -237,12 +252,14 @@ def run(options):
     try:
         degrees = baking.dance_from_file(dancer, song, fps)
         frames = int(degrees.shape[0])
-        strip = dance_scene.set_song(scene, song, frames / fps)["strip"]
         name = options.action or f"{os.path.splitext(os.path.basename(dancer))[0]} Dance"
+        # The bake first: it checks the frames and the offset against the dance before writing
+        # anything, so that a bad --frames or --offset leaves the scene's song and range as they were.
         action = baking.bake(target, degrees, bone_map, fps=fps, action_name=name, frame_start=1,
                              frame_range=options.frames, song_offset_seconds=options.offset,
                              step=options.step, simplify_error_degrees=options.simplify,
                              push_to_nla=options.nla)
+        strip = dance_scene.set_song(scene, song, frames / fps)["strip"]
     except ValueError as error:
         raise BadInput(str(error)) from None
     if strip is not None and options.offset:
@@ -252,19 +269,20 @@ def run(options):
     scene.frame_start, scene.frame_end = start, end
     lines = [f"baked {dancer} onto {target.name!r} as action {action.name!r}, frames {start}..{end} "
              f"at {fps:g} fps"]
-    if "glb" in paths:
-        lines.append(_write("glb", paths["glb"], lambda: export.export_glb([target], paths["glb"], start, end)))
-    if "fbx" in paths:
-        lines.append(_write("fbx", paths["fbx"], lambda: export.export_fbx(target, paths["fbx"], start, end)))
+    with _exported_action(target, action):
+        if "glb" in paths:
+            lines.append(_write("glb", paths["glb"], lambda: export.export_glb([target], paths["glb"], start, end)))
+        if "fbx" in paths:
+            lines.append(_write("fbx", paths["fbx"], lambda: export.export_fbx(target, paths["fbx"], start, end)))
     if "contact_sheet" in paths or "preview" in paths:
         from . import pictures
         if "contact_sheet" in paths:
             lines.append(_write("contact_sheet", paths["contact_sheet"],
                                 lambda: pictures.contact_sheet(scene, paths["contact_sheet"])))
-        if "preview" in paths:
-            seconds = min(PREVIEW_SECONDS, frames / fps)
+        if "preview" in paths:  # the first seconds of the baked frames, with the music they were baked to
+            seconds = min(PREVIEW_SECONDS, (end - start + 1) / fps)
             lines.append(_write("preview", paths["preview"],
-                                lambda: pictures.preview_mp4(scene, paths["preview"], 0.0, seconds)))
+                                lambda: pictures.preview_mp4(scene, paths["preview"], (start - 1) / fps, seconds)))
     if "blend" in paths:  # last, so that it holds the scene exactly as exported
         lines.append(_write("blend", paths["blend"], lambda: _save_blend(paths["blend"])))
     return lines

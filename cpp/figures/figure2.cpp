@@ -122,6 +122,12 @@ Picture draw_figure2(const InputMatrix& pulses, const audio::PulseTraces& traces
   std::vector<Row> rows;
   const bool has_traces = traces.energy.size() == pulses.values.size() &&
                           traces.ratio.size() == pulses.values.size() && !pulses.values.empty();
+  // An audio song without them would be drawn as a plain input plot, silently
+  // not the figure asked for: refuse instead (MIDI songs never have them).
+  if (pulses.kind == InputKind::audio && !has_traces)
+    throw std::invalid_argument(
+        "the audio song was heard without Figure 2's traces (an energy and a novelty for every "
+        "input at every step)");
   if (has_traces) {
     rows.push_back({"Energy per input (dB, each lane scaled to its own range)",
                     energy_lanes(pulses, traces, stretch)});

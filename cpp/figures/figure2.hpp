@@ -12,8 +12,9 @@
 
 namespace dancevo::figures {
 
-// `beta`, the sigmoid's midpoint, scales the novelty row. Traces may be empty
-// (MIDI songs, or audio heard without them): then only the inputs are drawn.
+// `beta`, the sigmoid's midpoint, scales the novelty row. A MIDI song has no
+// traces: only its inputs are drawn. Throws std::invalid_argument for a stretch
+// not inside the song or an audio song heard without traces (keep_traces).
 // The picture is 1400 pixels wide; its height grows with the number of inputs.
 Picture draw_figure2(const InputMatrix& pulses, const audio::PulseTraces& traces, double beta,
                      Stretch stretch, const std::string& title);

@@ -52,6 +52,17 @@ Picture Canvas::picture() const {
 }
 
 std::string encode_png(const Picture& picture) {
+  // The pixels are read by position: a picture whose size disagrees with its
+  // pixels would read past them.
+  const bool sized = picture.width >= 1 && picture.height >= 1 && picture.width <= 32767 &&
+                     picture.height <= 32767 &&
+                     picture.rgba.size() == static_cast<std::size_t>(picture.width) *
+                                                static_cast<std::size_t>(picture.height) * 4;
+  if (!sized)
+    throw std::invalid_argument("a picture of " + std::to_string(picture.width) + " x " +
+                                std::to_string(picture.height) + " pixels with " +
+                                std::to_string(picture.rgba.size()) +
+                                " bytes: sizes must be 1 to 32767 and 4 bytes a pixel");
   Canvas::Surface surface(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, picture.width, picture.height),
       &cairo_surface_destroy);

@@ -13,7 +13,9 @@ struct Picture {
   std::vector<std::uint8_t> rgba;  // height x width x 4
 };
 
-// The picture as PNG bytes. Throws std::runtime_error if cairo cannot encode it.
+// The picture as PNG bytes. Throws std::invalid_argument for a size under 1 or
+// over 32767 pixels or pixels that do not match it, std::runtime_error if cairo
+// cannot encode it.
 std::string encode_png(const Picture& picture);
 
 }  // namespace dancevo::figures

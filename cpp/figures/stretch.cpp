@@ -17,16 +17,19 @@ Stretch stretch_of(const InputMatrix& song, std::optional<double> from_seconds,
   if (!std::isfinite(from) || !std::isfinite(to))
     throw std::invalid_argument(what.str() + "is not a pair of numbers");
   if (from < 0) throw std::invalid_argument(what.str() + "starts before the song");
+  if (from >= length) {
+    what << "is outside the song (" << length << " s long)";
+    throw std::invalid_argument(what.str());
+  }
   if (to <= from) throw std::invalid_argument(what.str() + "must start before it ends");
   const auto step_at = [&](double seconds) {
     return std::min(static_cast<std::size_t>(std::floor(seconds / song.step_seconds)),
                     song.steps());
   };
   const Stretch stretch{step_at(from), step_at(std::min(to, length))};
-  if (stretch.end_step <= stretch.first_step) {
-    what << "is outside the song (" << length << " s long)";
-    throw std::invalid_argument(what.str());
-  }
+  if (stretch.end_step <= stretch.first_step)
+    throw std::invalid_argument(what.str() + "is shorter than one analysis step (" +
+                                std::to_string(song.step_seconds) + " s)");
   return stretch;
 }
 

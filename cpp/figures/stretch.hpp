@@ -15,7 +15,7 @@ struct Stretch {
 // The steps from `from_seconds` (default: the start) to `to_seconds` (default:
 // the end); an end past the song's is cut to the song's end. Throws
 // std::invalid_argument saying why for a stretch that is empty, reversed, not a
-// number or starts at or after the song's end.
+// number, shorter than one step or starts at or after the song's end.
 Stretch stretch_of(const InputMatrix& song, std::optional<double> from_seconds,
                    std::optional<double> to_seconds);
 

@@ -17,9 +17,15 @@ INSTALL_HINT = "run tools/install-deps.sh, which installs node, assimp-utils and
 
 
 def validator_report(path):
+    """The validator's JSON report on `path`. Everything it needs is found from HERE (in a chroot of
+    tools/blender-chroot.sh: /src/tests/addon/validator/node_modules, read-only) and node from PATH;
+    it writes nothing but its report on stdout."""
     if not os.path.isdir(os.path.join(HERE, "validator", "node_modules", "gltf-validator")):
         raise AssertionError(f"the glTF-Validator is not installed in {HERE}/validator: {INSTALL_HINT}")
-    run = subprocess.run(["node", VALIDATE_JS, path], capture_output=True, text=True, timeout=300)
+    node = shutil.which("node") or shutil.which("nodejs")
+    if node is None:
+        raise AssertionError(f"node is not on PATH ({os.environ.get('PATH', '')}): {INSTALL_HINT}")
+    run = subprocess.run([node, VALIDATE_JS, path], capture_output=True, text=True, timeout=300, cwd=folder_of(path))
     if run.returncode not in (0, 1):
         raise AssertionError(f"the validator did not run on {path}: {run.stderr}")
     return json.loads(run.stdout)
@@ -31,14 +37,30 @@ def assimp_animation(path, folder):
         raise AssertionError(f"assimp is not installed: {INSTALL_HINT}")
     out = os.path.join(folder, os.path.basename(path) + ".assjson")
     run = subprocess.run(["assimp", "export", path, out, "-fassjson"], capture_output=True, text=True,
-                         timeout=300)
+                         timeout=300, cwd=folder)  # a log, if any, beside the output: never in the project
     if run.returncode != 0:
         raise AssertionError(f"assimp could not read {path}: {run.stdout[-2000:]} {run.stderr[-2000:]}")
     with open(out) as handle:
         return json.load(handle)["animations"]
 
 
+def folder_of(path):
+    return os.path.dirname(os.path.abspath(path))
+
+
 CHROOT = os.path.join(os.environ.get("DANCEVO_CHROOT_CACHE", "/var/cache/dancevo-chroots"), "sid")
+CHROOT_SOURCE = "/src"  # where tools/blender-chroot.sh mounts the project (read-only)
+
+
+def inside_a_chroot():
+    """True when these tests run inside a chroot of tools/blender-chroot.sh (which cannot start another):
+    the project is at /src, or this process's root is not init's."""
+    if h.ROOT == CHROOT_SOURCE:
+        return True
+    try:
+        return os.stat("/") != os.stat("/proc/1/root")
+    except OSError:  # /proc/1/root is not ours to look at: no sign either way
+        return False
 
 
 def reimport(kind, path, frames, folder, fps, in_chroot=False):
@@ -50,6 +72,8 @@ def reimport(kind, path, frames, folder, fps, in_chroot=False):
     shift = -1 if kind == "glb" else 0
     out = os.path.join(folder, f"reimport-{os.path.basename(path)}.json")
     if in_chroot:
+        if inside_a_chroot():
+            raise AssertionError(f"{path}: already inside a chroot (the project at {h.ROOT}): cannot start one")
         shutil.copy(path, folder)
         script = e.REIMPORT_SCRIPT.format(helpers_dir="/src/tests/addon", kind=kind, fps=fps, frames=list(frames),
                                           path="/out/" + os.path.basename(path), out="/out/" + os.path.basename(out),

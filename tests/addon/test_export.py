@@ -148,6 +148,9 @@ class ExportedDancers(unittest.TestCase):
         self.check_reimported(result)
 
     def test_glb_reimported_in_blender_5(self):
+        if t.inside_a_chroot():
+            self.skipTest(f"running inside a chroot (the project at {h.ROOT}): no chroot inside a chroot; "
+                          "test_glb_reimported_in_a_fresh_blender re-imports in this Blender")
         if not os.path.exists(os.path.join(t.CHROOT, "usr", "bin", "blender")):
             self.skipTest(f"no Blender 5 chroot at {t.CHROOT} (tools/blender-chroot.sh setup sid makes one)")
         folder = tempfile.mkdtemp(prefix="chroot-", dir=self.work)
