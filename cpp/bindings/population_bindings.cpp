@@ -27,6 +27,19 @@ InputKind kind_named(const std::string& name) {
   return *kind;
 }
 
+// A dancer file made for another body (other output count) or other inputs is refused with the
+// file's name: the core's own check (Population::load, from_founders) cannot name it.
+void require_shape(const neat::Genome& dancer, const neat::GenomeShape& wanted,
+                   const std::string& name) {
+  const auto shape = dancer.shape();
+  if (shape == wanted) return;
+  throw InputError(name,
+                   "this dancer has " + std::to_string(shape.inputs) + " inputs and " +
+                       std::to_string(shape.outputs) + " outputs, but the dancers here have " +
+                       std::to_string(wanted.inputs) + " and " + std::to_string(wanted.outputs) +
+                       " (it was made for another body or another kind of song)");
+}
+
 // The generation a step forward leads to: the newest one bred from the current.
 std::optional<std::size_t> newest_child(const neat::Population& population) {
   std::optional<std::size_t> child;
@@ -84,6 +97,8 @@ The same seed and the same calls give the same dancers on any machine.)doc")
               auto dancer = neat::parse_dancer(texts[i], name);
               if (first && dancer.kind != first->kind)
                 throw InputError(name, "hears another kind of song than the first dancer");
+              require_shape(dancer.genome,
+                            neat::GenomeShape{neat::standard_input_count(dancer.kind)}, name);
               genomes.push_back(dancer.genome);
               if (!first) first = std::move(dancer);
             }
@@ -159,6 +174,7 @@ The same seed and the same calls give the same dancers on any machine.)doc")
                                          std::string(neat::input_kind_name(loaded.kind)) +
                                          " songs, the population " +
                                          std::string(neat::input_kind_name(f.population.kind())));
+            require_shape(loaded.genome, f.population.shape(), name);
             f.population.load(dancer, loaded.genome);
           },
           py::arg("dancer"), py::arg("text"), py::arg("name") = "<memory>",

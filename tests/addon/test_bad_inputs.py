@@ -154,21 +154,15 @@ class BadDancerFileTests(Folder):
         return paths
 
     def test_valid_dancers_for_another_body_report_and_leave_the_scene(self):
-        """The fuzzers' dancers are valid files, with one output for another channel map."""
+        """The fuzzers' dancers are valid files, with one output for another channel map: loaded into a
+        population or starting one, the report names the file and says why."""
         for path in self.fuzz_dancers():
             with self.subTest(file=os.path.basename(path)):
-                self.check_fails_unchanged(bpy.ops.dancevo.load_dancer, "other input or output counts",
-                                           filepath=path, dancer=1)
-                self.check_fails_unchanged(bpy.ops.dancevo.new_population_from_dancers,
-                                           "other input or output counts", filepaths=[{"name": path}], song=h.SONG)
-
-    @unittest.expectedFailure
-    def test_a_dancer_for_another_body_is_named_in_the_report(self):
-        """Known gap: the core's Population::load / from_founders say "the dancer has other input or output
-        counts than the population" without the file, and the bindings and load_dancer pass it on as it is
-        (tests/BAD_INPUTS.md). Remove expectedFailure once the report names the file."""
-        path = self.fuzz_dancers()[0]
-        self.check_fails_unchanged(bpy.ops.dancevo.load_dancer, os.path.basename(path), filepath=path, dancer=1)
+                for operator, arguments in ((bpy.ops.dancevo.load_dancer, {"filepath": path, "dancer": 1}),
+                                            (bpy.ops.dancevo.new_population_from_dancers,
+                                             {"filepaths": [{"name": path}], "song": h.SONG})):
+                    self.check_fails_unchanged(operator, f"{path}: this dancer has ", "made for another body",
+                                               **arguments)
 
 
 class FailingWriteTests(Folder):
