@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/errors.hpp"
+#include "motion/json_reader.hpp"
 
 namespace dancevo::motion {
 
@@ -22,52 +23,7 @@ using nlohmann::json;
 
 constexpr std::string_view kAxisLetters = "XYZ";
 
-// Every problem becomes an InputError naming the file and the place, so that a
-// hand-edited map points its author at the mistake.
-class Reader {
- public:
-  explicit Reader(std::filesystem::path source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& problem) const { throw InputError(source_, problem); }
-
-  void only_fields(const json& object, const std::string& where,
-                   std::initializer_list<std::string_view> allowed) const {
-    for (const auto& [key, value] : object.items())
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        fail(where + ": unknown field \"" + key + "\"");
-  }
-
-  const json& field(const json& object, const std::string& where, const char* key) const {
-    const auto found = object.find(key);
-    if (found == object.end()) fail(where + ": missing field \"" + key + "\"");
-    return *found;
-  }
-
-  std::string text(const json& object, const std::string& where, const char* key) const {
-    const json& value = field(object, where, key);
-    if (!value.is_string()) fail(where + "." + key + " must be a string");
-    return value.get<std::string>();
-  }
-
-  std::string name(const json& object, const std::string& where, const char* key) const {
-    std::string value = text(object, where, key);
-    if (value.empty()) fail(where + "." + key + " must not be empty");
-    return value;
-  }
-
-  double number(const json& object, const std::string& where, const char* key) const {
-    const json& value = field(object, where, key);
-    if (!value.is_number()) fail(where + "." + key + " must be a number");
-    const double result = value.get<double>();
-    if (!std::isfinite(result)) fail(where + "." + key + " must be finite");
-    return result;
-  }
-
- private:
-  std::filesystem::path source_;
-};
-
-void read_header(const Reader& reader, const json& document, BoneMap& map) {
+void read_header(const JsonReader& reader, const json& document, BoneMap& map) {
   if (!document.is_object()) reader.fail("a bone map must be a JSON object");
   reader.only_fields(
       document, "document",
@@ -94,7 +50,7 @@ void read_header(const Reader& reader, const json& document, BoneMap& map) {
   }
 }
 
-BoneMapChannel read_row(const Reader& reader, const json& row, const std::string& where,
+BoneMapChannel read_row(const JsonReader& reader, const json& row, const std::string& where,
                         const ChannelMap& body, std::size_t& channel_index) {
   if (!row.is_object()) reader.fail(where + " must be an object");
   reader.only_fields(row, where, {"channel", "bone", "axis", "sign", "min_degrees", "max_degrees"});
@@ -133,7 +89,7 @@ BoneMapChannel read_row(const Reader& reader, const json& row, const std::string
 
 // One target bone takes the channels of one dancer bone, each axis once: the
 // rest-relative math (BONE_MAPS.md) needs one dancer rest frame per target bone.
-void check_targets(const Reader& reader, const BoneMap& map, const ChannelMap& body) {
+void check_targets(const JsonReader& reader, const BoneMap& map, const ChannelMap& body) {
   std::map<std::string, std::string> dancer_bone_of;
   std::set<std::pair<std::string, std::size_t>> axes;
   std::set<std::string> driven_dancer_bones;
@@ -159,7 +115,7 @@ void check_targets(const Reader& reader, const BoneMap& map, const ChannelMap& b
   }
 }
 
-std::vector<BoneMapProperty> read_properties(const Reader& reader, const json& document) {
+std::vector<BoneMapProperty> read_properties(const JsonReader& reader, const json& document) {
   std::vector<BoneMapProperty> result;
   if (!document.contains("properties")) return result;
   const json& list = document["properties"];
@@ -180,7 +136,7 @@ std::vector<BoneMapProperty> read_properties(const Reader& reader, const json& d
   return result;
 }
 
-std::vector<std::string> read_keep_rest(const Reader& reader, const json& document,
+std::vector<std::string> read_keep_rest(const JsonReader& reader, const json& document,
                                         const BoneMap& map) {
   std::vector<std::string> result;
   if (!document.contains("keep_rest")) return result;
@@ -221,17 +177,11 @@ std::string_view rest_alignment_name(RestAlignment rest) noexcept {
 
 BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& source,
                        const ChannelMap& body) {
-  const Reader reader(source);
-  json document;
-  try {
-    document = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& error) {
-    reader.fail(std::string("not JSON: ") + error.what());
-  }
+  const JsonReader reader(source);
+  const json document = reader.parse(json_text, "not JSON");
   BoneMap map;
   read_header(reader, document, map);
-  const json& rows = reader.field(document, "document", "channels");
-  if (!rows.is_array()) reader.fail("channels must be an array");
+  const json& rows = reader.array(document, "channels");
   std::vector<std::optional<BoneMapChannel>> ordered(body.channels.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     std::size_t index = 0;

@@ -11,64 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include "common/errors.hpp"
+#include "motion/json_reader.hpp"
 
 namespace dancevo::motion {
 
 namespace {
 
 using nlohmann::json;
-
-// Reads one document, turning every problem into an InputError that names the
-// file and the exact place ("channels[3].min_degrees") so that whoever edits a
-// map by hand can find the mistake.
-class Reader {
- public:
-  explicit Reader(std::filesystem::path source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& problem) const { throw InputError(source_, problem); }
-
-  const json& field(const json& object, const std::string& where, const char* key) const {
-    const auto found = object.find(key);
-    if (found == object.end()) fail(where + ": missing field \"" + key + "\"");
-    return *found;
-  }
-
-  std::string text(const json& object, const std::string& where, const char* key) const {
-    const json& value = field(object, where, key);
-    if (!value.is_string()) fail(where + "." + key + " must be a string");
-    return value.get<std::string>();
-  }
-
-  std::string optional_text(const json& object, const std::string& where, const char* key) const {
-    if (!object.contains(key)) return {};
-    return text(object, where, key);
-  }
-
-  double number(const json& value, const std::string& where) const {
-    if (!value.is_number()) fail(where + " must be a number");
-    const double result = value.get<double>();
-    if (!std::isfinite(result)) fail(where + " must be finite");
-    return result;
-  }
-
-  std::array<double, 3> vector3(const json& object, const std::string& where,
-                                const char* key) const {
-    const json& value = field(object, where, key);
-    const std::string here = where + "." + key;
-    if (!value.is_array() || value.size() != 3) fail(here + " must be an array of 3 numbers");
-    return {number(value[0], here + "[0]"), number(value[1], here + "[1]"),
-            number(value[2], here + "[2]")};
-  }
-
-  const json& array(const json& object, const char* key) const {
-    const json& value = field(object, "document", key);
-    if (!value.is_array()) fail(std::string(key) + " must be an array");
-    return value;
-  }
-
- private:
-  std::filesystem::path source_;
-};
 
 std::array<double, 3> minus(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
@@ -80,7 +29,7 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-void read_header(const Reader& reader, const json& document, ChannelMap& map) {
+void read_header(const JsonReader& reader, const json& document, ChannelMap& map) {
   if (!document.is_object()) reader.fail("the document must be a JSON object");
   const std::string format = reader.text(document, "document", "format");
   if (format != kChannelMapFormat) {
@@ -110,7 +59,7 @@ void read_header(const Reader& reader, const json& document, ChannelMap& map) {
   }
 }
 
-void read_bones(const Reader& reader, const json& document, ChannelMap& map) {
+void read_bones(const JsonReader& reader, const json& document, ChannelMap& map) {
   const json& bones = reader.array(document, "bones");
   if (bones.empty()) reader.fail("bones must not be empty");
   std::set<std::string, std::less<>> seen;
@@ -119,8 +68,7 @@ void read_bones(const Reader& reader, const json& document, ChannelMap& map) {
     const json& entry = bones[i];
     if (!entry.is_object()) reader.fail(where + " must be an object");
     Bone bone;
-    bone.name = reader.text(entry, where, "name");
-    if (bone.name.empty()) reader.fail(where + ".name must not be empty");
+    bone.name = reader.name(entry, where, "name");
     if (seen.contains(bone.name)) reader.fail(where + ": duplicate bone \"" + bone.name + "\"");
     const json& parent = reader.field(entry, where, "parent");
     if (parent.is_string()) {
@@ -148,7 +96,7 @@ void read_bones(const Reader& reader, const json& document, ChannelMap& map) {
   }
 }
 
-void read_channels(const Reader& reader, const json& document, ChannelMap& map) {
+void read_channels(const JsonReader& reader, const json& document, ChannelMap& map) {
   const json& channels = reader.array(document, "channels");
   if (channels.size() != kChannelCount) {
     reader.fail("has " + std::to_string(channels.size()) + " channels, expected " +
@@ -161,8 +109,7 @@ void read_channels(const Reader& reader, const json& document, ChannelMap& map) 
     const json& entry = channels[i];
     if (!entry.is_object()) reader.fail(where + " must be an object");
     Channel channel;
-    channel.name = reader.text(entry, where, "name");
-    if (channel.name.empty()) reader.fail(where + ".name must not be empty");
+    channel.name = reader.name(entry, where, "name");
     if (names.contains(channel.name)) {
       reader.fail(where + ": duplicate channel \"" + channel.name + "\"");
     }
@@ -188,10 +135,8 @@ void read_channels(const Reader& reader, const json& document, ChannelMap& map) 
     if (!bone_axes.emplace(channel.bone, channel.axis).second) {
       reader.fail(where + ": bone \"" + channel.bone + "\" already has a " + axis + " channel");
     }
-    channel.min_degrees =
-        reader.number(reader.field(entry, where, "min_degrees"), where + ".min_degrees");
-    channel.max_degrees =
-        reader.number(reader.field(entry, where, "max_degrees"), where + ".max_degrees");
+    channel.min_degrees = reader.number(entry, where, "min_degrees");
+    channel.max_degrees = reader.number(entry, where, "max_degrees");
     if (!(channel.min_degrees < channel.max_degrees)) {
       std::ostringstream problem;
       problem << where << ": channel \"" << channel.name << "\" has min_degrees "
@@ -243,13 +188,8 @@ std::optional<std::size_t> ChannelMap::bone_index(std::string_view bone_name) co
 }
 
 ChannelMap parse_channel_map(std::string_view json_text, const std::filesystem::path& source) {
-  const Reader reader(source);
-  json document;
-  try {
-    document = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& error) {
-    reader.fail(std::string("not valid JSON: ") + error.what());
-  }
+  const JsonReader reader(source);
+  const json document = reader.parse(json_text, "not valid JSON");
   ChannelMap map;
   try {
     read_header(reader, document, map);

@@ -13,14 +13,23 @@ from dance_evolution import baking
 from dance_evolution.baking import keys
 
 
-class MetarigTests(BakeScene, unittest.TestCase):
+class BakedRig(BakeScene):
+    """The rig `build_rig()` makes, baked once per class through the preset `preset` over frames 1-150
+    into the Action `action_name`."""
+    build_rig = preset = action_name = None
+
     @classmethod
     def setUpClass(cls):
         super().setUpClass()
-        cls.rig = build_rigify_metarig()
-        cls.map = baking.load_preset("rigify-metarig")
-        cls.action = baking.bake(cls.rig, cls.degrees, cls.map, fps=cls.fps, action_name="Metarig Dance",
+        cls.rig = cls.build_rig()
+        cls.map = baking.load_preset(cls.preset)
+        cls.action = baking.bake(cls.rig, cls.degrees, cls.map, fps=cls.fps, action_name=cls.action_name,
                                  frame_range=(1, 150))
+
+
+class MetarigTests(BakedRig, unittest.TestCase):
+    build_rig = staticmethod(build_rigify_metarig)
+    preset, action_name = "rigify-metarig", "Metarig Dance"
 
     def test_the_preset_covers_every_dancer_bone_and_the_metarig_has_them(self):
         self.assertEqual(baking.missing_bones(self.rig, self.map), [])
@@ -52,14 +61,9 @@ class MetarigTests(BakeScene, unittest.TestCase):
         self.assertGreater(angle_degrees(first, direction(self.rig, "upper_arm.L")), 1.0)
 
 
-class RigifyTests(BakeScene, unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        super().setUpClass()
-        cls.rig = build_rigify_rig()
-        cls.map = baking.load_preset("rigify")
-        cls.action = baking.bake(cls.rig, cls.degrees, cls.map, fps=cls.fps, action_name="Rigify Dance",
-                                 frame_range=(1, 150))
+class RigifyTests(BakedRig, unittest.TestCase):
+    build_rig = staticmethod(build_rigify_rig)
+    preset, action_name = "rigify", "Rigify Dance"
 
     def test_limbs_switched_to_fk_and_keyed(self):
         curves = fcurves(self.rig, self.action)

@@ -182,6 +182,13 @@ class DancerFileTests(TemporaryFolder):
         self.assertEqual(saved["genome"], expected["genome"])
         self.assertEqual(saved["hearing"], expected["hearing"])
         self.assertEqual(os.listdir(self.folder), ["four.json"])
+        umask = os.umask(0o022)  # a shared file: readable by others, as any new file would be
+        try:
+            self.save(4, "shared.json")
+        finally:
+            os.umask(umask)
+        self.assertEqual(os.stat(os.path.join(self.folder, "shared.json")).st_mode & 0o777, 0o644)
+        os.remove(os.path.join(self.folder, "shared.json"))
         path_again = self.save(5, "four.json")  # overwrites in place
         with open(path_again) as handle:
             self.assertEqual(json.load(handle)["genome"], json.loads(self.population.dancer_json(4, "x"))["genome"])

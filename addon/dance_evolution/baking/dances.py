@@ -4,7 +4,7 @@ import os
 
 import numpy as np
 
-from .. import core, rigs, state
+from .. import core, files, rigs, state
 
 
 def _fps(fps):
@@ -31,14 +31,7 @@ def dance_from_file(dancer_path, song_path, fps):
     needed: float64 degrees (frames, 34)."""
     fps = _fps(fps)
     _core = core.require()
-    full = os.path.abspath(dancer_path)
-    try:
-        with open(full, encoding="utf-8") as handle:
-            text = handle.read()
-    except OSError as error:
-        raise ValueError(f"{full}: cannot read it ({error.strerror or error})") from error
-    except UnicodeDecodeError as error:
-        raise ValueError(f"{full}: not a dancer file (not UTF-8 text: {error.reason})") from error
+    full, text = files.read_text(dancer_path, "dancer file")
     probe = _core.Population.from_dancers(0, [text], [full])  # checks the file; carries its hearing
     song_full = os.path.abspath(song_path)
     if not os.path.isfile(song_full):

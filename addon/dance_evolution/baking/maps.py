@@ -6,9 +6,8 @@ channel order, so the add-on never holds a map the core would refuse.
 
 import json
 import os
-import tempfile
 
-from .. import core
+from .. import core, files
 
 
 def _core():
@@ -35,14 +34,7 @@ def load_preset(name):
 
 
 def read_bone_map(path):
-    full = os.path.abspath(path)
-    try:
-        with open(full, encoding="utf-8") as handle:
-            text = handle.read()
-    except OSError as error:
-        raise ValueError(f"{full}: cannot read it ({error.strerror or error})") from error
-    except UnicodeDecodeError as error:
-        raise ValueError(f"{full}: not a bone map (not UTF-8 text: {error.reason})") from error
+    full, text = files.read_text(path, "bone map")
     return json.loads(_core().check_bone_map(text, full))
 
 
@@ -53,17 +45,7 @@ def write_bone_map(path, bone_map):
     directory = os.path.dirname(full)
     if not os.path.isdir(directory):
         raise ValueError(f"{full}: the folder {directory} does not exist")
-    handle, temporary = tempfile.mkstemp(prefix=".bone-map-", suffix=".tmp", dir=directory)
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-            stream.flush()
-            os.fsync(stream.fileno())
-        os.replace(temporary, full)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.remove(temporary)
-        raise
+    files.write_text_atomically(full, text, ".bone-map-")
     return full
 
 

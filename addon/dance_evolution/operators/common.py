@@ -1,12 +1,11 @@
 """What the operators share: the dancer number property, the population poll, error reporting."""
 
-import os
 import traceback
 
 import bpy
 from bpy.props import IntProperty
 
-from .. import rigs, state
+from .. import files, rigs, state
 
 DANCER_MIN, DANCER_MAX = 1, rigs.DANCER_COUNT
 DANCE_FILE_GLOB = "*.json"
@@ -54,15 +53,9 @@ def run(operator, action):
 
 
 def read_text(path):
-    """A dancer file's text; OSError and UnicodeDecodeError become ValueError naming the file."""
-    full = os.path.abspath(bpy.path.abspath(path))
-    try:
-        with open(full, encoding="utf-8") as handle:
-            return full, handle.read()
-    except OSError as error:
-        raise ValueError(f"{full}: cannot read it ({error.strerror or error})") from error
-    except UnicodeDecodeError as error:
-        raise ValueError(f"{full}: not a dancer file (not UTF-8 text: {error.reason})") from error
+    """(absolute path, text) of a dancer file (a Blender path: "//" is the .blend's folder); a file
+    that cannot be read becomes a ValueError naming it."""
+    return files.read_text(bpy.path.abspath(path), "dancer file")
 
 
 def progress_reporter(context):

@@ -1,32 +1,16 @@
 """Dancer files: save one dancer of the current generation, load one into a slot.
 
-A dancer file is the core's dancer JSON (its genome and hearing). Saving writes a temporary file beside
-the target and renames it over the target (os.replace), so a crash never leaves half a file.
+A dancer file is the core's dancer JSON (its genome and hearing). Saving is atomic (files.py), so a
+crash never leaves half a file.
 """
 
 import os
-import tempfile
 
 import bpy
 from bpy.props import StringProperty
 
-from .. import core, state
+from .. import core, files, state
 from . import common
-
-
-def write_atomically(path, text):
-    directory = os.path.dirname(path) or "."
-    handle, temporary = tempfile.mkstemp(prefix=".dancer-", suffix=".tmp", dir=directory)
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-            stream.flush()
-            os.fsync(stream.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.remove(temporary)
-        raise
 
 
 def parse_dancer(_core, path, text):
@@ -61,7 +45,7 @@ class DANCEVO_OT_save_dancer(common.NeedsPopulation, bpy.types.Operator):
         name = os.path.splitext(os.path.basename(path))[0]
         text = population.dancer_json(self.dancer - 1, name)
         try:
-            write_atomically(path, text)
+            files.write_text_atomically(path, text, ".dancer-")
         except OSError as error:
             raise ValueError(f"{path}: cannot write it ({error.strerror or error})") from error
         self.report({'INFO'}, f"Dancer {self.dancer} saved to {path}")

@@ -18,9 +18,21 @@ def picture_settings(context):
     return context.scene.dance_evolution_pictures
 
 
+def _given_or(operator, name, fallback):
+    """The operator's property `name` if the caller set it, else `fallback` (the scene's setting)."""
+    return getattr(operator, name) if operator.properties.is_property_set(name) else fallback
+
+
+def _output_file(kind):
+    return StringProperty(name="File", description=f"The {kind} to write; empty: the scene's setting",
+                          subtype='FILE_PATH')
+
+
 class _WritesFile(common.NeedsPopulation):
-    """A file browser from the panel, the scene's path from scripts."""
+    """A file browser from the panel (asking before it replaces a file), the scene's path from scripts."""
     setting = ""  # the DanceEvolutionPictures property holding the path
+
+    check_existing: bpy.props.BoolProperty(default=True, options={'HIDDEN'})
 
     def invoke(self, context, _event):
         if not self.filepath:
@@ -44,17 +56,14 @@ class DANCEVO_OT_contact_sheet(_WritesFile, bpy.types.Operator):
     bl_options = {'REGISTER'}
     setting = "contact_sheet_path"
 
-    filepath: StringProperty(name="File", description="The PNG to write; empty: the scene's setting",
-                             subtype='FILE_PATH')
+    filepath: _output_file("PNG")
     filter_glob: StringProperty(default="*.png", options={'HIDDEN'})
-    check_existing: bpy.props.BoolProperty(default=True, options={'HIDDEN'})
     moments: IntProperty(name="Moments", description="Rows: moments spread over the song; not set: the "
                                                      "scene's setting", default=4, min=1, max=16)
 
     def _execute(self, context):
         song = state.heard_song(context.scene)
-        moments = self.moments if self.properties.is_property_set("moments") \
-            else picture_settings(context).sheet_moments
+        moments = _given_or(self, "moments", picture_settings(context).sheet_moments)
         times = pictures.default_times(song, moments)
         path, per_cell = pictures.contact_sheet_timed(context.scene, self._path(context), times)
         self._remember(context, self._path(context))
@@ -69,10 +78,8 @@ class DANCEVO_OT_preview_mp4(_WritesFile, bpy.types.Operator):
     bl_options = {'REGISTER'}
     setting = "preview_path"
 
-    filepath: StringProperty(name="File", description="The MP4 to write; empty: the scene's setting",
-                             subtype='FILE_PATH')
+    filepath: _output_file("MP4")
     filter_glob: StringProperty(default="*.mp4", options={'HIDDEN'})
-    check_existing: bpy.props.BoolProperty(default=True, options={'HIDDEN'})
     start: FloatProperty(name="Start", description="Seconds into the song; not set: the scene's setting",
                          default=0.0, min=0.0)
     seconds: FloatProperty(name="Length", description="Seconds of preview; not set: the scene's setting",
@@ -80,8 +87,8 @@ class DANCEVO_OT_preview_mp4(_WritesFile, bpy.types.Operator):
 
     def _execute(self, context):
         options = picture_settings(context)
-        start = self.start if self.properties.is_property_set("start") else options.preview_start
-        seconds = self.seconds if self.properties.is_property_set("seconds") else options.preview_seconds
+        start = _given_or(self, "start", options.preview_start)
+        seconds = _given_or(self, "seconds", options.preview_seconds)
         path, per_frame = pictures.preview_mp4(context.scene, self._path(context), start, seconds)
         self._remember(context, self._path(context))
         self.report({'INFO'}, f"Preview of {seconds:g} s from {start:g} s: {path} "
@@ -103,8 +110,8 @@ class DANCEVO_OT_show_pulses(common.NeedsPopulation, bpy.types.Operator):
 
     def _execute(self, context):
         options = picture_settings(context)
-        start = self.from_seconds if self.properties.is_property_set("from_seconds") else options.pulses_from
-        end = self.to_seconds if self.properties.is_property_set("to_seconds") else options.pulses_to
+        start = _given_or(self, "from_seconds", options.pulses_from)
+        end = _given_or(self, "to_seconds", options.pulses_to)
         image = pictures.pulses_image(context.scene, start, end)
         shown = pictures.show_image(image, context.window_manager)
         if not shown and context.window is not None and not bpy.app.background:

@@ -7,7 +7,7 @@ Baking needs a population; the map can be edited without."""
 import bpy
 
 from ..baking.map_rows import missing_in_target
-from .common import DanceTabPanel, operator_button, population, wrapped_labels
+from .common import DanceTabPanel, operator_button, population, property_form, wrapped_labels
 
 LIST_ROWS = 6  # lines of the 34-channel list shown at once (the list scrolls, and can be dragged taller)
 
@@ -64,12 +64,10 @@ class DANCEVO_PT_bake(DanceTabPanel, bpy.types.Panel):
     bl_order = 10  # after Song, New Population, Breed, Dancers; before Export (16), Pictures (20)
 
     def draw(self, context):
-        layout = self.layout
         settings = bake_settings(context)
         if settings is None:
             return
-        layout.use_property_split = True
-        layout.use_property_decorate = False
+        layout = property_form(self.layout)
         layout.prop(settings, "target")
         row = layout.row(align=True)
         row.prop(settings, "preset", text="Map")
@@ -134,12 +132,10 @@ class DANCEVO_PT_bone_map(DanceTabPanel, bpy.types.Panel):
     bl_options = {'DEFAULT_CLOSED'}
 
     def draw(self, context):
-        layout = self.layout
         settings = bake_settings(context)
         if settings is None:
             return
-        layout.use_property_split = True
-        layout.use_property_decorate = False
+        layout = property_form(self.layout)
         layout.prop(settings, "map_name", text="Name")
         layout.prop(settings, "rest")
         layout.prop(settings, "keep_rest")

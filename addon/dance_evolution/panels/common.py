@@ -59,6 +59,14 @@ def wrapped_labels(layout, context, text, icon='NONE'):
         column.label(text=line, icon=line_icon)
 
 
+def property_form(layout):
+    """Blender's settings look: labels on the left, fields on the right, no animate dots (these are
+    the add-on's settings, not keyable scene values). Returns `layout`."""
+    layout.use_property_split = True
+    layout.use_property_decorate = False
+    return layout
+
+
 def operator_button(layout, idname, text, icon='NONE', **properties):
     """A button for operator `idname` with its tooltip from the operator's description, and
     `properties` set on it. Unset properties keep the operator's own default (the scene's settings)."""

@@ -2,7 +2,7 @@
 
 import bpy
 
-from .common import DanceTabPanel, population, settings, wrapped_labels
+from .common import DanceTabPanel, population, property_form, settings, wrapped_labels
 
 
 class DANCEVO_PT_song(DanceTabPanel, bpy.types.Panel):
@@ -30,9 +30,7 @@ class DANCEVO_PT_hearing(DanceTabPanel, bpy.types.Panel):
     bl_options = {'DEFAULT_CLOSED'}
 
     def draw(self, context):
-        layout = self.layout
-        layout.use_property_split = True
-        layout.use_property_decorate = False
+        layout = property_form(self.layout)
         props = settings(context)
         layout.prop(props, "hearing_preset")
         layout.prop(props, "use_custom_hearing")

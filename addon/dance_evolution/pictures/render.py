@@ -6,7 +6,7 @@ import tempfile
 import bpy
 import numpy as np
 
-from .. import compat
+from .. import compat, files
 
 
 def use_workbench(scene, width, height, antialiasing):
@@ -54,9 +54,7 @@ def temporary_path(path):
     handle, temporary = tempfile.mkstemp(prefix=f".{stem}.", suffix=f".tmp{extension}", dir=folder)
     os.close(handle)
     # mkstemp makes a private file (0600); the picture gets the mode any new file would (umask).
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(temporary, 0o666 & ~umask)
+    os.chmod(temporary, files.new_file_mode())
     return temporary
 
 

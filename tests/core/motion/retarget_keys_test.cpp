@@ -11,22 +11,14 @@
 #include "motion/retarget.hpp"
 #include "motion/retarget_math.hpp"
 #include "motion/retarget_simplify.hpp"
+#include "retarget_rigs.hpp"
 
 namespace dancevo::motion {
 namespace {
 
+using retarget_rigs::rotation_angle;
+using retarget_rigs::unit;
 using rotation::Vec3;
-
-Vec3 unit(Vec3 v) {
-  const double n = std::hypot(v[0], v[1], v[2]);
-  return {v[0] / n, v[1] / n, v[2] / n};
-}
-
-// The angle of the rotation from a to b (atan2, precise near zero where acos is not).
-double rotation_angle(const Quaternion& a, const Quaternion& b) {
-  const Quaternion d = rotation::multiply(rotation::conjugate(a), b);
-  return 2.0 * std::atan2(std::hypot(d[1], d[2], d[3]), std::abs(d[0]));
-}
 
 TEST(RetargetEuler, EveryOrderRoundTripsAndStaysContinuous) {
   for (const char* order : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}) {
