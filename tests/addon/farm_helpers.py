@@ -16,17 +16,20 @@ from dance_evolution import rigs, state
 FARM_BAKE = os.path.join(h.ROOT, "tools", "farm-bake.sh")
 MIXAMO = "Mixamo Guy"
 
-CHECK_WITHOUT_ADDON = """
-import json, sys
-import bpy
-
+# The sequencer's strips, in a Blender without the add-on (so without compat.py).
+ALL_STRIPS = """
 
 def _all_strips(scene):  # Blender 5 renamed sequences_all to strips_all (no add-on here: no compat)
     editor = scene.sequence_editor
     if editor is None:
         return []
     return list(getattr(editor, "strips_all", None) or editor.sequences_all)
-scene = bpy.context.scene
+"""
+
+CHECK_WITHOUT_ADDON = """
+import json, sys
+import bpy
+""" + ALL_STRIPS + """scene = bpy.context.scene
 hero = bpy.data.objects["Hero"]
 action = hero.animation_data.action
 frames = [scene.frame_start, (scene.frame_start + scene.frame_end) // 2, scene.frame_end]
@@ -84,14 +87,7 @@ def make_mixamo_scene(path):
 READ_RIG = """
 import json, sys
 import bpy
-
-
-def _all_strips(scene):  # Blender 5 renamed sequences_all to strips_all (no add-on here: no compat)
-    editor = scene.sequence_editor
-    if editor is None:
-        return []
-    return list(getattr(editor, "strips_all", None) or editor.sequences_all)
-rig_name, frames, out = sys.argv[-3], json.loads(sys.argv[-2]), sys.argv[-1]
+""" + ALL_STRIPS + """rig_name, frames, out = sys.argv[-3], json.loads(sys.argv[-2]), sys.argv[-1]
 scene = bpy.context.scene
 rig = bpy.data.objects[rig_name]
 anim = rig.animation_data

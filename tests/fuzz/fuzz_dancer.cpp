@@ -11,23 +11,8 @@
 
 #include "common/errors.hpp"
 #include "neat/dancer_file.hpp"
-#include "neat/network.hpp"
+#include "network_check.hpp"
 #include "song/hearing_json.hpp"
-
-namespace {
-
-void check_network(const dancevo::neat::Genome& genome) {
-  dancevo::neat::Network network(genome);  // a dancer that was read must build
-  const std::vector<float> inputs(network.input_count(), 1.0f);
-  for (int step = 0; step < 3; ++step) {
-    network.step(inputs);
-    for (const float output : network.outputs()) {
-      if (!(output >= 0.0f && output <= 1.0f)) std::abort();  // also catches NaN
-    }
-  }
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -45,6 +30,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const dancevo::InputError&) {
     // Hearing settings are checked when the dancer hears a song.
   }
-  check_network(dancer.genome);
+  dancevo::fuzz::check_network(dancer.genome, 3);
   return 0;
 }

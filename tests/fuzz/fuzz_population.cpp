@@ -11,22 +11,14 @@
 #include <vector>
 
 #include "common/errors.hpp"
-#include "neat/network.hpp"
 #include "neat/population_file.hpp"
+#include "network_check.hpp"
 
 namespace {
 
 void check_networks(const dancevo::neat::Population& population) {
-  for (const auto& dancer : population.current().dancers) {
-    dancevo::neat::Network network(dancer.genome);
-    const std::vector<float> inputs(network.input_count(), 1.0f);
-    for (int step = 0; step < 2; ++step) {
-      network.step(inputs);
-      for (const float output : network.outputs()) {
-        if (!(output >= 0.0f && output <= 1.0f)) std::abort();  // also catches NaN
-      }
-    }
-  }
+  for (const auto& dancer : population.current().dancers)
+    dancevo::fuzz::check_network(dancer.genome, 2);
 }
 
 }  // namespace
