@@ -13,8 +13,10 @@ ctest --test-dir "$root/build" --output-on-failure --parallel "$(nproc)"
 # budget that keeps the whole run well inside CI's 90 minutes: a chroot that would be set up
 # after minute 50 is skipped and said so (tools/blender-matrix.sh).
 if [[ ${CI:-} == true || ${DANCEVO_FULL_MATRIX:-0} == 1 ]]; then
-  DANCEVO_MATRIX_SETUP=1 DANCEVO_MATRIX_DEADLINE=$((started + 50 * 60)) \
-    DANCEVO_NATIVE_BUILD=$root/build "$root/tools/blender-matrix.sh"
+  # Blender 3.4 (native) has just run every add-on test under CTest: the matrix adds the others.
+  DANCEVO_MATRIX=${DANCEVO_MATRIX:-trixie sid bullseye} DANCEVO_MATRIX_SETUP=1 \
+    DANCEVO_MATRIX_DEADLINE=$((started + 50 * 60)) DANCEVO_NATIVE_BUILD=$root/build \
+    "$root/tools/blender-matrix.sh"
 fi
 
 # The core's tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer:
