@@ -4,7 +4,7 @@
 # render farms. The add-on need not be installed: it is imported from DANCEVO_ADDON_DIR.
 #
 #   tools/farm-bake.sh SCENE.blend --dancer D.json --song SONG --armature NAME --map mixamo|MAP.json
-#                      [--action NAME] [--frames A:B] [--offset S] [--step K] [--simplify DEG] [--nla]
+#                      [--action NAME] [--frames A:B] [--offset S] [--step K] [--simplify DEG] [--facing DEG|object] [--nla]
 #                      [--blend OUT.blend] [--glb OUT.glb] [--fbx OUT.fbx]
 #                      [--contact-sheet OUT.png] [--preview OUT.mp4]
 #

@@ -4,7 +4,7 @@ for pipelines and render farms. No UI, one line per error, an exit code a job sc
     blender -b SCENE.blend --addons dance_evolution --python-expr \
         "import sys, dance_evolution.farm as f; sys.exit(f.main())" -- \
         --dancer D.json --song S --armature NAME --map mixamo|FILE.json [--action NAME] [--frames A:B]
-        [--offset S] [--step K] [--simplify DEG] [--nla] [--blend OUT.blend] [--glb OUT.glb]
+        [--offset S] [--step K] [--simplify DEG] [--facing DEG|object] [--nla] [--blend OUT.blend] [--glb OUT.glb]
         [--fbx OUT.fbx] [--contact-sheet OUT.png] [--preview OUT.mp4]
 
 (tools/farm-bake.sh runs exactly that with the packaged add-on.) The dancer is danced to the song by the
@@ -60,6 +60,9 @@ def parser():
     p.add_argument("--offset", type=float, default=0.0, help="song seconds at frame 1 (default 0)")
     p.add_argument("--step", type=int, default=1, help="keep every K-th frame (default 1)")
     p.add_argument("--simplify", type=float, default=0.0, help="simplify curves to this error in degrees")
+    p.add_argument("--facing", type=_facing, default=0.0,
+                   help="where the armature faces: degrees counter-clockwise about +Z from -Y (90 = +X), "
+                        "or 'object' for its object's Z rotation (default 0: -Y, Blender's front view)")
     p.add_argument("--nla", action="store_true", help="push the Action to the armature's NLA")
     p.add_argument("--blend", help="write the .blend with the Action here")
     p.add_argument("--glb", help="write a glTF binary of the armature and its skinned meshes")
@@ -92,6 +95,11 @@ def script_arguments(argv=None):
     if argv is not None:
         return list(argv)
     return sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+
+
+def _facing(text):
+    """--facing: 'object' or a number of degrees (argparse turns a ValueError into a usage error)."""
+    return "OBJECT" if text.strip().lower() == "object" else float(text)
 
 
 def main(argv=None):
@@ -258,7 +266,7 @@ def run(options):
         action = baking.bake(target, degrees, bone_map, fps=fps, action_name=name, frame_start=1,
                              frame_range=options.frames, song_offset_seconds=options.offset,
                              step=options.step, simplify_error_degrees=options.simplify,
-                             push_to_nla=options.nla)
+                             push_to_nla=options.nla, facing=options.facing)
         strip = dance_scene.set_song(scene, song, frames / fps)["strip"]
     except ValueError as error:
         raise BadInput(str(error)) from None

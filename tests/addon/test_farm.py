@@ -85,7 +85,8 @@ class Farm(unittest.TestCase):
     def test_usage_errors_exit_2(self):
         for arguments in ([], self.arguments(**{"--armature": None}) + ["--glb", self.path("a.glb")],
                           self.arguments(), self.arguments(**{"--frames": "3-9", "--glb": self.path("a.glb")}),
-                          self.arguments(**{"--bogus": "1", "--glb": self.path("a.glb")})):
+                          self.arguments(**{"--bogus": "1", "--glb": self.path("a.glb")}),
+                          self.arguments(**{"--facing": "sideways", "--glb": self.path("a.glb")})):
             code, lines = self.run_main(*arguments)
             self.assertEqual(code, farm.USAGE, (arguments, lines))
             self.assertEqual(len(lines), 1, lines)
