@@ -260,6 +260,17 @@ build() {
   mount_chroot
   local python
   python=$(in_chroot python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')
+  # Every checkout is /src in here, and ninja judges by modification times: after a build from a
+  # fresh clone, an older working tree's files look up to date and a stale module would be
+  # tested. So the build folder remembers which host tree it was built from, and starts afresh
+  # for another one.
+  local built_from=$chroot$build_in_chroot/.dancevo-source
+  if [[ -d $chroot$build_in_chroot && $(cat "$built_from" 2> /dev/null) != "$root" ]]; then
+    say "last built from $(cat "$built_from" 2> /dev/null || echo 'an unknown tree'), now $root: building afresh"
+    rm -rf --one-file-system "${chroot:?}$build_in_chroot"
+  fi
+  mkdir -p "$chroot$build_in_chroot"
+  echo "$root" > "$built_from"
   say "configuring /src into $build_in_chroot for Python $python"
   local start end
   start=$(date +%s.%N)
