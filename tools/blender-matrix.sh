@@ -117,9 +117,10 @@ out_of_time() {
 check_unsupported() {  # check_unsupported BLENDER LOG
   local out
   out=$(mktemp -d)
-  cp "$native_build"/dance_evolution-*.zip "$out/" 2> /dev/null || { echo "no native zip" > "$2"; return 1; }
   local zip
-  zip=/out/$(basename "$(ls "$out"/dance_evolution-*.zip | grep -v extension | head -n 1)")
+  zip=$(ls "$native_build"/dance_evolution-*.zip 2> /dev/null | grep -v -- '-extension-' | head -n 1)
+  [[ -n $zip ]] && cp "$zip" "$out/" || { echo "no native add-on zip in $native_build" > "$2"; return 1; }
+  zip=/out/$(basename "$zip")
   DANCEVO_CHROOT_OUTPUT=$out "$chroot_tool" run "$1" sh -c 'export HOME=$(mktemp -d) && cd /src &&
     exec blender -b --factory-startup --python-exit-code 1 --python tools/blender/check_unsupported.py -- "$1"' \
     sh "$zip" > "$2" 2>&1

@@ -5,7 +5,7 @@
 #
 #   tools/install-addon.sh [build/dance_evolution-<version>.zip]
 #
-# Without an argument it takes the newest build/dance_evolution-*.zip. BLENDER
+# Without an argument it takes the newest build/dance_evolution-<version>.zip. BLENDER
 # names the Blender to use (default: blender on PATH). Blender's own
 # BLENDER_USER_CONFIG / BLENDER_USER_SCRIPTS choose other preference and
 # scripts folders (the tests use them).
@@ -15,7 +15,9 @@ blender=${BLENDER:-blender}
 
 zip=${1:-}
 if [[ -z $zip ]]; then
-  zip=$(ls -t "$root"/build/dance_evolution-*.zip 2>/dev/null | head -n 1 || true)
+  # The legacy add-on zip, not the 4.2+ extension beside it (whose files sit at the zip's root:
+  # installed as an add-on, they would land loose in the scripts folder).
+  zip=$(ls -t "$root"/build/dance_evolution-*.zip 2>/dev/null | grep -v -- '-extension-' | head -n 1 || true)
   [[ -n $zip ]] || {
     echo "install-addon.sh: no build/dance_evolution-*.zip: build it first:" >&2
     echo "  cmake -S $root -B $root/build -G Ninja && cmake --build $root/build --target addon_package" >&2
