@@ -29,8 +29,17 @@ bl_info = {
 
 import importlib
 import pkgutil
+import sys
 
 import bpy
+
+# Blender runs this file again when a newer zip is installed over an enabled add-on (or on Reload
+# Scripts), but the submodules imported last time stay in sys.modules: without this, the new
+# __init__ would register the old operators and panels. The compiled core cannot be unloaded;
+# core.py checks whatever it gets.
+for _name in [name for name in sys.modules if name.startswith(__name__ + ".") and
+              not name.endswith("._core")]:
+    del sys.modules[_name]
 
 from . import compat, core
 
