@@ -7,7 +7,9 @@ dancevo_library(audio
   hearing_params.cpp
   pulse_analyzer.cpp
   song_analysis.cpp
-  onsets.cpp)
+  onsets.cpp
+  rhythm_analyzer.cpp
+  beat_tracker.cpp)
 target_link_libraries(dancevo_audio
   PUBLIC dancevo_common
   PRIVATE PkgConfig::SNDFILE PkgConfig::SOXR kissfft::kissfft-float)

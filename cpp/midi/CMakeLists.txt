@@ -6,5 +6,6 @@ dancevo_library(midi
   smf_reader.cpp
   metre_grid.cpp
   drum_hits.cpp
-  midi_features.cpp)
+  midi_features.cpp
+  midi_rhythm.cpp)
 target_link_libraries(dancevo_midi PUBLIC dancevo_common)

@@ -7,4 +7,5 @@ dancevo_test(midi_tests
     smf_errors_test.cpp
     metre_grid_test.cpp
     midi_features_test.cpp
-    shared_media_test.cpp)
+    shared_media_test.cpp
+    midi_rhythm_test.cpp)
