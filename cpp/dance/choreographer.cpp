@@ -15,6 +15,17 @@ std::size_t Choreographer::frames(const InputMatrix& song, double fps) const {
 
 void Choreographer::perform_into(std::span<const neat::Genome> dancers, const InputMatrix& song,
                                  double fps, std::span<double> degrees) {
+  perform_into(dancers, song, Rhythm{}, motion::Motion{}, fps, degrees);
+}
+
+motion::Performance Choreographer::perform(const neat::Genome& dancer, const InputMatrix& song,
+                                           double fps) {
+  return perform(dancer, song, Rhythm{}, motion::Motion{}, fps);
+}
+
+void Choreographer::perform_into(std::span<const neat::Genome> dancers, const InputMatrix& song,
+                                 const Rhythm& rhythm, const motion::Motion& motion, double fps,
+                                 std::span<double> degrees) {
   const std::size_t frames_per_dancer = frames(song, fps);
   const std::size_t channels = map_.channels.size();
   if (degrees.size() != dancers.size() * frames_per_dancer * channels)
@@ -37,17 +48,20 @@ void Choreographer::perform_into(std::span<const neat::Genome> dancers, const In
     neat::evaluate_into(network, song, outputs_[d]);
     outputs.emplace_back(outputs_[d]);
   }
-  motion::perform_all_into(outputs, song.steps(), song.step_seconds, fps, map_, degrees);
+  motion::perform_all_into(outputs, song.steps(), song.step_seconds, fps, map_, motion, rhythm,
+                           degrees);
 }
 
 motion::Performance Choreographer::perform(const neat::Genome& dancer, const InputMatrix& song,
+                                           const Rhythm& rhythm, const motion::Motion& motion,
                                            double fps) {
   motion::Performance result;
   result.frames = frames(song, fps);
   result.channels = map_.channels.size();
   result.fps = fps;
   result.degrees.resize(result.frames * result.channels);
-  perform_into(std::span<const neat::Genome>(&dancer, 1), song, fps, result.degrees);
+  perform_into(std::span<const neat::Genome>(&dancer, 1), song, rhythm, motion, fps,
+               result.degrees);
   return result;
 }
 

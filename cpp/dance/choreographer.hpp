@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "common/input_matrix.hpp"
+#include "common/rhythm.hpp"
 #include "motion/channel_map.hpp"
+#include "motion/motion_model.hpp"
 #include "motion/perform.hpp"
 #include "neat/genome.hpp"
 
@@ -26,8 +28,15 @@ class Choreographer {
   // input count differs from the song's channels) or the sizes do not fit.
   void perform_into(std::span<const neat::Genome> dancers, const InputMatrix& song, double fps,
                     std::span<double> degrees);
-
   motion::Performance perform(const neat::Genome& dancer, const InputMatrix& song, double fps);
+
+  // The same with a motion model (motion/motion_model.hpp); `musical` needs the
+  // rhythm of the same song (song::Heard::rhythm).
+  void perform_into(std::span<const neat::Genome> dancers, const InputMatrix& song,
+                    const Rhythm& rhythm, const motion::Motion& motion, double fps,
+                    std::span<double> degrees);
+  motion::Performance perform(const neat::Genome& dancer, const InputMatrix& song,
+                              const Rhythm& rhythm, const motion::Motion& motion, double fps);
 
   const motion::ChannelMap& channel_map() const noexcept { return map_; }
 

@@ -40,6 +40,8 @@ dancevo_library(motion
   channel_map.cpp
   motor.cpp
   perform.cpp
+  motion_model.cpp
+  musical_drive.cpp
   bone_map.cpp
   bone_map_presets.cpp
   retarget.cpp

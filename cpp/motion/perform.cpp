@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <new>
+#include <optional>
 #include <sstream>
 #include <system_error>
 #include <thread>
@@ -11,6 +12,7 @@
 #include "common/errors.hpp"
 #include "common/input_matrix.hpp"
 #include "motion/motor.hpp"
+#include "motion/musical_drive.hpp"
 #include "motion/sine.hpp"
 
 namespace dancevo::motion {
@@ -55,21 +57,26 @@ struct ChannelState {
         half_range(map.channels.size()),
         lowest(map.channels.size()),
         highest(map.channels.size()),
+        rest(map.channels.size()),
         phase(map.channels.size()),
-        increment(map.channels.size(), 0.0) {
+        increment(map.channels.size(), 0.0),
+        smoothed(map.channels.size(), 0.0) {
     for (std::size_t c = 0; c < map.channels.size(); ++c) {
       const Channel& channel = map.channels[c];
       middle[c] = channel.middle_degrees();
       half_range[c] = channel.half_range_degrees();
       lowest[c] = channel.min_degrees;
       highest[c] = channel.max_degrees;
+      rest[c] = std::clamp(0.0, channel.min_degrees, channel.max_degrees);
       phase[c] = initial_phase(channel);
     }
   }
 
   std::vector<double> middle, half_range, lowest, highest;
+  std::vector<double> rest;       // the rest pose's angle (0), within the limits
   std::vector<double> phase;      // at the start of the current step
   std::vector<double> increment;  // phase gained over the whole current step
+  std::vector<double> smoothed;   // musical: the low-passed 2o - 1
 };
 
 struct Timing {
@@ -95,6 +102,23 @@ struct Timing {
 #define DANCEVO_MOTION_WIDEST_VECTORS
 #endif
 
+// Where frame f falls on the step grid: its step (timing.steps past the end)
+// and how far into it. Time and position come from f alone (never
+// accumulated), so that equal times at different frame rates give equal doubles.
+struct FramePlace {
+  std::size_t step;
+  double within;
+};
+inline FramePlace place_of(std::size_t f, const Timing& timing) {
+  const double time = static_cast<double>(f) / timing.fps;
+  const double position = time / timing.step_seconds;
+  if (position < static_cast<double>(timing.steps)) {
+    const auto step = static_cast<std::size_t>(position);
+    return {step, position - static_cast<double>(step)};
+  }
+  return {timing.steps, 0.0};
+}
+
 DANCEVO_MOTION_WIDEST_VECTORS
 void render(const float* outputs, const Timing& timing, ChannelState& state, double* degrees) {
   const std::size_t channels = state.phase.size();
@@ -117,26 +141,70 @@ void render(const float* outputs, const Timing& timing, ChannelState& state, dou
 
   std::size_t step = 0;  // phase[] is the phase at the start of this step
   load_increments(step);
-  const double step_total = static_cast<double>(timing.steps);
   for (std::size_t f = 0; f < timing.frames; ++f) {
-    // Time and position are computed from f alone (never accumulated), so that
-    // equal times at different frame rates give equal doubles.
-    const double time = static_cast<double>(f) / timing.fps;
-    const double position = time / timing.step_seconds;
-    std::size_t target = timing.steps;
-    double within = 0.0;
-    if (position < step_total) {
-      target = static_cast<std::size_t>(position);
-      within = position - static_cast<double>(target);
-    }
-    while (step < target) {
+    const FramePlace place = place_of(f, timing);
+    while (step < place.step) {
       for (std::size_t c = 0; c < channels; ++c) phase[c] += increment[c];
       load_increments(++step);
     }
+    const double within = place.within;
     double* const row = degrees + f * channels;
     for (std::size_t c = 0; c < channels; ++c) {
       const double angle =
           middle[c] + half_range[c] * detail::vectorizable_sine(phase[c] + within * increment[c]);
+      row[c] = std::min(std::max(angle, lowest[c]), highest[c]);
+    }
+  }
+}
+
+// The `musical` model (motion/musical_drive.hpp): the outputs, smoothed, scale
+// the song's phase rate; the pose is the sine's angle pulled toward rest by the
+// reach. Past the song's end the last pose holds.
+DANCEVO_MOTION_WIDEST_VECTORS
+void render_musical(const float* outputs, const Timing& timing, const MusicalDrive& drive,
+                    double smoothing, ChannelState& state, double* degrees) {
+  const std::size_t channels = state.phase.size();
+  double* const phase = state.phase.data();
+  double* const increment = state.increment.data();
+  double* const smoothed = state.smoothed.data();
+  const double* const middle = state.middle.data();
+  const double* const half_range = state.half_range.data();
+  const double* const rest = state.rest.data();
+  const double* const lowest = state.lowest.data();
+  const double* const highest = state.highest.data();
+
+  const auto load_increments = [&](std::size_t step) {
+    if (step >= timing.steps) {
+      std::fill(increment, increment + channels, 0.0);
+      return;
+    }
+    const float* row = outputs + step * channels;
+    // A one-pole low-pass of 2o - 1, starting from the first step's value.
+    const double keep = step == 0 ? 0.0 : smoothing;
+    const double scale = drive.phase_rate[step] * timing.step_seconds;
+    for (std::size_t c = 0; c < channels; ++c) {
+      const double signed_speed = 2.0 * static_cast<double>(row[c]) - 1.0;
+      smoothed[c] = keep * smoothed[c] + (1.0 - keep) * signed_speed;
+      increment[c] = smoothed[c] * scale;
+    }
+  };
+
+  std::size_t step = 0;
+  load_increments(step);
+  for (std::size_t f = 0; f < timing.frames; ++f) {
+    const FramePlace place = place_of(f, timing);
+    while (step < place.step) {
+      for (std::size_t c = 0; c < channels; ++c) phase[c] += increment[c];
+      load_increments(++step);
+    }
+    const double within = place.within;
+    const double reach =
+        drive.reach.empty() ? 1.0 : drive.reach[std::min(place.step, drive.reach.size() - 1)];
+    double* const row = degrees + f * channels;
+    for (std::size_t c = 0; c < channels; ++c) {
+      const double full =
+          middle[c] + half_range[c] * detail::vectorizable_sine(phase[c] + within * increment[c]);
+      const double angle = rest[c] + reach * (full - rest[c]);
       row[c] = std::min(std::max(angle, lowest[c]), highest[c]);
     }
   }
@@ -187,17 +255,33 @@ Performance perform(std::span<const float> outputs, std::size_t steps, double st
 
 namespace {
 
+// What the motion model adds to the outputs: nothing for `paper`; for
+// `musical`, the song's drive and the outputs' smoothing (the fraction of the
+// smoothed value kept from one step to the next).
+struct Style {
+  const MusicalDrive* drive = nullptr;
+  double keep = 0.0;
+};
+
+void render_one(const float* outputs, const Timing& timing, const Style& style, ChannelState& state,
+                double* degrees) {
+  if (style.drive == nullptr)
+    render(outputs, timing, state, degrees);
+  else
+    render_musical(outputs, timing, *style.drive, style.keep, state, degrees);
+}
+
 // Renders several dancers, each into its own destination, on up to one thread
 // per core. Everything that can fail (checks, allocation) happens before the
 // workers start, so they cannot throw; if no thread can be started, the calling
 // thread does all the work.
 void render_all(std::span<const std::span<const float>> outputs, const Timing& timing,
-                const ChannelMap& map, std::span<double* const> destinations) {
+                const ChannelMap& map, const Style& style, std::span<double* const> destinations) {
   std::vector<ChannelState> states(outputs.size(), ChannelState(map));
   std::atomic<std::size_t> next{0};
   const auto work = [&]() noexcept {
     for (std::size_t d = next++; d < outputs.size(); d = next++) {
-      render(outputs[d].data(), timing, states[d], destinations[d]);
+      render_one(outputs[d].data(), timing, style, states[d], destinations[d]);
     }
   };
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
@@ -228,12 +312,51 @@ Timing checked_timing(std::span<const std::span<const float>> outputs, std::size
   return timing;
 }
 
+// The musical drive of `rhythm`, checked against the outputs' steps; none for `paper`.
+std::optional<MusicalDrive> drive_for(const Motion& motion, const Rhythm& rhythm, std::size_t steps,
+                                      double step_seconds) {
+  if (motion.model == MotionModel::paper) return std::nullopt;
+  if (rhythm.steps() != steps || rhythm.step_seconds != step_seconds)
+    throw InputError(kMemory, "the song's rhythm has " + std::to_string(rhythm.steps()) +
+                                  " steps, the dancers' outputs " + std::to_string(steps) +
+                                  " (the musical model needs the rhythm of the same song)");
+  try {
+    return musical_drive(rhythm, motion.musical);
+  } catch (const std::invalid_argument& error) {
+    throw InputError(kMemory, error.what());
+  }
+}
+
+Style style_of(const std::optional<MusicalDrive>& drive, const Motion& motion,
+               double step_seconds) {
+  if (!drive) return {};
+  const double tau = motion.musical.output_smoothing;
+  return {&*drive, tau > 0.0 ? std::exp(-step_seconds / tau) : 0.0};
+}
+
+void check_buffer(std::span<double> degrees, std::size_t dancers, const Timing& timing,
+                  const ChannelMap& map) {
+  if (degrees.size() == dancers * timing.frames * map.channels.size()) return;
+  throw InputError(kMemory, "the angle buffer holds " + std::to_string(degrees.size()) +
+                                " values, expected " + std::to_string(dancers) + " dancers x " +
+                                std::to_string(timing.frames) + " frames x " +
+                                std::to_string(map.channels.size()) + " channels");
+}
+
 }  // namespace
 
 std::vector<Performance> perform_all(std::span<const std::span<const float>> outputs,
                                      std::size_t steps, double step_seconds, double fps,
                                      const ChannelMap& map) {
+  return perform_all(outputs, steps, step_seconds, fps, map, Motion{}, Rhythm{});
+}
+
+std::vector<Performance> perform_all(std::span<const std::span<const float>> outputs,
+                                     std::size_t steps, double step_seconds, double fps,
+                                     const ChannelMap& map, const Motion& motion,
+                                     const Rhythm& rhythm) {
   const Timing timing = checked_timing(outputs, steps, step_seconds, fps, map);
+  const auto drive = drive_for(motion, rhythm, steps, step_seconds);
   std::vector<Performance> performances(outputs.size());
   std::vector<double*> destinations;
   for (Performance& performance : performances) {
@@ -243,25 +366,27 @@ std::vector<Performance> perform_all(std::span<const std::span<const float>> out
     performance.degrees.resize(timing.frames * performance.channels);
     destinations.push_back(performance.degrees.data());
   }
-  render_all(outputs, timing, map, destinations);
+  render_all(outputs, timing, map, style_of(drive, motion, step_seconds), destinations);
   return performances;
 }
 
 void perform_all_into(std::span<const std::span<const float>> outputs, std::size_t steps,
                       double step_seconds, double fps, const ChannelMap& map,
                       std::span<double> degrees) {
+  perform_all_into(outputs, steps, step_seconds, fps, map, Motion{}, Rhythm{}, degrees);
+}
+
+void perform_all_into(std::span<const std::span<const float>> outputs, std::size_t steps,
+                      double step_seconds, double fps, const ChannelMap& map, const Motion& motion,
+                      const Rhythm& rhythm, std::span<double> degrees) {
   const Timing timing = checked_timing(outputs, steps, step_seconds, fps, map);
+  check_buffer(degrees, outputs.size(), timing, map);
+  const auto drive = drive_for(motion, rhythm, steps, step_seconds);
   const std::size_t per_dancer = timing.frames * map.channels.size();
-  if (degrees.size() != outputs.size() * per_dancer) {
-    throw InputError(kMemory, "the angle buffer holds " + std::to_string(degrees.size()) +
-                                  " values, expected " + std::to_string(outputs.size()) +
-                                  " dancers x " + std::to_string(timing.frames) + " frames x " +
-                                  std::to_string(map.channels.size()) + " channels");
-  }
   std::vector<double*> destinations;
   for (std::size_t d = 0; d < outputs.size(); ++d)
     destinations.push_back(degrees.data() + d * per_dancer);
-  render_all(outputs, timing, map, destinations);
+  render_all(outputs, timing, map, style_of(drive, motion, step_seconds), destinations);
 }
 
 }  // namespace dancevo::motion

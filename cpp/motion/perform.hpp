@@ -23,7 +23,9 @@
 #include <span>
 #include <vector>
 
+#include "common/rhythm.hpp"
 #include "motion/channel_map.hpp"
+#include "motion/motion_model.hpp"
 
 namespace dancevo::motion {
 
@@ -70,5 +72,17 @@ std::vector<Performance> perform_all(std::span<const std::span<const float>> out
 void perform_all_into(std::span<const std::span<const float>> outputs, std::size_t steps,
                       double step_seconds, double fps, const ChannelMap& map,
                       std::span<double> degrees);
+
+// The same with a motion model: `paper` gives exactly the functions above (and
+// ignores the rhythm); `musical` (motion/musical_drive.hpp) needs the rhythm of
+// the song the outputs come from (as many steps, the same step length), else
+// InputError("<memory>", ...), as for unusable musical parameters.
+std::vector<Performance> perform_all(std::span<const std::span<const float>> outputs,
+                                     std::size_t steps, double step_seconds, double fps,
+                                     const ChannelMap& map, const Motion& motion,
+                                     const Rhythm& rhythm);
+void perform_all_into(std::span<const std::span<const float>> outputs, std::size_t steps,
+                      double step_seconds, double fps, const ChannelMap& map, const Motion& motion,
+                      const Rhythm& rhythm, std::span<double> degrees);
 
 }  // namespace dancevo::motion

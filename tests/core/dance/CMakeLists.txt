@@ -1,2 +1,3 @@
-# Tests of cpp/dance/.
-dancevo_test(dance_tests LIBRARIES dancevo_dance dancevo_song SOURCES choreographer_test.cpp)
+# Tests of cpp/dance/: dancers and songs to joint angles, with either motion model.
+dancevo_test(dance_tests LIBRARIES dancevo_dance dancevo_song dancevo_measure
+  SOURCES choreographer_test.cpp musical_dance_test.cpp)

@@ -1,7 +1,8 @@
 # Tests of cpp/motion/. Suites are named Motion* so that `ctest -R Motion` runs them all.
 dancevo_test(motion_tests
   LIBRARIES dancevo_motion nlohmann_json::nlohmann_json
-  SOURCES channel_map_test.cpp motor_test.cpp perform_test.cpp sine_test.cpp)
+  SOURCES channel_map_test.cpp motor_test.cpp perform_test.cpp sine_test.cpp
+    musical_drive_test.cpp)
 target_compile_definitions(motion_tests PRIVATE
   DANCEVO_MOTION_SOURCE="${PROJECT_SOURCE_DIR}/cpp/motion")
 
