@@ -6,6 +6,8 @@ dancevo_library(cli_commands
   subprocess.cpp
   pulses_command.cpp
   eval_onsets_command.cpp
+  beats_command.cpp
+  eval_dance_command.cpp
   population_commands.cpp
   dancer_commands.cpp)
 target_link_libraries(dancevo_cli_commands PUBLIC dancevo_core CLI11::CLI11)

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   dancevo::cli::add_pulses_command(app);
   dancevo::cli::add_eval_onsets_command(app);
+  dancevo::cli::add_beats_command(app);
+  dancevo::cli::add_eval_dance_command(app);
   dancevo::cli::add_population_commands(app);
   dancevo::cli::add_dancer_commands(app);
   try {
