@@ -19,6 +19,9 @@ function(dancevo_test name)
 endfunction()
 
 add_subdirectory(core)
+if(DANCEVO_PYTHON)
+  add_subdirectory(plain)  # plain Python, no Blender: the add-on's pure/, _core and its stub
+endif()
 if(DANCEVO_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/addon/CMakeLists.txt)
   add_subdirectory(addon)  # in a real Blender
   add_subdirectory(package)  # the installable zips

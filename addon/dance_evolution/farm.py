@@ -140,7 +140,7 @@ def absolute(path):
 def _output_paths(options):
     """{option: absolute path} of the outputs asked for, each with the right extension and a folder
     that can be written (else WriteFailed, one line per output)."""
-    from .export import atomic
+    from .pure import files
     extensions = {"blend": ".blend", "glb": ".glb", "fbx": ".fbx", "contact_sheet": ".png", "preview": ".mp4"}
     paths, problems = {}, []
     for name in OUTPUTS:
@@ -152,7 +152,7 @@ def _output_paths(options):
             problems.append(f"{path}: --{name.replace('_', '-')} needs a file name ending in {extensions[name]}")
             continue
         try:
-            atomic.check_writable_folder(path)
+            files.check_writable(path)
         except ValueError as error:
             problems.append(str(error))
         paths[name] = path
@@ -203,11 +203,9 @@ def _check_inputs(options, scene):
     if options.frames is not None and not 1 <= options.frames[0] <= options.frames[1]:
         problems.append(f"--frames {options.frames[0]}:{options.frames[1]}: need 1 <= A <= B")
     if options.contact_sheet or options.preview:
+        from .pictures import checks
         try:
-            from .pictures import checks
             checks.dancers_and_song(scene)
-        except ImportError:
-            problems.append("--contact-sheet/--preview: this add-on has no pictures module")
         except ValueError as error:
             problems.append(f"{scene_file}: --contact-sheet/--preview picture the scene's five dancers: {error}")
     if problems:
@@ -217,8 +215,8 @@ def _check_inputs(options, scene):
 
 def _save_blend(path):
     """save_as_mainfile(copy=True) to a temporary name beside `path`, then rename it over `path`."""
-    from .export import atomic
-    with atomic.atomic_output(path) as temporary:
+    from .pure import files
+    with files.atomic_output(path) as temporary:
         os.remove(temporary)  # Blender would keep the empty file as a ".blend1" backup
         if 'FINISHED' not in bpy.ops.wm.save_as_mainfile(filepath=temporary, copy=True):
             raise ValueError(f"{path}: Blender did not save the file")

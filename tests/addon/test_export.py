@@ -76,6 +76,13 @@ class ExportedDancers(unittest.TestCase):
         self.assertEqual(names, sorted(["dancers_1_2_3_4_5.glb"] + [f"dancer_{n}.fbx" for n in range(1, 6)]))
         self.assertEqual([os.path.dirname(p) for p in self.paths], [self.folder] * 6)
 
+    def test_exports_are_readable_by_others(self):
+        # Issue 14, item 13: exports were left at their temporary's mode 0600, dancer files 0644.
+        mask = os.umask(0)
+        os.umask(mask)
+        for path in self.paths:
+            self.assertEqual(os.stat(path).st_mode & 0o777, 0o666 & ~mask, path)
+
     def test_the_song_sets_the_length(self):
         self.assertEqual(self.scene.frame_start, 1)
         self.assertEqual(self.frames, h.keying.read_keys(self.rigs[0]).shape[0])

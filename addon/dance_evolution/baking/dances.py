@@ -4,7 +4,8 @@ import os
 
 import numpy as np
 
-from .. import core, files, rigs, state
+from .. import core, rigs, state
+from ..pure import files
 
 
 def _fps(fps):

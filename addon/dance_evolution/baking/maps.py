@@ -7,7 +7,8 @@ channel order, so the add-on never holds a map the core would refuse.
 import json
 import os
 
-from .. import core, files
+from .. import core
+from ..pure import files
 
 
 def _core():
@@ -45,7 +46,7 @@ def write_bone_map(path, bone_map):
     directory = os.path.dirname(full)
     if not os.path.isdir(directory):
         raise ValueError(f"{full}: the folder {directory} does not exist")
-    files.write_text_atomically(full, text, ".bone-map-")
+    files.write_text(full, text)
     return full
 
 

@@ -9,13 +9,13 @@ Why these options:
 - no "export all armature actions": with one armature in the file, Blender 3.4 would add every
   armature action of the .blend (the other dancers' dances) to it;
 - frame range = the given range (the song's); the exporter writes frame f at f / render.fps seconds,
-  which glb_times.retime turns into song seconds (the first frame at 0, fps_base honoured);
+  which pure/glb_times.retime turns into song seconds (the first frame at 0, fps_base honoured);
 - no cameras, lights, extras, morph targets; the skinned meshes' materials as Blender exports them.
 """
 
 import bpy
 
-from . import glb_times
+from ..pure import glb_times
 
 # Sample every frame. Not sampling (reading the F-curve keys) is about six times faster but, measured
 # in Blender 3.4.1 on the dancers (Euler bones), gives wrong poses (skinning matrices off by more than 1).

@@ -5,7 +5,8 @@ import traceback
 import bpy
 from bpy.props import IntProperty
 
-from .. import files, rigs, state
+from .. import rigs, state
+from ..pure import files
 
 DANCER_MIN, DANCER_MAX = 1, rigs.DANCER_COUNT
 DANCE_FILE_GLOB = "*.json"

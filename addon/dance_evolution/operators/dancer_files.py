@@ -1,6 +1,6 @@
 """Dancer files: save one dancer of the current generation, load one into a slot.
 
-A dancer file is the core's dancer JSON (its genome and hearing). Saving is atomic (files.py), so a
+A dancer file is the core's dancer JSON (its genome and hearing). Saving is atomic (pure/files.py), so a
 crash never leaves half a file.
 """
 
@@ -9,7 +9,8 @@ import os
 import bpy
 from bpy.props import StringProperty
 
-from .. import core, files, state
+from .. import core, state
+from ..pure import files
 from . import common
 
 
@@ -44,10 +45,7 @@ class DANCEVO_OT_save_dancer(common.NeedsPopulation, bpy.types.Operator):
         population = state.require(context.scene)
         name = os.path.splitext(os.path.basename(path))[0]
         text = population.dancer_json(self.dancer - 1, name)
-        try:
-            files.write_text_atomically(path, text, ".dancer-")
-        except OSError as error:
-            raise ValueError(f"{path}: cannot write it ({error.strerror or error})") from error
+        files.write_text(path, text)  # ValueError "PATH: cannot write it (...)" on failure
         self.report({'INFO'}, f"Dancer {self.dancer} saved to {path}")
         return {'FINISHED'}
 

@@ -16,6 +16,7 @@ import numpy as np
 from mathutils import Vector
 
 from .. import core
+from ..pure import files
 from ..scene import camera as camera_framing
 from ..scene import setup as scene_setup
 from . import checks, keep, render
@@ -111,7 +112,7 @@ def contact_sheet_timed(scene, path, times_seconds=None):
     finally:
         shutil.rmtree(folder, ignore_errors=True)
     sheet = _compose(cells, times, len(frames), len(dancers))
-    render.write_atomically(full, core.require().encode_png(sheet))
+    files.write_bytes(full, core.require().encode_png(sheet))
     return full, seconds_per_cell
 
 

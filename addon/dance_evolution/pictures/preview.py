@@ -1,7 +1,7 @@
 """A short MP4 preview of the five dancers with the song: H.264 and AAC, rendered with Workbench.
 
-BLENDER-NOTES.md measured about 0.1 s a frame at 640x360 (120 frames in 11 to 16 s), so a whole song
-is a quarter of an hour: preview a stretch. The video renders through the scene's camera over the
+Workbench takes about 0.1 s a frame at 640x360 here (measured in Blender 3.4: 120 frames to H.264 in
+11 to 16 s), so a whole song is a quarter of an hour: preview a stretch. The video renders through the scene's camera over the
 frames of the stretch; Blender mixes the scene's sound strips (the song, at frame 1 = time 0) into the
 same stretch, so picture and music stay together. FXAA instead of 8 samples: about half the time a
 frame, and plenty for a preview.
@@ -14,6 +14,7 @@ import time
 import bpy
 
 from .. import compat
+from ..pure import files
 from . import checks, keep, render
 
 PREVIEW_SIZE = (640, 360)
@@ -73,8 +74,7 @@ def preview_mp4(scene, path, start_seconds, seconds):
     if scene.camera is None:
         raise ValueError(f"scene '{scene.name}' has no camera to render the preview through")
     with_audio = any(strip.type == 'SOUND' and not strip.mute for strip in compat.all_sequencer_strips(scene))
-    temporary = render.temporary_path(full)
-    try:
+    with files.atomic_output(full) as temporary:
         with keep.scene_kept(scene):
             render.use_workbench(scene, *PREVIEW_SIZE, ANTIALIASING)
             _video_settings(scene, temporary, with_audio)
@@ -84,8 +84,4 @@ def preview_mp4(scene, path, start_seconds, seconds):
             elapsed = time.perf_counter() - started
         if os.path.getsize(temporary) == 0:
             raise RuntimeError(f"{full}: Blender wrote no video")
-        os.replace(temporary, full)
-    finally:
-        if os.path.exists(temporary):
-            os.remove(temporary)
     return full, elapsed / (last - first + 1)

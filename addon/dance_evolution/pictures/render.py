@@ -1,12 +1,11 @@
-"""Workbench renders into numpy, and files written atomically."""
+"""Workbench renders into numpy."""
 
 import os
-import tempfile
 
 import bpy
 import numpy as np
 
-from .. import compat, files
+from .. import compat
 
 
 def use_workbench(scene, width, height, antialiasing):
@@ -45,26 +44,3 @@ def render_still(scene, frame, folder):
         bpy.data.images.remove(image)
         os.remove(path)
     return np.flipud((pixels.reshape(height, width, 4) * 255.0 + 0.5).astype(np.uint8))
-
-
-def temporary_path(path):
-    """A name beside `path` (same folder, so that the rename is atomic) that nothing else uses."""
-    folder, name = os.path.split(path)
-    stem, extension = os.path.splitext(name)
-    handle, temporary = tempfile.mkstemp(prefix=f".{stem}.", suffix=f".tmp{extension}", dir=folder)
-    os.close(handle)
-    # mkstemp makes a private file (0600); the picture gets the mode any new file would (umask).
-    os.chmod(temporary, files.new_file_mode())
-    return temporary
-
-
-def write_atomically(path, data):
-    temporary = temporary_path(path)
-    try:
-        with open(temporary, "wb") as handle:
-            handle.write(data)
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.remove(temporary)
-        raise

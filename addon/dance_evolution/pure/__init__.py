@@ -1,0 +1,12 @@
+"""The add-on's pure Python: logic that needs no Blender, kept apart from bpy as glTF-Blender-IO keeps
+io/ beside blender/, so that plain Python tests it (tests/pure/, CTest label `plain`).
+
+- files.py: reading text files and the add-on's one atomic writer (devices, FIFOs and links kept)
+- timing.py: which scene frames a bake keys and what dance each one shows
+- key_arrays.py: dances checked, and the (curves, keys, 2) arrays that keys.py hands to Blender
+- channels.py: the channel map read the way the rigs and the keying need it
+- glb_times.py: the key times of an exported .glb put in song seconds
+
+Rule: a module here imports the standard library, numpy and its siblings (relatively), never bpy and
+nothing from the rest of the add-on.
+"""
