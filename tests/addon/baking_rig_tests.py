@@ -10,7 +10,7 @@ from baking_helpers import (DANCER_TO_METARIG, DANCER_TO_RIGIFY, DANCER_TO_RIGIF
                             RIGIFY_TOLERANCE, BakeScene, angle_degrees, build_rigify_metarig, build_rigify_rig,
                             direction, fcurves, key_frames, worst_angle)
 from dance_evolution import baking
-from dance_evolution.baking import keys
+from dance_evolution import keys
 
 
 class BakedRig(BakeScene):
@@ -41,7 +41,7 @@ class MetarigTests(BakedRig, unittest.TestCase):
         for bone in mapped:
             mode = self.rig.pose.bones[bone].rotation_mode
             for index in range(4 if mode in ('QUATERNION', 'AXIS_ANGLE') else 3):
-                fcurve = curves[(keys.rotation_path(bone, mode), index)]
+                fcurve = curves[(keys.rotation_channels(bone, mode)[0].data_path, index)]
                 np.testing.assert_array_equal(key_frames(fcurve), np.arange(1, 151))
         keyed = {path.split('"')[1] for path, _index in curves}
         self.assertEqual(keyed, set(mapped))

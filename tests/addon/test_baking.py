@@ -22,7 +22,8 @@ from baking_helpers import (DANCER_TO_MIXAMO, DIRECTION_TOLERANCE, BakeScene, an
 # The Rigify rigs' classes run as part of this file (one CTest test, blender_baking).
 from baking_rig_tests import MetarigTests, RigifyTests  # noqa: F401
 from dance_evolution import baking  # noqa: E402  (h puts the packaged add-on on sys.path)
-from dance_evolution.baking import keys, map_rows
+from dance_evolution import keys
+from dance_evolution.baking import map_rows
 
 class MixamoTests(BakeScene, unittest.TestCase):
     def setUp(self):
@@ -47,7 +48,7 @@ class MixamoTests(BakeScene, unittest.TestCase):
             mode = self.rig.pose.bones[bone].rotation_mode
             width = 3 if mode not in ('QUATERNION', 'AXIS_ANGLE') else 4
             for index in range(width):
-                fcurve = curves.get((keys.rotation_path(bone, mode), index))
+                fcurve = curves.get((keys.rotation_channels(bone, mode)[0].data_path, index))
                 self.assertIsNotNone(fcurve, f"{bone}[{index}]")
                 np.testing.assert_array_equal(key_frames(fcurve), np.arange(5, 61))
         self.assertEqual(len(curves), sum(3 if self.rig.pose.bones[b].rotation_mode == 'ZXY' else 4
@@ -197,7 +198,7 @@ class DancerAndFilesTests(BakeScene, unittest.TestCase):
         # pitch limit): there the other two angles trade off (gimbal lock); the rotation is the same.
         close = np.abs(keyed - self.degrees) < 2e-3
         self.assertGreater(close.mean(), 0.99)
-        targets = h.keying.channels.channel_targets(h.state.channel_map())
+        targets = h.channels.channel_targets(h.state.channel_map())
         worst = 0.0
         for bone in dict.fromkeys(b for b, _axis in targets):
             columns = [[j for j, (b, axis) in enumerate(targets) if b == bone and axis == a] for a in range(3)]

@@ -142,7 +142,7 @@ class WithoutTheAddonTests(TemporaryFolder):
         blend = self.path("plain.blend")
         bpy.ops.wm.save_as_mainfile(filepath=blend)
         keys = {rig.name: h.keying.read_keys(rig) for rig in h.dancer_rigs()}
-        channels = h.rigs.channels.channel_targets(state.channel_map())
+        channels = h.channels.channel_targets(state.channel_map())
         frames = [1, 100, bpy.context.scene.frame_end]
         out, still = self.path("poses.json"), self.path("still.png")
         result = h.run_blender(NO_ADDON_PLAYBACK.format(frames=frames, out=out, still=still), blend=blend)

@@ -26,6 +26,7 @@ sys.path.insert(0, ADDON_DIR)
 
 import dance_evolution  # noqa: E402
 from dance_evolution import compat, core, rigs, state  # noqa: E402
+from dance_evolution.pure import channels  # noqa: E402
 from dance_evolution.rigs import keying  # noqa: E402
 
 if not os.path.abspath(dance_evolution.__file__).startswith(ADDON_DIR + os.sep):

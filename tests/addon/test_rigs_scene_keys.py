@@ -19,7 +19,7 @@ from mathutils import Vector
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "addon"))
 
-from dance_evolution import compat, rigs, scene as dance_scene  # noqa: E402
+from dance_evolution import compat, keys, rigs, scene as dance_scene  # noqa: E402
 from dance_evolution.rigs import body, keying  # noqa: E402
 
 CHANNEL_MAP_PATH = os.path.join(ROOT, "cpp", "motion", "channel_maps", "humanoid-34.json")
@@ -314,6 +314,36 @@ class KeyTests(unittest.TestCase):
                 self.assertEqual(compat.fcurve_group_name(fcurve), channel["bone"])
                 self.assertEqual({k.interpolation for k in fcurve.keyframe_points}, {'LINEAR'})
             self.assertAlmostEqual(fcurves[12].keyframe_points[4].co[1], math.radians(dances[i - 1, 4, 12]), 6)
+
+    def test_location_channels_key_root_translation_and_bones_in_bulk(self):
+        # keys.py writes any channel, not only rotations: the object's own location (root translation)
+        # and a pose bone's, in metres, read back and evaluated.
+        rig = self.dancers[0]
+        bone = CHANNEL_MAP["bones"][0]["name"]
+        frames = np.arange(1, 41)
+        root = np.stack([np.sin(frames / 5.0), np.cos(frames / 7.0), 0.01 * frames], axis=1)
+        action = keys.new_action("Root Travel")
+        compat.assign_action(rig, action)
+        channels = keys.location_channels() + keys.location_channels(bone)
+        keys.write(action, rig, channels, frames, np.concatenate([root, 0.5 * root], axis=1))
+        keys.changed(action, rig)
+        times, back = keys.read(action, rig, channels)
+        np.testing.assert_array_equal(times, frames)
+        np.testing.assert_allclose(back[:, :3], root, atol=1e-6)
+        self.assertEqual([c.data_path for c in channels[:3]], ["location"] * 3)
+        self.assertEqual(compat.fcurve_group_name(compat.fcurve_collection(action, rig).find("location", index=2)),
+                         keys.OBJECT_GROUP)
+        self.assertIsNotNone(keys.find(action, rig, channels, len(frames)))
+        self.assertIsNone(keys.find(action, rig, channels[:3], len(frames)))  # the action holds more
+        keys.overwrite(keys.find(action, rig, channels, len(frames)), frames, np.zeros((40, 6)))
+        self.scene.frame_set(1)
+        self.assertEqual(tuple(rig.location), (0.0, 0.0, 0.0))
+        keys.overwrite(keys.find(action, rig, channels, len(frames)), frames,
+                       np.concatenate([root, 0.5 * root], axis=1))
+        keys.changed(action, rig)
+        self.scene.frame_set(11)
+        np.testing.assert_allclose(tuple(rig.location), root[10], atol=1e-6)
+        np.testing.assert_allclose(tuple(rig.pose.bones[bone].location), 0.5 * root[10], atol=1e-6)
 
     def test_evaluated_pose_follows_the_frame_convention(self):
         dances = random_dances(3, 20)

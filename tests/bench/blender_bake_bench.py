@@ -70,11 +70,12 @@ def bench_bake(baking, compat, target, degrees, bone_map, fps, runs, **options):
 
 def bench_core_parts(core, baking, target, degrees, bone_map, fps, runs):
     """The core's calls alone, on exactly what bake() hands them."""
-    from dance_evolution.baking import rest, timing
+    from dance_evolution.baking import rest
+    from dance_evolution.pure import key_arrays, timing
     _core = core.require()
     text = json.dumps(bone_map)
     names = baking.maps.target_bones(bone_map)
-    _frames, poses = timing.frames_and_poses(timing.validated_dance(degrees), fps)
+    _frames, poses = timing.frames_and_poses(key_arrays.validated_dance(degrees, degrees.shape[1]), fps)
     rests, ancestors = rest.rests_and_ancestors(target, names)
     modes = [target.pose.bones[name].rotation_mode for name in names]
     parts = {"retarget": [], "quaternions_to_mode": [], "simplify_keys (1 degree)": []}

@@ -11,8 +11,9 @@ import math
 import bpy
 import numpy as np
 
-from .. import compat, core
-from . import keys, maps, rest, timing
+from .. import compat, core, keys, state
+from ..pure import key_arrays, timing
+from . import maps, rest
 
 BAKE_PROP = "dancevo_bake"  # on baked actions: JSON {map, fps, frames, keys}
 
@@ -34,7 +35,7 @@ def _check_bones(target, bone_map):
 
 def _key_subsets(bone_names, modes, values, count, step, simplify_error_degrees):
     """For each bone, which of the `count` frames to key."""
-    error = timing._finite(simplify_error_degrees, "simplify_error_degrees")
+    error = timing.finite_number(simplify_error_degrees, "simplify_error_degrees")
     if error < 0:
         raise ValueError(f"the simplify error bound must be >= 0 degrees, not {error}")
     base = timing.stepped(count, step)
@@ -56,18 +57,11 @@ def facing_degrees(target, facing):
     turned about Z in the scene dances turned with it."""
     if facing == "OBJECT":
         return math.degrees(target.matrix_world.to_euler('XYZ').z)
-    return timing._finite(facing, "facing")
+    return timing.finite_number(facing, "facing")
 
 
 def _action_for(name):
-    action = bpy.data.actions.get(name)
-    if action is None:
-        action = bpy.data.actions.new(name)
-        try:  # only a hint for the UI; absent on some versions
-            action.id_root = 'OBJECT'
-        except (AttributeError, TypeError):
-            pass
-    return action
+    return bpy.data.actions.get(name) or keys.new_action(name)
 
 
 def _push_to_nla(target, action, start):
@@ -92,7 +86,7 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
         raise ValueError(f"the action name must be a non-empty string, not {action_name!r}")
     bone_map = maps.check_bone_map(bone_map)
     _check_bones(target, bone_map)
-    dance = timing.validated_dance(degrees)
+    dance = key_arrays.validated_dance(degrees, len(state.channel_map()["channels"]))
     frames, poses = timing.frames_and_poses(dance, fps, frame_start, frame_range, song_offset_seconds)
     facing = facing_degrees(target, facing)
 
@@ -114,17 +108,15 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
     compat.assign_action(target, action)
     compat.clear_fcurves(action, target)
     for name, mode, bone_values, kept in zip(names, modes, values, subsets):
-        keys.write_bone(action, target, name, mode, frames[kept].astype(np.float32), bone_values[kept])
+        keys.write(action, target, keys.rotation_channels(name, mode), frames[kept], bone_values[kept])
     for item in bone_map.get("properties", []):
         target.pose.bones[item["bone"]][item["property"]] = item["value"]
-        keys.write_curve(action, target, keys.property_path(item["bone"], item["property"]), 0,
-                         item["bone"], np.array([frames[0]], dtype=np.float32),
-                         np.array([item["value"]]), keys.CONSTANT)
+        keys.write(action, target, [keys.property_channel(item["bone"], item["property"])], frames[:1],
+                   [[item["value"]]], keys.CONSTANT)
     action[BAKE_PROP] = json.dumps({"map": bone_map["name"], "fps": float(fps),
                                     "frames": [int(frames[0]), int(frames[-1])],
                                     "keys": int(sum(len(k) for k in subsets))})
-    action.update_tag()
     if push_to_nla:
         _push_to_nla(target, action, frames[0])
-    target.update_tag(refresh={'OBJECT', 'DATA', 'TIME'})
+    keys.changed(action, target, {'OBJECT', 'DATA', 'TIME'})
     return action

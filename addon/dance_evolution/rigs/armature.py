@@ -5,7 +5,7 @@ import contextlib
 import bpy
 from mathutils import Vector
 
-from . import channels
+from ..pure import channels
 
 
 @contextlib.contextmanager

@@ -5,7 +5,8 @@ import json
 
 import bpy
 
-from . import armature, body, channels, number
+from ..pure import channels
+from . import armature, body, number
 
 DANCER_COUNT = 5
 DANCER_SPACING = 1.5  # metres between neighbours: arms raised sideways (0.75 m reach) do not touch

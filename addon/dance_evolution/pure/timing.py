@@ -10,36 +10,29 @@ import math
 import numpy as np
 
 
-def _integer(value, what):
+def whole_number(value, what):
+    """`value` as an int; ValueError naming `what` unless it is a whole number (bools are not)."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         raise ValueError(f"{what} must be a whole number, not {value!r}")
     return int(value)
 
 
-def _finite(value, what):
+def finite_number(value, what):
+    """`value` as a float; ValueError naming `what` unless it is a finite number (bools are not)."""
     if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) \
             or not math.isfinite(value):
         raise ValueError(f"{what} must be a finite number, not {value!r}")
     return float(value)
 
 
-def validated_dance(degrees):
-    array = np.asarray(degrees, dtype=np.float64)
-    if array.ndim != 2 or array.shape[1] != 34 or array.shape[0] < 1:
-        raise ValueError(f"a dance must have shape (frames >= 1, 34), not {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError("the dance contains a non-finite angle")
-    return np.ascontiguousarray(array)
-
-
 def frames_and_poses(degrees, fps, frame_start=1, frame_range=None, song_offset_seconds=0.0):
-    """(scene frames (n,) int, dance degrees at those frames (n, 34))."""
+    """(scene frames (n,) int, dance degrees at those frames (n, channels))."""
     rows = degrees.shape[0]
-    fps = _finite(fps, "fps")
+    fps = finite_number(fps, "fps")
     if fps <= 0:
         raise ValueError(f"fps must be positive, not {fps}")
-    frame_start = _integer(frame_start, "frame_start")
-    offset = _finite(song_offset_seconds, "song_offset_seconds")
+    frame_start = whole_number(frame_start, "frame_start")
+    offset = finite_number(song_offset_seconds, "song_offset_seconds")
     if offset < 0:
         raise ValueError(f"song offset {offset} s is before the song's start")
     last_row = rows - 1
@@ -51,7 +44,7 @@ def frames_and_poses(degrees, fps, frame_start=1, frame_range=None, song_offset_
         first, last = frame_start, frame_start + int(math.floor(last_row - first_row + 1e-9))
     else:
         try:
-            first, last = (_integer(v, "frame_range") for v in frame_range)
+            first, last = (whole_number(v, "frame_range") for v in frame_range)
         except TypeError as error:
             raise ValueError(f"frame_range must be (first, last), not {frame_range!r}") from error
         if first > last:
@@ -73,7 +66,7 @@ def frames_and_poses(degrees, fps, frame_start=1, frame_range=None, song_offset_
 
 def stepped(count, step):
     """Indices 0, step, 2 step, ... and always the last one."""
-    step = _integer(step, "step")
+    step = whole_number(step, "step")
     if step < 1:
         raise ValueError(f"step must be 1 or more, not {step}")
     kept = np.arange(0, count, step, dtype=np.int64)

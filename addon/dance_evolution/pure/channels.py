@@ -6,10 +6,7 @@ map that would build a broken rig, so a bad map never half-builds a scene.
 
 import math
 
-EULER_INDEX = {"X": 0, "Y": 1, "Z": 2}
-
-# The property every channel animates; index = Euler axis.
-ROTATION_PATH = 'pose.bones["{}"].rotation_euler'
+EULER_INDEX = {"X": 0, "Y": 1, "Z": 2}  # a channel turns its bone's rotation_euler[index]
 
 
 def bones(channel_map):
@@ -44,11 +41,6 @@ def channel_targets(channel_map):
     if not targets:
         raise ValueError("channel map has no channels")
     return targets
-
-
-def channel_data_paths(channel_map):
-    """For each channel: (data_path, array index, group name)."""
-    return [(ROTATION_PATH.format(bone), index, bone) for bone, index in channel_targets(channel_map)]
 
 
 def channel_limits_radians(channel_map):
