@@ -1,0 +1,48 @@
+"""Breeding and starting: the steps that change the population, in the order that keeps the scene
+whole when one fails (hear first, store last)."""
+
+from .. import scene as dance_scene
+from . import live, performing, songs, storage
+from .hearing import heard_song
+
+
+def breed(scene, change):
+    """Hear the song, apply change(population), perform, re-key, store. Returns change's result.
+
+    The song is heard before anything changes, so a missing song leaves the population and the keys as
+    they are. If the change or the keying fails, the live population (possibly changed) is dropped and
+    parsed again from the scene's unchanged JSON next time.
+    """
+    population = live.require(scene)
+    song = heard_song(scene, population)
+    token = storage.token(scene)
+    try:
+        result = change(population)
+        performing.perform_and_key(scene, population, song)
+        live.store(scene, population)
+    except BaseException:
+        live.drop(token)
+        raise
+    return result
+
+
+def start(scene, population, song, song_path):
+    """Make the scene for a new population (song strip, frame range, dancers), key it and store it.
+
+    set_song leaves the scene as it was if Blender cannot read the sound, so it runs first.
+    """
+    songs.set_song_settings(population, song_path, song)
+    dance_scene.set_song(scene, songs.absolute(song_path), song.seconds)
+    dance_scene.setup_scene(scene, performing.channel_map())
+    performing.perform_and_key(scene, population, song)
+    settings = storage.settings(scene)
+    settings.song_path = song_path
+    settings.song_description = song.description
+    live.store(scene, population)
+
+
+def forget():
+    """Drop every cached population, song and buffer (tests use it to act like a fresh session)."""
+    live.forget()
+    performing.forget()
+    songs.forget()

@@ -1,0 +1,59 @@
+"""Performing: the core's choreographer dances the current generation over the whole song, and the
+five rigs' keys are overwritten in place (rigs/keying.py). The performance buffer is reused."""
+
+import json
+
+from .. import core, rigs
+from .. import scene as dance_scene
+from .hearing import heard_song
+from .live import require
+
+_buffers = {}       # shape -> float64 performance buffer
+_shared = {}        # "choreographer", "channel_map"
+
+
+def channel_map():
+    """The built-in 34-channel body the core dances (parsed once)."""
+    if "channel_map" not in _shared:
+        _shared["channel_map"] = json.loads(core.require().channel_map_json())
+    return _shared["channel_map"]
+
+
+def choreographer():
+    if "choreographer" not in _shared:
+        _shared["choreographer"] = core.require().Choreographer()
+    return _shared["choreographer"]
+
+
+def dancers(scene):
+    """The five dancer rigs, rebuilt (setup_scene) if any is missing or does not match the body."""
+    found = rigs.find_dancers()
+    body = channel_map()
+    if any(rig is None or not rigs.matches_map(rig, body) for rig in found):
+        found = dance_scene.setup_scene(scene, body)["dancers"]
+    return found
+
+
+def perform_and_key(scene, population=None, song=None):
+    """Perform the current generation over the whole song and overwrite the five rigs' keys."""
+    if population is None:
+        population = require(scene)
+    if song is None:
+        song = heard_song(scene, population)
+    fps = dance_scene.scene_fps(scene)
+    performer = choreographer()
+    shape = (rigs.DANCER_COUNT, performer.frames(song, fps), len(channel_map()["channels"]))
+    buffer = _buffers.get(shape)
+    degrees = performer.perform(population, song, fps, out=buffer)
+    if buffer is None:
+        _buffers.clear()  # one song at a time: do not hoard buffers of other lengths
+        _buffers[shape] = degrees
+    rigs.write_dances(dancers(scene), degrees, channel_map())
+    frames = shape[1]
+    if (scene.frame_start, scene.frame_end) != (1, frames):
+        scene.frame_start, scene.frame_end = 1, frames
+    return degrees
+
+
+def forget():
+    _buffers.clear()
