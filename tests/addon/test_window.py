@@ -99,7 +99,7 @@ def steps(driver):
 
     # -- the add-on, a population, the view --------------------------------------------------------
     enable_addon()
-    from dance_evolution.operators import breed_tool
+    from dance_evolution.operators import breed_picking, breed_tool
     from dance_evolution.panels import song as song_panel
     for name in ("Cube", "Light", "Camera"):  # the factory scene's objects would stand in the row
         obj = bpy.data.objects.get(name)
@@ -180,10 +180,10 @@ def steps(driver):
     for number in range(1, 6):
         x, y = dancer_screen_point(bpy.context, region, rv3d, number)
         mouse = (x - region.x, y - region.y)
-        bounds = breed_tool.projected_bounds(bpy.context, region, rv3d, number)
+        bounds = breed_picking.projected_bounds(bpy.context, region, rv3d, number)
         check(f"dancer {number}'s drawn box holds its chest", bounds is not None
               and bounds[0] <= mouse[0] <= bounds[2] and bounds[1] <= mouse[1] <= bounds[3], bounds)
-        picked = breed_tool.pick_dancer(bpy.context, region, rv3d, mouse)
+        picked = breed_picking.pick_dancer(bpy.context, region, rv3d, mouse)
         check(f"a pick at dancer {number}'s chest finds it", picked == number, picked)
 
     def breed_by_click(number, button, label):

@@ -1,29 +1,22 @@
 """The breeding tool: breed the five dancers by clicking them in the 3D View, as in the paper.
 
 While the tool runs, the dancer under the mouse is framed (a box drawn over the viewport around its
-posed body and number), left-click mutates it (the other four become its mutants), right-click crosses
-it over with the others, and Esc (or a right-click on empty space) leaves. Header and status bar say so.
-
-Picking casts a ray from the mouse into the scene: a hit on a dancer's body or number picks that dancer.
-Between the limbs a ray finds nothing (or the floor), so the fallback is the dancer whose projected,
-posed bounds contain the mouse. Both use the evaluated (posed) meshes, so a dancer is picked where it
-is drawn at the current frame, not where it stands in its rest pose.
+posed body and number: breed_overlay.py), left-click mutates it (the other four become its mutants),
+right-click crosses it over with the others, and Esc (or a right-click on empty space) leaves. Header and
+status bar say so. Which dancer is under the mouse: breed_picking.py. This module is the modal loop.
 
 The tool changes no data of its own: the highlight is a draw handler, and breeding goes through the
 dancevo.mutate / dancevo.crossover operators, called with an undo step each, so that Ctrl+Z (passed
-through to Blender) takes back one click at a time (this operator has no UNDO flag of its own). On exit it removes its draw handler and clears
-the header, the status bar and the cursor, whatever the way out (Esc, right-click, the area closing,
-a file being loaded, the add-on being disabled).
+through to Blender) takes back one click at a time (this operator has no UNDO flag of its own). On exit
+it removes its draw handler and clears the header, the status bar and the cursor, whatever the way out
+(Esc, right-click, the area closing, a file being loaded, the add-on being disabled).
 """
 
-import blf
 import bpy
-import gpu
-from bpy_extras import view3d_utils
-from gpu_extras.batch import batch_for_shader
-from mathutils import Vector
 
-from ..rigs.dancer import DANCER_COUNT, DANCER_PROP, body_name, dancer_colour, is_dancer, number_name
+from .. import state
+from .breed_overlay import Highlight
+from .breed_picking import pick_dancer, region_contains
 
 # Draw handles of running tools, so that disabling the add-on can remove them (see unregister).
 _running = {}
@@ -34,8 +27,6 @@ HEADER_HOVER = "Dancer {n}  ·  click: mutate it (the others become its mutants)
 STATUS = "Click a dancer: mutate  ·  Right-click a dancer: cross over  ·  " \
          "Esc or right-click on empty space: leave  ·  Middle mouse / wheel: look around"
 
-PICK_MARGIN_PX = 6       # room around a dancer's projected bounds that still counts as that dancer
-FRAME_WIDTH_PX = 3       # thickness of the highlight's frame
 NAVIGATION_EVENTS = {'MIDDLEMOUSE', 'WHEELUPMOUSE', 'WHEELDOWNMOUSE', 'WHEELINMOUSE', 'WHEELOUTMOUSE',
                      'TRACKPADPAN', 'TRACKPADZOOM', 'MOUSEROTATE', 'MOUSESMARTZOOM'}
 
@@ -51,92 +42,6 @@ def unregister():
     for handle in _running.values():
         bpy.types.SpaceView3D.draw_handler_remove(handle, 'WINDOW')
     _running.clear()
-
-
-def dancer_number_of(obj):
-    """The dancer (1..5) an object belongs to: the rig itself, or its body or number (children)."""
-    if obj is None:
-        return None
-    obj = getattr(obj, "original", obj)
-    for candidate in (obj, obj.parent):
-        if is_dancer(candidate):
-            return int(candidate[DANCER_PROP])
-    return None
-
-
-def _dancer_parts(number):
-    """The visible objects of dancer `number`: its body and number plate (those that exist)."""
-    parts = (bpy.data.objects.get(body_name(number)), bpy.data.objects.get(number_name(number)))
-    return [p for p in parts if p is not None and p.type == 'MESH']
-
-
-def projected_bounds(context, region, rv3d, number):
-    """(xmin, ymin, xmax, ymax) in region pixels of dancer `number` as posed now, or None if unseen."""
-    depsgraph = context.evaluated_depsgraph_get()
-    xs, ys = [], []
-    for part in _dancer_parts(number):
-        if not part.visible_get():  # asked of the original: an evaluated copy never says it is visible
-            continue
-        evaluated = part.evaluated_get(depsgraph)
-        matrix = evaluated.matrix_world
-        for corner in evaluated.bound_box:  # the deformed mesh's bounds: follows the pose
-            point = view3d_utils.location_3d_to_region_2d(region, rv3d, matrix @ Vector(corner))
-            if point is not None:
-                xs.append(point.x)
-                ys.append(point.y)
-    if not xs:
-        return None
-    return min(xs), min(ys), max(xs), max(ys)
-
-
-def pick_dancer(context, region, rv3d, mouse):
-    """The dancer (1..5) drawn under `mouse` (region pixels), or None."""
-    origin = view3d_utils.region_2d_to_origin_3d(region, rv3d, mouse)
-    direction = view3d_utils.region_2d_to_vector_3d(region, rv3d, mouse)
-    depsgraph = context.evaluated_depsgraph_get()
-    hit, _location, _normal, _index, obj, _matrix = context.scene.ray_cast(depsgraph, origin, direction)
-    if hit:
-        number = dancer_number_of(obj)
-        if number is not None:
-            return number
-    # Between arms and torso the ray misses; take the dancer whose drawn box holds the mouse (the one
-    # whose centre is nearest, where the boxes of neighbours overlap).
-    best, best_distance = None, None
-    for number in range(1, DANCER_COUNT + 1):
-        bounds = projected_bounds(context, region, rv3d, number)
-        if bounds is None:
-            continue
-        xmin, ymin, xmax, ymax = bounds
-        m = PICK_MARGIN_PX
-        if xmin - m <= mouse[0] <= xmax + m and ymin - m <= mouse[1] <= ymax + m:
-            distance = abs(mouse[0] - 0.5 * (xmin + xmax))
-            if best_distance is None or distance < best_distance:
-                best, best_distance = number, distance
-    return best
-
-
-def _uniform_color_shader():
-    try:
-        return gpu.shader.from_builtin('UNIFORM_COLOR')
-    except ValueError:  # before Blender 3.4 the 2D variant had its own name
-        return gpu.shader.from_builtin('2D_UNIFORM_COLOR')
-
-
-def _rectangles_batch(shader, rectangles):
-    """One TRIS batch of axis-aligned rectangles (x0, y0, x1, y1)."""
-    positions, indices = [], []
-    for x0, y0, x1, y1 in rectangles:
-        base = len(positions)
-        positions += [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
-        indices += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
-    return batch_for_shader(shader, 'TRIS', {"pos": positions}, indices=indices)
-
-
-def _font_size(font_id, points):
-    try:
-        blf.size(font_id, points)
-    except TypeError:  # Blender < 3.4 wants the dpi too
-        blf.size(font_id, points, 72)
 
 
 class DANCEVO_OT_breed_tool(bpy.types.Operator):
@@ -170,10 +75,9 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
             self.report({'ERROR'}, "This 3D View has no viewport to breed in")
             return {'CANCELLED'}
         self.window = context.window
-        self.hovered = None
+        self.highlight = Highlight(self.area, self.region, self.rv3d)
         self.right_press_on_nothing = False
-        self.shader = _uniform_color_shader()
-        handle = bpy.types.SpaceView3D.draw_handler_add(self._draw, (), 'WINDOW', 'POST_PIXEL')
+        handle = bpy.types.SpaceView3D.draw_handler_add(self.highlight.draw, (), 'WINDOW', 'POST_PIXEL')
         _running[id(self)] = handle
         context.window_manager.modal_handler_add(self)
         self._show_hover(self._pick(context, event))
@@ -239,10 +143,11 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
         """True if the mouse is over the viewport itself, not over a sidebar, toolbar or header that
         overlaps it."""
         x, y = event.mouse_x, event.mouse_y
-        if not _contains(self.region, x, y):
+        if not region_contains(self.region, x, y):
             return False
         for region in self.area.regions:
-            if region.type != 'WINDOW' and region.width > 1 and region.height > 1 and _contains(region, x, y):
+            if region.type != 'WINDOW' and region.width > 1 and region.height > 1 and \
+                    region_contains(region, x, y):
                 return False
         return True
 
@@ -254,12 +159,12 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
 
     def _update_hover(self, context, event):
         number = self._pick(context, event)
-        if number != self.hovered:
+        if number != self.highlight.number:
             self._show_hover(number)
 
     def _show_hover(self, number):
         """Highlight dancer `number` (None: no dancer) and say in the header what a click will do."""
-        self.hovered = number
+        self.highlight.number = number
         self.area.header_text_set(HEADER_IDLE if number is None else HEADER_HOVER.format(n=number))
         if number is None:
             self.window.cursor_modal_restore()
@@ -282,58 +187,7 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
         self.report({'INFO'}, f"Dancer {number} {what}: the other four are new")
         self.area.tag_redraw()
 
-    # -- drawing ------------------------------------------------------------------------------------
-
-    def _draw(self):
-        context = bpy.context
-        if self.hovered is None or context.area != self.area or context.region != self.region:
-            return
-        bounds = projected_bounds(context, self.region, self.rv3d, self.hovered)
-        if bounds is None:
-            return
-        pad, w = PICK_MARGIN_PX + 4, FRAME_WIDTH_PX
-        x0, y0, x1, y1 = bounds[0] - pad, bounds[1] - pad, bounds[2] + pad, bounds[3] + pad
-        r, g, b, _a = dancer_colour(self.hovered)
-        gpu.state.blend_set('ALPHA')
-        shader = self.shader
-        shader.bind()
-        shader.uniform_float("color", (r, g, b, 0.18))
-        _rectangles_batch(shader, [(x0, y0, x1, y1)]).draw(shader)
-        shader.uniform_float("color", (1.0, 1.0, 1.0, 0.95))
-        frame = [(x0, y0, x1, y0 + w), (x0, y1 - w, x1, y1), (x0, y0, x0 + w, y1), (x1 - w, y0, x1, y1)]
-        _rectangles_batch(shader, frame).draw(shader)
-        self._draw_label(context, x0, y0, x1)
-        gpu.state.blend_set('NONE')
-
-    def _draw_label(self, context, x0, y0, x1):
-        scale = context.preferences.system.ui_scale
-        font = 0
-        _font_size(font, round(13 * scale))
-        lines = [f"Dancer {self.hovered}", "click: mutate", "right-click: cross over"]
-        line_height = 16 * scale
-        y = y0 - line_height
-        for text in lines:
-            width, _height = blf.dimensions(font, text)
-            blf.position(font, 0.5 * (x0 + x1) - 0.5 * width, y, 0)
-            blf.color(font, 1.0, 1.0, 1.0, 1.0)
-            blf.enable(font, blf.SHADOW)
-            blf.shadow(font, 3, 0.0, 0.0, 0.0, 0.9)
-            blf.draw(font, text)
-            blf.disable(font, blf.SHADOW)
-            y -= line_height
-
-
-def _contains(region, x, y):
-    return region.x <= x < region.x + region.width and region.y <= y < region.y + region.height
-
 
 def _population(context):
-    """The live population of the scene, or None (also when the add-on's state is unavailable)."""
-    try:
-        from .. import state
-    except ImportError:
-        return None
+    """The live population of the scene, or None."""
     return state.current(context.scene)
-
-
-classes = (DANCEVO_OT_breed_tool,)

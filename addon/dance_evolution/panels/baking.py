@@ -6,6 +6,7 @@ Baking needs a population; the map can be edited without."""
 
 import bpy
 
+from .. import baking
 from ..baking.map_rows import missing_in_target
 from .common import DanceTabPanel, operator_button, population, property_form, wrapped_labels
 
@@ -17,8 +18,7 @@ def bake_settings(context):
 
 
 def _previewing(settings):
-    target = settings.target
-    return target is not None and bool(target.get("dancevo_bake_preview"))
+    return baking.preview_of(settings.target) is not None
 
 
 def _blocker(context, settings):

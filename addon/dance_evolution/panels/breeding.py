@@ -65,6 +65,3 @@ def generation_text(current):
     if current is None:
         return "No generation yet"
     return f"Generation {current.generation + 1} of {current.generation_count}"
-
-
-classes = (DANCEVO_PT_breeding, DANCEVO_PT_dancers)

@@ -2,6 +2,9 @@
 
 import textwrap
 
+from .. import state
+from ..operators import breed_tool
+
 TAB = "Dance"
 
 # Bone colour-set icons closest to the dancers' clothes (rigs/dancer.py): red, amber, green, blue, purple.
@@ -28,19 +31,11 @@ def settings(context):
 
 
 def population(context):
-    """The scene's live population, or None (none made yet, or the add-on's state unavailable)."""
-    try:
-        from .. import state
-    except ImportError:
-        return None
+    """The scene's live population, or None (none made yet, or a stored one that does not parse)."""
     return state.current(context.scene)
 
 
 def breed_tool_running():
-    try:
-        from ..operators import breed_tool
-    except ImportError:
-        return False
     return breed_tool.is_running()
 
 

@@ -32,6 +32,3 @@ class DANCEVO_PT_export(DanceTabPanel, bpy.types.Panel):
             operator_button(row, "dancevo.export", str(number), icon, dancers=str(number))
         wrapped_labels(layout, context, ".glb: one file, all chosen dancers. .fbx: one file per dancer. "
                                         "The animation spans the song.")
-
-
-classes = (DANCEVO_PT_export,)

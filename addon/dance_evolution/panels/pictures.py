@@ -38,6 +38,3 @@ class DANCEVO_PT_pictures(DanceTabPanel, bpy.types.Panel):
         column.prop(options, "pulses_from", text="Pulses From")
         column.prop(options, "pulses_to", text="To")
         operator_button(column, "dancevo.show_pulses", "Show Pulses", 'SOUND')
-
-
-classes = (DANCEVO_PT_pictures,)

@@ -19,6 +19,3 @@ class DANCEVO_PT_population(DanceTabPanel, bpy.types.Panel):
         operator_button(column, "dancevo.new_population", "Random Dancers", 'FILE_NEW')
         column.separator()
         operator_button(column, "dancevo.new_population_from_dancers", "From Saved Dancers…", 'FILEBROWSER')
-
-
-classes = (DANCEVO_PT_population,)

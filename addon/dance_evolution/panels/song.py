@@ -41,6 +41,3 @@ class DANCEVO_PT_hearing(DanceTabPanel, bpy.types.Panel):
         custom.prop(props, "alpha")
         custom.prop(props, "beta")
         wrapped_labels(layout, context, "Hearing applies to the next new population.")
-
-
-classes = (DANCEVO_PT_song, DANCEVO_PT_hearing)
