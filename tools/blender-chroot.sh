@@ -35,7 +35,7 @@ mirror=${DANCEVO_DEBIAN_MIRROR:-http://deb.debian.org/debian}
 build_in_chroot=/var/build/dancevo
 
 blender_packages=(blender python3-numpy)
-# sid's Blender starts its extension system only with these (BLENDER-NOTES.md); harmless elsewhere.
+# sid's Blender starts its extension system only with these (without them it fails to start); harmless elsewhere.
 extension_packages=(python3-cattr python3-requests)
 # Rendering without a GPU (Workbench, from 4.x on, goes through EGL): Mesa's software renderer.
 render_packages=(libegl1 libegl-mesa0 libgl1-mesa-dri libgl1 libopengl0)

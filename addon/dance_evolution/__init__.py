@@ -12,9 +12,10 @@ After the classes, each module's optional `register()` function runs (for Scene 
 operators/ registers without editing this file; a module must not register its own classes again.
 
 If the compiled core cannot be used (missing, built for another Python, another ABI: see core.py), only
-the properties and core.ProblemPanel, which says what is wrong and how to fix it, are registered. In a
-Blender older than compat.MINIMUM_VERSION only ProblemPanel is (this file, compat.py and core.py are
-kept importable by the Python 3.9 of Blender 2.83, which tools/blender-matrix.sh checks).
+the properties and the problem panel (core.problem_panel_class(), "Dance Evolution: cannot start" in the
+Dance tab), which says what is wrong and how to fix it, are registered. In a Blender older than
+compat.MINIMUM_VERSION only the problem panel is (this file, compat.py and core.py are kept importable
+by the Python 3.9 of Blender 2.83, which tools/blender-matrix.sh checks).
 """
 
 bl_info = {

@@ -4,8 +4,8 @@ The add-on ships `_core.cpython-3XY-<platform>.so` beside this file. Three thing
 the file is missing (the add-on was copied from the source tree, not from the build), it was built for
 another Python than this Blender's (the cpython-3XY tag), or it was built from another version of the
 sources (ABI_VERSION). Any of them leaves `native` None and `problem` a text that says what is wrong and,
-as a numbered list, how to fix it; the add-on then registers only ProblemPanel (in the Dance tab), never
-a traceback.
+as a numbered list, how to fix it; the add-on then registers only the problem panel
+(problem_panel_class(), in the Dance tab), never a traceback.
 
 Public API:
 - EXPECTED_ABI: the core ABI this Python code was written against.

@@ -1,7 +1,7 @@
 """Run unittest test files inside Blender.
 
     blender -b --factory-startup --python-exit-code 1 \
-        --python tests/addon/blender_test_runner.py -- tests/addon/test_a.py [tests/addon/test_b.py ...]
+        --python tests/addon/blender_test_runner.py -- tests/addon/test_compat.py [tests/addon/test_baking.py ...]
 
 Loads each file as a module, runs all its TestCases, prints "N passed, M failed" alone on the last
 line and exits with status 1 if anything failed, errored or could not be loaded (and 0 otherwise).

@@ -1,6 +1,6 @@
 """Baking a dance onto any armature: bone maps, rest-relative retargeting (in the core), bulk keys.
 
-The API other parts of the add-on (export/, farm.py) call; contract in /tmp/dancevo/bake_api.md, the
+The API other parts of the add-on (export/, farm.py, the operators) call, as listed below; the
 bone-map format and the rotation math in cpp/motion/BONE_MAPS.md. Every function validates everything
 before it changes anything and raises ValueError naming the object or file and the problem.
 

@@ -1,7 +1,7 @@
 """FBX export of one rig with its skinned bodies and its action, through Blender's FBX exporter.
 
 One file per rig: FBX of several rigs whose bones share names collapses their channels into one rig's
-(assimp then sees 17 channels, not 85; BLENDER-NOTES.md). Options:
+(measured: assimp then sees 17 channels, not 85). Options:
 - bake the animation at every frame of the given range with no simplification (simplify factor 0), so
   each frame's pose is a key; force start/end keys, so the duration is the range even if a bone rests;
 - only the active action (not every action of the .blend, not NLA strips);

@@ -1,6 +1,6 @@
 """Pictures of the dancers and of what they hear, for the animator and for farm jobs.
 
-Public API (the contract in /tmp/dancevo/bake_api.md; every function validates all its input first and
+Public API (every function validates all its input first and
 raises ValueError naming the object or file and the problem, leaving the scene as it was):
 - contact_sheet(scene, path, times_seconds=None) -> path: a PNG grid, one row per moment of the song
   (default: SHEET_MOMENTS moments spread over the song), one column per dancer (1 to 5), each cell a

@@ -2,7 +2,7 @@
 
 `bpy.types.Scene.dance_evolution` holds one per scene. The population itself (every generation, lineage,
 innovation history, generator state, the song's path) is the core's JSON text in `population_json`, a
-hidden string property: BLENDER-NOTES.md measured that a multi-megabyte string in a property is saved,
+hidden string property: measured, a multi-megabyte string in a property is saved,
 reopened and undone exactly and costs well under a millisecond to read or write, where a Text datablock
 costs tens of milliseconds per write. `population_token` changes with every write, so that the in-memory
 cache (state/) knows when undo, a reopened file or another scene hands it a different population.
