@@ -90,12 +90,18 @@ class AtomicWriteTests(FolderTest):
 
 
 class PathKindTests(FolderTest):
-    def test_a_fifo_is_written_in_place_and_stays_a_fifo(self):
-        fifo = self.path("pulses.png")
+    def fifo_with_reader(self, name):
+        """A FIFO in the folder and a thread reading it (opening blocks until a writer comes): (path,
+        thread, list that receives what was read)."""
+        fifo = self.path(name)
         os.mkfifo(fifo)
         received = []
         reader = threading.Thread(target=lambda: received.append(self.read(fifo)))
         reader.start()
+        return fifo, reader, received
+
+    def test_a_fifo_is_written_in_place_and_stays_a_fifo(self):
+        fifo, reader, received = self.fifo_with_reader("pulses.png")
         files.check_writable(fifo)
         files.write_bytes(fifo, b"\x89PNG picture")
         reader.join(10)
@@ -104,11 +110,7 @@ class PathKindTests(FolderTest):
         self.assertEqual(self.listing(), ["pulses.png"])
 
     def test_an_exporter_writing_into_a_fifo_goes_through_a_temporary_elsewhere(self):
-        fifo = self.path("dancer_1.fbx")
-        os.mkfifo(fifo)
-        received = []
-        reader = threading.Thread(target=lambda: received.append(self.read(fifo)))
-        reader.start()
+        fifo, reader, received = self.fifo_with_reader("dancer_1.fbx")
         with files.atomic_output(fifo) as temporary:
             self.assertTrue(temporary.endswith(".fbx"))
             with open(temporary, "wb") as handle:
