@@ -24,10 +24,22 @@ LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 PLACEHOLDER = re.compile(r"[<>*{}]")
 
 
+IGNORED_FOLDERS = ("build", ".git", "node_modules", "__pycache__")  # outside a git checkout
+
+
 def tracked_files():
-    listing = subprocess.run(["git", "-C", plain.REPOSITORY, "ls-files", "-z", "--cached", "--others", "--exclude-standard"], check=True,
-                             capture_output=True, text=True).stdout
-    return [name for name in listing.split("\0") if name and os.path.exists(os.path.join(plain.REPOSITORY, name))]
+    """The repository's files: git's list (tracked, and new ones it does not ignore), or, without git
+    (a source tarball, a chroot), every file below the root but build folders and dependencies."""
+    try:
+        listing = subprocess.run(["git", "-C", plain.REPOSITORY, "ls-files", "-z", "--cached", "--others",
+                                  "--exclude-standard"], check=True, capture_output=True, text=True).stdout
+        names = listing.split("\0")
+    except (OSError, subprocess.CalledProcessError):
+        names = []
+        for folder, subfolders, files in os.walk(plain.REPOSITORY):
+            subfolders[:] = [f for f in subfolders if not f.startswith(IGNORED_FOLDERS)]
+            names += [os.path.relpath(os.path.join(folder, f), plain.REPOSITORY) for f in files]
+    return [name for name in names if name and os.path.exists(os.path.join(plain.REPOSITORY, name))]
 
 
 def docstrings(path):
