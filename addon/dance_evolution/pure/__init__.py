@@ -6,6 +6,7 @@ io/ beside blender/, so that plain Python tests it (tests/pure/, CTest label `pl
 - key_arrays.py: dances checked, and the (curves, keys, 2) arrays that keys.py hands to Blender
 - channels.py: the channel map read the way the rigs and the keying need it
 - glb_times.py: the key times of an exported .glb put in song seconds
+- farm_arguments.py: the headless farm command's options (farm.py), read and checked
 
 Rule: a module here imports the standard library, numpy and its siblings (relatively), never bpy and
 nothing from the rest of the add-on.
