@@ -61,7 +61,8 @@ def facing_degrees(target, facing):
 
 
 def _action_for(name):
-    return bpy.data.actions.get(name) or keys.new_action(name)
+    action = bpy.data.actions.get(name)
+    return action if action is not None else keys.new_action(name)
 
 
 def _push_to_nla(target, action, start):
