@@ -70,7 +70,7 @@ motion::Motion motion_named(const std::string& name) {
   const auto model = motion::motion_model_from_name(name);
   if (!model)
     throw std::invalid_argument("unknown --motion '" + name + "' (choose paper or musical)");
-  return motion::Motion{*model, {}};
+  return motion::Motion{*model, {}, false};
 }
 
 // Truth beats moved as the spliced silence moves the song.

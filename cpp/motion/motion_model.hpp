@@ -69,15 +69,18 @@ struct MusicalParameters {
 // Why the parameters are unusable ("accent_floor must be in [0, 1]"), or nullopt.
 std::optional<std::string> find_musical_problem(const MusicalParameters& parameters);
 
-// How a dancer moves: its model, and the musical model's parameters (unused by
-// `paper`).
+// How a dancer moves: its model, the musical model's parameters (unused by
+// `paper`), and whether its feet are put on the floor (a root translation per
+// frame that plants the supporting foot; off reproduces the dances of files
+// made before grounding existed).
 struct Motion {
   MotionModel model = MotionModel::paper;
   MusicalParameters musical;
+  bool grounded = false;
   friend bool operator==(const Motion&, const Motion&) = default;
 };
 
-// What new populations dance with: `musical` with its default parameters.
-inline Motion default_motion() { return Motion{MotionModel::musical, {}}; }
+// What new populations dance with: `musical` with its default parameters, grounded.
+inline Motion default_motion() { return Motion{MotionModel::musical, {}, true}; }
 
 }  // namespace dancevo::motion

@@ -55,7 +55,7 @@ std::vector<neat::Genome> dancers(std::uint64_t seed) {
   return genomes;
 }
 
-const motion::Motion kMusical{motion::MotionModel::musical, {}};
+const motion::Motion kMusical{motion::MotionModel::musical, {}, false};
 
 std::vector<motion::Performance> perform(const std::vector<neat::Genome>& genomes,
                                          const Heard& heard) {

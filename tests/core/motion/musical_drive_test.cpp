@@ -195,7 +195,7 @@ TEST(MusicalMotion, NeedsTheRhythmOfTheSameSong) {
   std::vector<double> degrees(frame_count(steps, kStepSeconds, 30.0) * kChannels);
   try {
     perform_all_into(one, steps, kStepSeconds, 30.0, humanoid_34(),
-                     Motion{MotionModel::musical, {}}, steady(99, -10.0f, 120.0), degrees);
+                     Motion{MotionModel::musical, {}, false}, steady(99, -10.0f, 120.0), degrees);
     FAIL() << "a rhythm of another length was accepted";
   } catch (const InputError& error) {
     EXPECT_NE(error.problem().find("rhythm has 99 steps"), std::string::npos) << error.problem();
@@ -204,7 +204,7 @@ TEST(MusicalMotion, NeedsTheRhythmOfTheSameSong) {
   bad.accent_peak = 0.0;
   EXPECT_THROW(
       perform_all_into(one, steps, kStepSeconds, 30.0, humanoid_34(),
-                       Motion{MotionModel::musical, bad}, steady(steps, -10.0f, 120.0), degrees),
+                       Motion{MotionModel::musical, bad, false}, steady(steps, -10.0f, 120.0), degrees),
       InputError);
 }
 
