@@ -13,5 +13,7 @@ foreach(file ${plain_tests})
   set_tests_properties(plain_${stem} PROPERTIES
     ENVIRONMENT "DANCEVO_ADDON_SOURCE=${PROJECT_SOURCE_DIR}/addon/dance_evolution;DANCEVO_CORE=$<TARGET_FILE:_core>;PYTHONDONTWRITEBYTECODE=1"
     LABELS plain
-    TIMEOUT 300)
+    TIMEOUT 300
+    # After the add-on's package step, which may relink _core: never read it half-written.
+    FIXTURES_REQUIRED dancevo_addon_package)
 endforeach()
