@@ -107,7 +107,8 @@ def submit(options, say):
     if status_module.in_flight(found):
         busy = [s.task.label for s in found if s.state in (status_module.RUNNING, status_module.PENDING)]
         raise Stop(CANNOT_SUBMIT, [f"error: {manifest.path}: submission {previous['number']} ({previous['engine']}) "
-                                   f"is still at work ({len(busy)} tasks running or pending, e.g. {busy[0]}): "
+                                   f"is still at work ({_count(len(busy), 'task')} running or pending, e.g. "
+                                   f"{busy[0]}): "
                                    "wait for it (status --wait) or cancel it first"])
     records = {task.id: work.record(task.id) for task in tasks} if os.path.isdir(work.tasks) else {}
     to_run = plan_module.to_run(tasks, records)
@@ -130,7 +131,7 @@ def submit(options, say):
     record = {"number": number, "engine": engine, "manifest": manifest.path, "time": time.time(),
               "host": socket.gethostname(), "tasks": [task.id for task in tasks if task.id in to_run]}
     done = len(tasks) - len(to_run)
-    say(f"{PROGRAM}: submission {number} of {manifest.path}: {len(to_run)} tasks to run"
+    say(f"{PROGRAM}: submission {number} of {manifest.path}: {_count(len(to_run), 'task')} to run"
         + (f" ({done} already done)" if done else ""))
     if engine == "slurm":
         try:
@@ -141,8 +142,7 @@ def submit(options, say):
             raise Stop(CANNOT_SUBMIT, [f"error: {error}"]) from None
         work.write_submission(record)
         for job in record["jobs"]:
-            say(f"{PROGRAM}: job {job['id']}: {job['name']} ({len(job['tasks'])} "
-                f"task{'s' if len(job['tasks']) > 1 else ''})")
+            say(f"{PROGRAM}: job {job['id']}: {job['name']} ({_count(len(job['tasks']), 'task')})")
         say(f"{PROGRAM}: see it with: tools/farm.sh status {options.manifest}")
         return OK
     record.update(pid=os.getpid(), pid_start=local.process_start(os.getpid()))
@@ -156,6 +156,10 @@ def submit(options, say):
     for line in status_module.table(found) + [status_module.progress_line(found)]:
         say(line)
     return OK if outcome == "done" else FAILED
+
+
+def _count(number, noun):
+    return f"{number} {noun}{'' if number == 1 else 's'}"
 
 
 def _make_output_folders(manifest):

@@ -44,8 +44,10 @@ def live_of(submission, work):
         if not running:
             return status_module.Live("ended")
         record = work.record(task_id) or {}
-        mine = record.get("submission") == submission["number"]
-        return status_module.Live("running" if mine and record.get("state") == "running" else "pending")
+        state = record.get("state") if record.get("submission") == submission["number"] else None
+        if state in ("failed", "done"):
+            return status_module.Live("ended")
+        return status_module.Live("running" if state == "running" else "pending")
     return live
 
 

@@ -69,6 +69,7 @@ class Bake:
     options: dict  # farm command option -> value: action, frames (A, B), offset, step, simplify, facing, nla
     outputs: dict  # kind (BAKE_OUTPUTS) -> absolute path
     resources: Resources
+    lines: dict  # the line of each key of the entry, and of each output ("outputs.glb")
 
 
 @dataclasses.dataclass
@@ -84,6 +85,7 @@ class Render:
     audio: bool
     resources: Resources
     assemble_resources: Resources
+    lines: dict  # the line of each key of the entry
 
 
 @dataclasses.dataclass
@@ -354,8 +356,9 @@ def _bake(reader, entry, where, default_resources):
         if not table:
             reader.problem(table.line, f"{where}: 'outputs' is empty (one or more of {', '.join(BAKE_OUTPUTS)})")
     resources = reader.resources(entry, "resources", where, default_resources)
+    lines = dict(entry.lines, **{f"outputs.{kind}": line for kind, line in (table.lines if table else {}).items()})
     return Bake(name=name, line=entry.line, scene=scene, dancer=dancer, song=song, armature=armature,
-                map=bone_map, options=options, outputs=outputs, resources=resources)
+                map=bone_map, options=options, outputs=outputs, resources=resources, lines=lines)
 
 
 def _render(reader, entry, where, defaults):
@@ -376,7 +379,8 @@ def _render(reader, entry, where, defaults):
     return Render(name=name, line=entry.line, blend=blend, first=frames[0], last=frames[1], chunk=chunk,
                   folder=folder, video=video, audio=audio,
                   resources=reader.resources(entry, "resources", where, defaults["render"]),
-                  assemble_resources=reader.resources(entry, "assemble_resources", where, defaults["assemble"]))
+                  assemble_resources=reader.resources(entry, "assemble_resources", where, defaults["assemble"]),
+                  lines=dict(entry.lines))
 
 
 def _check_names_and_files(reader, manifest):
@@ -384,32 +388,35 @@ def _check_names_and_files(reader, manifest):
     both read and written by one; no frames folder shared."""
     seen = {}
     for entry in manifest.bakes + manifest.renders:
+        line = entry.lines.get("name", entry.line)
         if entry.name in seen:
-            reader.problem(entry.line, f"the name {entry.name!r} is used twice (also at line {seen[entry.name]})")
-        seen.setdefault(entry.name, entry.line)
+            reader.problem(line, f"the name {entry.name!r} is used twice (also at line {seen[entry.name]})")
+        seen.setdefault(entry.name, line)
     writers = {}
     for bake in manifest.bakes:
         for kind, path in bake.outputs.items():
+            line = bake.lines.get(f"outputs.{kind}", bake.line)
             if path in (bake.scene, bake.dancer, bake.song, bake.map):
-                reader.problem(bake.line, f"bake {bake.name!r}: the output {kind!r} would overwrite its own input {path}")
-            writers.setdefault(path, []).append((bake.line, f"bake {bake.name!r}"))
+                reader.problem(line, f"bake {bake.name!r}: the output {kind!r} would overwrite its own input {path}")
+            writers.setdefault(path, []).append((line, f"bake {bake.name!r}"))
     baked_blends = {bake.outputs.get("blend") for bake in manifest.bakes} - {None}
     folders = {}
     for render in manifest.renders:
         if render.video is not None:
-            writers.setdefault(render.video, []).append((render.line, f"render {render.name!r}"))
+            writers.setdefault(render.video, []).append((render.lines["video"], f"render {render.name!r}"))
         if render.folder is not None:
             folders.setdefault(render.folder, []).append(render)
             if os.path.exists(render.folder) and not os.path.isdir(render.folder):
-                reader.problem(render.line, f"render {render.name!r}: the frames folder {render.folder} is a file")
+                reader.problem(render.lines["folder"], f"render {render.name!r}: the frames folder {render.folder} "
+                                                       "is a file")
         if render.blend is not None and render.blend not in baked_blends and not os.path.isfile(render.blend):
-            reader.problem(render.line, f"render {render.name!r}: the .blend {render.blend} does not exist and no "
-                                        "bake of this manifest writes it")
+            reader.problem(render.lines["blend"], f"render {render.name!r}: the .blend {render.blend} does not exist "
+                                                  "and no bake of this manifest writes it")
     for path, who in writers.items():
         if len(who) > 1:
             lines = ", ".join(f"{label} (line {line})" for line, label in who)
             reader.problem(who[1][0], f"{path} is written by more than one task: {lines}")
     for folder, renders in folders.items():
         if len(renders) > 1:
-            reader.problem(renders[1].line, f"renders {', '.join(repr(r.name) for r in renders)} share the frames "
-                                            f"folder {folder}: give each its own")
+            reader.problem(renders[1].lines["folder"], f"renders {', '.join(repr(r.name) for r in renders)} share "
+                                                       f"the frames folder {folder}: give each its own")

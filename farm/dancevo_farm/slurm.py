@@ -119,8 +119,8 @@ def check(jobs, known_partitions, manifest_path):
     """Every problem Slurm would have with the jobs, one a line, found without submitting anything."""
     problems = []
     for job in jobs:
-        where = f"{manifest_path}:{job.tasks[0].line}: job {job.name} ({len(job.tasks)} " \
-                f"task{'s' if len(job.tasks) > 1 else ''})"
+        where = f"{manifest_path}:{job.tasks[0].line}: {job.tasks[0].label}" + \
+                (f" and {len(job.tasks) - 1} more of job {job.name}" if len(job.tasks) > 1 else "")
         partition = job.resources.get("partition")
         if partition and partition not in known_partitions:
             problems.append(f"{where}: the cluster has no partition {partition!r} "

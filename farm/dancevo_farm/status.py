@@ -60,7 +60,8 @@ def _render_progress(task):
 
 def task_status(task, record, submission, live, failed):
     """The TaskStatus of one task. `submission`: the latest submission's record (or None); `live`: the
-    engine's Live for it (or None); `failed`: ids of tasks already found failed (its needs come first)."""
+    engine's Live for it (or None); `failed`: {id: label} of the tasks already found failed (a task's
+    needs come before it)."""
     if plan_module.is_done(task, record):
         seconds = record.get("seconds") if record else None
         detail = (f"in {seconds:.1f} s, try {_tries(record)}" if seconds is not None and record.get("state") == DONE
@@ -97,7 +98,7 @@ def task_status(task, record, submission, live, failed):
     waited = [need for need in task.needs if need in failed]
     if state is None:
         if waited:
-            return TaskStatus(task, FAILED, f"not run: it waits for {waited[0]}, which failed", job)
+            return TaskStatus(task, FAILED, f"not run: it waits for {failed[waited[0]]}, which failed", job)
         if submission.get("cancelled"):
             return TaskStatus(task, FAILED, f"cancelled before it started{told}", job)
         return TaskStatus(task, FAILED, f"never ran{told or ': its job is gone'}", job)
@@ -114,11 +115,11 @@ def task_status(task, record, submission, live, failed):
 
 def statuses(tasks, work, submission, live_of):
     """TaskStatus of every task; `live_of(task_id)` -> Live or None."""
-    failed, found = set(), []
+    failed, found = {}, []
     for task in tasks:  # each after what it needs
         status = task_status(task, work.record(task.id), submission, live_of(task.id), failed)
         if status.state == FAILED:
-            failed.add(task.id)
+            failed[task.id] = task.label
         found.append(status)
     return found
 
