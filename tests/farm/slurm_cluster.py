@@ -88,6 +88,10 @@ class SingleNodeCluster:
             raise ClusterError(f"not installed: {', '.join(missing)} (run tools/install-deps.sh)")
         for sub in ("munge", "state", "spool", "log"):
             os.makedirs(os.path.join(self.folder, sub), exist_ok=True)
+        closed = [parent for parent in _parents(self.folder) if not os.stat(parent).st_mode & 0o001]
+        if closed:  # munged refuses a socket below a folder that others cannot pass through
+            raise ClusterError(f"munged needs the folders above {self.folder} open to all (chmod o+x): "
+                               f"{', '.join(closed)}")
         # munged refuses a socket folder that others cannot reach, and a key that others can read.
         for folder in (self.folder, os.path.join(self.folder, "munge")):
             os.chmod(folder, 0o755)
@@ -149,9 +153,6 @@ class SingleNodeCluster:
             log.close()
 
     def _node_idle(self):
-        for name, process in self.processes.items():
-            if process.poll() is not None:
-                raise ClusterError(f"{name} stopped at start (exit {process.returncode}): {self.log_tail(name)}")
         run = subprocess.run(["sinfo", "-h", "-n", self.node, "-o", "%T"], capture_output=True, text=True,
                              env=self.env, timeout=60)
         return run.returncode == 0 and run.stdout.strip() == "idle"
@@ -159,6 +160,9 @@ class SingleNodeCluster:
     def _wait_for(self, ready, what):
         deadline = time.monotonic() + START_TIMEOUT_SECONDS
         while not ready():
+            for name, process in self.processes.items():
+                if process.poll() is not None:
+                    raise ClusterError(f"{name} stopped at start (exit {process.returncode}): {self.log_tail(name)}")
             if time.monotonic() > deadline:
                 raise ClusterError(f"timed out waiting for {what}; logs: "
                                    + " | ".join(self.log_tail(name) for name in self.processes))
@@ -218,6 +222,15 @@ class SingleNodeCluster:
             except OSError:
                 continue
         return found
+
+
+def _parents(folder):
+    """`folder`'s ancestors, from the nearest up to /."""
+    found = []
+    while os.path.dirname(folder) != folder:
+        folder = os.path.dirname(folder)
+        found.append(folder)
+    return found
 
 
 def _stop_process(process):
