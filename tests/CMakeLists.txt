@@ -22,6 +22,7 @@ add_subdirectory(core)
 if(DANCEVO_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/addon/CMakeLists.txt)
   add_subdirectory(addon)  # in a real Blender
   add_subdirectory(package)  # the installable zips
+  add_subdirectory(farm)  # bakes and renders as jobs: the local engine and a real single-node Slurm
 endif()
 if(DANCEVO_BENCHMARKS)
   add_subdirectory(bench)
