@@ -15,6 +15,7 @@ Errors are one line each, "dancevo-farm: error: FILE:LINE: problem".
 import argparse
 import json
 import os
+import signal
 import socket
 import sys
 import time
@@ -218,7 +219,7 @@ def cancel(options, say):
     work.write_submission(submission)
     if submission["engine"] == "local":
         if local.alive(submission):
-            os.kill(submission["pid"], 15)
+            os.kill(submission["pid"], signal.SIGTERM)
             say(f"{PROGRAM}: stopping the local run (pid {submission['pid']})")
         else:
             say(f"{PROGRAM}: the local run of submission {submission['number']} is not running")

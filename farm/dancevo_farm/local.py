@@ -16,7 +16,7 @@ from . import runner as runner_module
 from . import status as status_module
 
 FARM_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-POLL_SECONDS = 0.2
+POLL_SECONDS = 0.05
 
 
 def process_start(pid):

@@ -187,7 +187,8 @@ class _Reader:
                                        ("time", TIME, '"30" (minutes), "2:00:00" or "1-00:00:00"')):
             value = self.get(table, name, inner, (str,))
             if value is not None and not pattern.fullmatch(value):
-                self.problem(table.lines[name], f"{inner}: {name!r} is {value!r}: expected Slurm's form, e.g. {example}")
+                self.problem(table.lines[name],
+                             f"{inner}: {name!r} is {value!r}: expected Slurm's form, e.g. {example}")
             elif value is not None:
                 changes[name] = value
         for name in ("partition", "account"):

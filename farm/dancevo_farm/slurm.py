@@ -147,7 +147,8 @@ def _script(job, work, number):
     with open(path, "w", encoding="utf-8") as handle:
         handle.write(f"#!/bin/sh\n# dancevo farm: job {job.name} of submission {number} (written by tools/farm.sh)\n"
                      f"PYTHONPATH={shlex.quote(FARM_DIR)}${{PYTHONPATH:+:$PYTHONPATH}}\nexport PYTHONPATH\n"
-                     f"exec {shlex.quote(sys.executable)} -m dancevo_farm.runner --engine slurm --work {shlex.quote(work.path)} {which}\n")
+                     f"exec {shlex.quote(sys.executable)} -m dancevo_farm.runner --engine slurm "
+                     f"--work {shlex.quote(work.path)} {which}\n")
     return path
 
 

@@ -14,7 +14,6 @@ so a reader on another node never sees half of one.
 import json
 import os
 import tempfile
-import time
 
 
 def write_json(path, value):
@@ -95,7 +94,3 @@ class WorkFolder:
 
     def write_plan(self, plan):
         write_json(self.plan_path, plan)
-
-
-def now():
-    return time.time()

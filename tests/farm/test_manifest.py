@@ -125,7 +125,8 @@ class Reading(ManifestCase):
         self.assertIsNone(shot.assemble_resources.memory)
 
     def test_invalid_json_names_line_and_column(self):
-        path = self.write('{\n  "format": "dancevo-farm-manifest",\n  "version": 1,\n  "bakes": [\n    {"name": "a",}\n  ]\n}')
+        path = self.write('{\n  "format": "dancevo-farm-manifest",\n  "version": 1,\n  "bakes": [\n'
+                          '    {"name": "a",}\n  ]\n}')
         problems = self.problems(path)
         self.assertEqual(len(problems), 1, problems)
         self.assertRegex(problems[0], rf"^{re.escape(path)}:5:\d+: not valid JSON: ")
@@ -207,7 +208,8 @@ class Tasks(ManifestCase):
         self.assertEqual(by_id["bake.dnb"].run["argv"],
                          [plan.FARM_BAKE, self.path("scene.blend"), "--dancer", self.path("dancer.json"),
                           "--song", self.path("song.wav"), "--armature", "Mixamo Guy", "--map", "mixamo",
-                          "--step", "2", "--blend", self.path("out", "dnb.blend"), "--glb", self.path("out", "dnb.glb")])
+                          "--step", "2", "--blend", self.path("out", "dnb.blend"),
+                          "--glb", self.path("out", "dnb.glb")])
 
     def test_without_a_video_there_is_no_assembly(self):
         path = self.manifest(renders=[{"name": "stills", "blend": "scene.blend", "frames": "1:5", "chunk": 2,

@@ -20,7 +20,6 @@ memory) and stops afterwards, whatever happens. Needs root; skipped, saying so, 
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
