@@ -4,7 +4,8 @@ run one after another with the farm command (the serial time), with the local en
 tests start it; root only). Medians of --repeat runs, each as a ratio to the serial median of the same
 run (the machine is shared: compare within one run). Then what one task costs besides its work:
 Blender starting with the add-on and the scene (a bake refused at its first check), and the time from
-submitting to the first task starting, locally and on Slurm.
+submitting to the first task starting, locally and on Slurm, and from a task's end to the next one's
+start with one local worker.
 
     python3 tests/bench/farm_bench.py [--repeat 5] [--frames 1:1440] [--song SONG] [--no-slurm]
 
@@ -64,10 +65,20 @@ def serial(folder, scenes, song, frames):
     return time.perf_counter() - start
 
 
+def tries(folder):
+    return sorted((t.record(folder, f"bake.bake{n}", name="album")["tries"][0] for n in range(1, BAKES + 1)),
+                  key=lambda attempt: attempt["start"])
+
+
 def first_start(folder, since):
     """Seconds from `since` to the earliest start of a task's first try."""
-    starts = [t.record(folder, f"bake.bake{n}", name="album")["tries"][0]["start"] for n in range(1, BAKES + 1)]
-    return min(starts) - since
+    return tries(folder)[0]["start"] - since
+
+
+def gaps(folder):
+    """Seconds between one task's end and the next one's start (one worker: the engine's own time)."""
+    found = tries(folder)
+    return [later["start"] - earlier["end"] for earlier, later in zip(found, found[1:])]
 
 
 def local(folder, scenes, song, frames, jobs):
@@ -109,18 +120,25 @@ def main():
         print(f"{BAKES} bakes of frames {options.frames} to {os.path.basename(options.song)}, "
               f"{options.repeat} runs, on {os.cpu_count()} cores")
         results = {"serial": [], "local --jobs 1": [], "local --jobs 2": [], "slurm": []}
-        latency = {"local": [], "slurm": []}
+        latency, between = {"local": [], "slurm": []}, []
+        modes = ["serial", "local --jobs 1", "local --jobs 2"] + (["slurm"] if cluster else [])
         for run in range(options.repeat):
             folder = os.path.join(top, f"run{run}")
-            results["serial"].append(serial(os.path.join(folder, "serial"), scenes, options.song, options.frames))
-            for jobs in (1, 2):
-                seconds, wait = local(os.path.join(folder, f"local{jobs}"), scenes, options.song, options.frames, jobs)
-                results[f"local --jobs {jobs}"].append(seconds)
-                latency["local"].append(wait)
-            if cluster:
-                seconds, wait = on_slurm(cluster, os.path.join(folder, "slurm"), scenes, options.song, options.frames)
-                results["slurm"].append(seconds)
-                latency["slurm"].append(wait)
+            # Each run starts with another mode, so that the other users' load drifting during a run
+            # does not always favour the same one.
+            for mode in modes[run % len(modes):] + modes[:run % len(modes)]:
+                where = os.path.join(folder, mode.replace(" --jobs ", ""))
+                if mode == "serial":
+                    seconds = serial(where, scenes, options.song, options.frames)
+                elif mode == "slurm":
+                    seconds, wait = on_slurm(cluster, where, scenes, options.song, options.frames)
+                    latency["slurm"].append(wait)
+                else:
+                    seconds, wait = local(where, scenes, options.song, options.frames, int(mode[-1]))
+                    latency["local"].append(wait)
+                    if mode.endswith("1"):
+                        between += gaps(where)
+                results[mode].append(seconds)
             print(f"run {run + 1} (load average {os.getloadavg()[0]:.1f}): "
                   + ", ".join(f"{name} {values[-1]:.1f} s ({values[-1] / results['serial'][-1]:.2f})"
                               for name, values in results.items() if values))
@@ -142,9 +160,7 @@ def main():
         print(f"| local: submit to the first task's start | {median(latency['local']):.2f} s |")
         if latency["slurm"]:
             print(f"| Slurm, idle node: submit to the first task's start | {median(latency['slurm']):.2f} s |")
-        per_task = (median(results["local --jobs 1"]) - base) / BAKES
-        print(f"| local engine, per task, beyond the farm command itself (jobs 1 less serial, / {BAKES}) | "
-              f"{per_task:.2f} s |")
+        print(f"| local, one worker: from a task's end to the next one's start | {median(between):.2f} s |")
     finally:
         if cluster:
             cluster.stop()
