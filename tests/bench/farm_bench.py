@@ -142,7 +142,6 @@ def main():
             print(f"run {run + 1} (load average {os.getloadavg()[0]:.1f}): "
                   + ", ".join(f"{name} {values[-1]:.1f} s ({values[-1] / results['serial'][-1]:.2f})"
                               for name, values in results.items() if values))
-        base = median(results["serial"])
         print("\n| what | median | median of each run's ratio to its serial time |\n|---|---|---|")
         for name, values in results.items():
             if values:
