@@ -64,7 +64,7 @@ class Runner:
                              reason="the try ended without a report (its node failed, or it was killed)")
         number = len(tries) + 1
         if number > task.tries:
-            return self._final(record, f"failed after {task.tries} tries: {tries[-1]['reason']}")
+            return self._final(record, f"failed after {task.tries} tries: {tries[-1].get('reason', '')}")
         job = _slurm_job()
         this = {"try": number, "start": time.time(), "host": socket.gethostname(), "job": job,
                 "log": self.work.log_path(task.id, number)}
@@ -90,7 +90,7 @@ class Runner:
         this["reason"] = self._reason(code, this["log"])
         if self.stop_signal is not None:
             this["outcome"] = "cancelled"
-            self._final(record, f"cancelled on try {number} ({this['reason']})", outcome_code=EXIT_CANCELLED)
+            self._final(record, f"cancelled on try {number}: {this['reason']}", outcome_code=EXIT_CANCELLED)
             return EXIT_CANCELLED
         if code in FINAL_CODES:
             this["outcome"] = "failed"
@@ -261,7 +261,7 @@ class Runner:
 
     def _reason(self, code, log_path):
         if self.stop_signal is not None:
-            return f"stopped by {signal.Signals(self.stop_signal).name} (cancelled, or its time limit)"
+            return f"stopped by {signal.Signals(self.stop_signal).name} (scancel, farm.sh cancel or its time limit)"
         what = f"killed by {signal.Signals(-code).name}" if code < 0 else f"exit {code}"
         return f"{what}: {error_lines(log_path)}"
 

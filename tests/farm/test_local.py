@@ -91,7 +91,7 @@ class LocalEngine(unittest.TestCase):
         found = {task["id"]: task for task in t.status_json(manifest)["tasks"]}
         self.assertEqual(found["bake.dnb"]["state"], "done")
         self.assertEqual(found["bake.second"]["state"], "failed")
-        self.assertIn("cancelled on try 1 (stopped by SIGTERM", found["bake.second"]["detail"])
+        self.assertIn("cancelled on try 1: stopped by SIGTERM", found["bake.second"]["detail"])
         for first_frame in range(1, t.FRAMES, t.CHUNK):
             chunk = found[f"render.shot.{first_frame}-{first_frame + t.CHUNK - 1}"]
             self.assertEqual((chunk["state"], chunk["detail"]), ("failed", "cancelled before it started"))

@@ -155,7 +155,7 @@ class Slurm(unittest.TestCase):
         CLUSTER.run("scancel", job)
         found = self.wait(manifest)
         self.assertEqual(found["bake.dnb"]["state"], "failed")
-        self.assertIn("cancelled on try 1 (stopped by SIGTERM", found["bake.dnb"]["detail"])
+        self.assertIn("cancelled on try 1: stopped by SIGTERM", found["bake.dnb"]["detail"])
         self.assertIn("(Slurm: CANCELLED", found["bake.dnb"]["detail"])
         self.assertEqual(found["bake.second"]["state"], "done")
         for task, state in found.items():
