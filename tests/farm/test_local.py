@@ -8,14 +8,13 @@
   the Khronos glTF-Validator, the video has 48 frames and an audio stream, every task has its log, the
   renders started after the bake of their .blend ended, nothing unfinished is left, and submitting again
   finds nothing to do;
-- a run stopped with SIGTERM in the middle of a bake: that bake shows failed (cancelled), what had not
+- a run stopped by `farm.sh cancel` in the middle of a bake: that bake shows failed (cancelled), what had not
   started shows failed (cancelled before it started), nothing half-written remains, and a second submit
   runs only what is missing.
 """
 
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -81,7 +80,9 @@ class LocalEngine(unittest.TestCase):
                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         try:
             t.wait_for(lambda: (t.record(folder, "bake.second") or {}).get("state") == "running", "the second bake")
-            submit.send_signal(signal.SIGTERM)
+            cancel = t.farm("cancel", manifest)
+            self.assertEqual(cancel.returncode, 0, cancel.stdout + cancel.stderr)
+            self.assertIn(f"stopping the local run (pid {submit.pid})", cancel.stdout)
             output, _ = submit.communicate(timeout=120)
         finally:
             if submit.poll() is None:

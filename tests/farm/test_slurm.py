@@ -12,7 +12,8 @@ memory) and stops afterwards, whatever happens. Needs root; skipped, saying so, 
 - A bake cancelled mid-run (scancel) shows failed, and so does what waits for it; a second submit runs
   only what is missing; nothing half-written remains.
 - A bake made to fail (its output folder removed while it waits in the queue) is requeued, tried again,
-  then reported with the farm command's own error; Slurm counts the restart.
+  then reported with the farm command's own error; Slurm counts the restart. Submitted again and
+  cancelled with `farm.sh cancel` while it waits, it shows as cancelled before it started.
 - Bad input (malformed manifest, a missing song, no Blender, an unknown partition, too much memory, an
   unreachable controller) is refused before anything is submitted.
 """
@@ -208,6 +209,22 @@ class Slurm(unittest.TestCase):
         status = self.farm("status", manifest)
         self.assertEqual(status.returncode, 1)
         self.assertIn(f"log of bake lost: {record['tries'][1]['log']}", status.stdout)
+
+        # Submitted again (the node busy again), then cancelled with the farm command while it waits.
+        blocker = CLUSTER.run("sbatch", "--parsable", "--exclusive", "--mem=0", "--output=/dev/null",
+                              "--wrap=sleep 600").stdout.strip()
+        try:
+            t.wait_for(lambda: CLUSTER.job_fields(blocker).get("JobState") == "RUNNING", "the blocking job")
+            submission = self.submit(manifest)
+            self.assertEqual(t.states(manifest, CLUSTER.env), {"bake.lost": "pending"})
+            cancel = self.farm("cancel", manifest)
+            self.assertEqual(cancel.returncode, 0, cancel.stderr)
+            self.assertIn(f"cancelled jobs {submission['jobs'][0]['id']} of submission 2", cancel.stdout)
+        finally:
+            CLUSTER.run("scancel", blocker)
+        found = self.wait(manifest)["bake.lost"]
+        self.assertEqual(found["state"], "failed")
+        self.assertTrue(found["detail"].startswith("cancelled before it started (Slurm: CANCELLED"), found)
 
     def test_bad_input_is_refused_before_anything_is_submitted(self):
         folder = os.path.join(FOLDER, "refused")
