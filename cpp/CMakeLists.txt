@@ -1,5 +1,5 @@
 # The core, one static library per concern. The arrows point one way:
-#   song -> audio, midi     dance -> neat, motion     figures -> audio     measure -> motion
+#   song -> audio, midi     dance -> neat, motion     figures -> audio, measure     measure -> motion
 #   (all on common)
 #   cli, bindings -> all
 # dancevo_core gathers them for the command-line tool and the Python module.

@@ -41,7 +41,8 @@ TempoCandidates candidates(double frame_seconds, const BeatTrackerParams& p) {
 }
 
 // Scores of every candidate period in one stretch, scaled so the best is 1.
-std::vector<double> stretch_scores(std::span<const double> stretch, const TempoCandidates& c) {
+std::vector<double> stretch_scores(std::span<const double> stretch, const TempoCandidates& c,
+                                   const BeatTrackerParams& p) {
   double mean = 0.0;
   for (double v : stretch) mean += v;
   mean /= static_cast<double>(std::max<std::size_t>(1, stretch.size()));
@@ -62,7 +63,10 @@ std::vector<double> stretch_scores(std::span<const double> stretch, const TempoC
   double best = 0.0;
   for (std::size_t i = 0; i < c.lags.size(); ++i) {
     const std::size_t lag = c.lags[i];
-    scores[i] = std::max(0.0, autocorrelation(seg, lag)) * c.prior[i];
+    const double support = std::max(0.0, autocorrelation(seg, lag)) +
+                           p.bar_support * std::max(0.0, autocorrelation(seg, 2 * lag)) +
+                           p.phrase_support * std::max(0.0, autocorrelation(seg, 4 * lag));
+    scores[i] = support * c.prior[i];
     best = std::max(best, scores[i]);
   }
   for (double& s : scores) s /= best + 1e-12;
@@ -114,6 +118,9 @@ void validate(const BeatTrackerParams& p) {
   require(std::isfinite(p.window_seconds) && p.window_seconds >= 2.0, "window_seconds",
           "must be at least 2");
   require(std::isfinite(p.hop_seconds) && p.hop_seconds > 0.0, "hop_seconds", "must be positive");
+  require(std::isfinite(p.bar_support) && p.bar_support >= 0.0, "bar_support", "must be >= 0");
+  require(std::isfinite(p.phrase_support) && p.phrase_support >= 0.0, "phrase_support",
+          "must be >= 0");
   require(std::isfinite(p.tempo_change) && p.tempo_change > 0.0, "tempo_change",
           "must be positive");
   require(std::isfinite(p.tightness) && p.tightness >= 0.0, "tightness", "must be >= 0");
@@ -159,7 +166,7 @@ std::vector<double> local_beat_periods(std::span<const double> onsets, double fr
   std::vector<std::vector<double>> scores;
   for (const std::size_t start : starts) {
     const std::size_t length = std::min(window, n - start);
-    scores.push_back(stretch_scores(onsets.subspan(start, length), c));
+    scores.push_back(stretch_scores(onsets.subspan(start, length), c, p));
   }
   const std::vector<std::size_t> path = smooth_tempo_path(scores, c, p.tempo_change);
   // Each estimate belongs to its stretch's centre; frames between centres get

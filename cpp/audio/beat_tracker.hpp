@@ -5,9 +5,11 @@
 //   1. onset strength: the rise of log band energies, half a network step apart
 //      (audio/rhythm_analyzer.hpp), with its 1-second running mean removed;
 //   2. local tempo: the autocorrelation of 8-second stretches every second
-//      (smoothed over a few frames), weighted by a log-normal prior around
-//      120 bpm, and smoothed over the song by a Viterbi path that penalises
-//      tempo jumps;
+//      (smoothed over a few frames), helped by the autocorrelation at 2 and 4
+//      beats (bars repeat: a period 3/4 or 4/3 of the beat's does not),
+//      weighted by a log-normal prior around 120 bpm (which keeps that help
+//      from halving the tempo), and smoothed over the song by a Viterbi path
+//      that penalises tempo jumps;
 //   3. beats: dynamic programming (Ellis 2007) that rewards strong onsets and
 //      penalises intervals away from the local beat period.
 // Deterministic: the same envelope always gives the same beats.
@@ -20,12 +22,14 @@ namespace dancevo::audio {
 struct BeatTrackerParams {
   double min_bpm = 60.0;  // the slowest and fastest beats considered
   double max_bpm = 200.0;
-  double prior_bpm = 120.0;     // where the tempo prior peaks
-  double prior_octaves = 1.0;   // its standard deviation, in octaves
-  double window_seconds = 8.0;  // stretch of one local tempo estimate
-  double hop_seconds = 1.0;     // between local estimates
-  double tempo_change = 0.05;   // std. dev. of log(period) change per hop
-  double tightness = 100.0;     // how strongly beats keep the local period
+  double prior_bpm = 120.0;      // where the tempo prior peaks
+  double prior_octaves = 0.7;    // its standard deviation, in octaves
+  double bar_support = 0.5;      // weight of the autocorrelation at 2 beats
+  double phrase_support = 0.25;  // ... and at 4 beats
+  double window_seconds = 8.0;   // stretch of one local tempo estimate
+  double hop_seconds = 1.0;      // between local estimates
+  double tempo_change = 0.05;    // std. dev. of log(period) change per hop
+  double tightness = 100.0;      // how strongly beats keep the local period
 };
 
 // Throws std::invalid_argument naming the field when a parameter is out of range.

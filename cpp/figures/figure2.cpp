@@ -14,6 +14,7 @@
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
 #include "figures/cairo_canvas.hpp"
+#include "figures/plot_parts.hpp"
 
 namespace dancevo::figures {
 
@@ -29,12 +30,6 @@ struct Row {
   std::string label;
   LaneValue value;
 };
-
-void draw_text(cairo_t* cr, double x, double y, const std::string& text, double size = 12) {
-  cairo_set_font_size(cr, size);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, text.c_str());
-}
 
 double draw_row(cairo_t* cr, double top, const Row& row, const InputMatrix& pulses,
                 Stretch stretch) {
@@ -71,26 +66,10 @@ double draw_row(cairo_t* cr, double top, const Row& row, const InputMatrix& puls
   return top + static_cast<double>(lanes + 1) * kLaneHeight;
 }
 
-void draw_time_axis(cairo_t* cr, double y, const InputMatrix& pulses, Stretch stretch) {
-  const double plot_width = kWidth - kLeft - kRight;
-  const double t0 = static_cast<double>(stretch.first_step) * pulses.step_seconds;
-  const double t1 = static_cast<double>(stretch.end_step) * pulses.step_seconds;
-  const double span = std::max(t1 - t0, 1e-3);
-  // A tick spacing of 1, 2 or 5 times a power of ten, about ten ticks across.
-  const double raw = span / 10;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  const double tick = raw / power < 2 ? power : raw / power < 5 ? 2 * power : 5 * power;
-  cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-  for (double t = std::ceil(t0 / tick) * tick; t <= t1 + 1e-9; t += tick) {
-    const double x = kLeft + plot_width * (t - t0) / span;
-    cairo_move_to(cr, x, y);
-    cairo_line_to(cr, x, y + 5);
-    cairo_stroke(cr);
-    char label[32];
-    std::snprintf(label, sizeof(label), "%g", std::round(t * 1000) / 1000);
-    draw_text(cr, x - 10, y + 18, label, 11);
-  }
-  draw_text(cr, kLeft + plot_width / 2 - 30, y + 36, "time (s)", 12);
+void draw_steps_axis(cairo_t* cr, double y, const InputMatrix& pulses, Stretch stretch) {
+  draw_time_axis(cr, y, kLeft, kWidth - kLeft - kRight,
+                 static_cast<double>(stretch.first_step) * pulses.step_seconds,
+                 static_cast<double>(stretch.end_step) * pulses.step_seconds);
 }
 
 // Energies span many decades: show them in dB over each lane's own range.
@@ -153,7 +132,7 @@ Picture draw_figure2(const InputMatrix& pulses, const audio::PulseTraces& traces
   double top = kTop + 10;
   for (const Row& row : rows) {
     const double bottom = draw_row(cr, top, row, pulses, stretch);
-    draw_time_axis(cr, bottom, pulses, stretch);
+    draw_steps_axis(cr, bottom, pulses, stretch);
     top += row_height;
   }
   return canvas.picture();

@@ -18,5 +18,8 @@ struct Stretch {
 // number, shorter than one step or starts at or after the song's end.
 Stretch stretch_of(const InputMatrix& song, std::optional<double> from_seconds,
                    std::optional<double> to_seconds);
+// The same for a song of `steps` steps of `step_seconds`.
+Stretch stretch_of(std::size_t steps, double step_seconds, std::optional<double> from_seconds,
+                   std::optional<double> to_seconds);
 
 }  // namespace dancevo::figures

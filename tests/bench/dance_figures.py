@@ -1,0 +1,111 @@
+"""The figures of issue 11 for `paper` against `musical`, on every song in ../shared/media.
+
+    python3 tests/bench/dance_figures.py [--dancevo build/cpp/cli/dancevo] [--media ../shared/media]
+                                         [--seed 2024] [--json OUT.json]
+
+For each kind of song (audio, MIDI) it breeds the dancers an animator has after a minute: a new
+population (--seed), then four mutations at power 0.6 keeping dancers 1, 2, 3 and 4 in turn. Each
+song is danced twice per model with `dancevo eval-dance --motion MODEL`: once as it is (loudness r,
+beat modulation and its control, mean speed, variety) and, for audio songs, once with 20 s of digital
+silence spliced in at a third of its length (the silence ratio). Beats come from the song's truth CSV
+when there is one (NAME.truth.csv; the renders share their MIDI file's), else from the tracker. Every
+figure is the median over the five dancers; variety is the population's. Prints a Markdown table.
+"""
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+FIGURES = ("silence_ratio", "loudness_r", "beat_modulation", "beat_control", "mean_speed")
+
+
+def run(args):
+    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
+
+
+def breed(dancevo, kind, seed, folder):
+    path = os.path.join(folder, f"{kind}.json")
+    run([dancevo, "population", "new", "--seed", str(seed), "--kind", kind, "-o", path])
+    for pick in (1, 2, 3, 4):
+        run([dancevo, "population", "mutate", path, "--pick", str(pick), "--power", "0.6", "-o", path])
+    return path
+
+
+def truth_of(media, song):
+    stem = os.path.basename(song).split(".")[0]
+    truth = os.path.join(media, stem + ".truth.csv")
+    return truth if os.path.exists(truth) else None
+
+
+def seconds_of(dancevo, song):
+    out = run([dancevo, "beats", song])
+    return float(out.rsplit("over", 1)[1].split("s")[0])
+
+
+def median(rows, key):
+    values = [r[key] for r in rows if r.get(key) is not None]
+    return statistics.median(values) if values else None
+
+
+def figures(dancevo, population, song, model, truth, silence_at=None):
+    args = [dancevo, "eval-dance", population, song, "--motion", model, "--json"]
+    if truth:
+        args += ["--truth", truth]
+    if silence_at is not None:
+        args += ["--silence-at", f"{silence_at:.1f}", "--silence-seconds", "20"]
+    result = json.loads(run(args))
+    row = {key: median(result["dancers"], key) for key in FIGURES}
+    row["variety"] = result["variety"]
+    row["beats"] = result["beat_source"]
+    return row
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--dancevo", default=os.path.join(ROOT, "build", "cpp", "cli", "dancevo"))
+    parser.add_argument("--media", default=os.path.join(ROOT, "..", "shared", "media"))
+    parser.add_argument("--seed", type=int, default=2024)
+    parser.add_argument("--json", help="also write every figure here")
+    args = parser.parse_args()
+    songs = sorted(os.path.join(args.media, f) for f in os.listdir(args.media)
+                   if f.endswith((".ogg", ".flac", ".mp3", ".wav", ".mid")))
+    if not songs:
+        sys.exit(f"dance_figures: no songs in {args.media}")
+    table = []
+    with tempfile.TemporaryDirectory() as folder:
+        populations = {kind: breed(args.dancevo, kind, args.seed, folder) for kind in ("audio", "midi")}
+        for song in songs:
+            kind = "midi" if song.endswith(".mid") else "audio"
+            truth = truth_of(args.media, song)
+            for model in ("paper", "musical"):
+                row = figures(args.dancevo, populations[kind], song, model, truth)
+                if kind == "audio":
+                    third = seconds_of(args.dancevo, song) / 3
+                    row["silence_ratio"] = figures(args.dancevo, populations[kind], song, model, truth,
+                                                   third)["silence_ratio"]
+                row.update(song=os.path.basename(song), model=model)
+                table.append(row)
+                print(f"{row['song']} {model} done", file=sys.stderr, flush=True)
+    if args.json:
+        with open(args.json, "w") as out:
+            json.dump(table, out, indent=2)
+
+    def cell(value, digits=2):
+        return "n/a" if value is None else f"{value:.{digits}f}"
+
+    print("| song | model | silence ratio | loudness r | beat modulation | its control | mean speed (deg/s) "
+          "| variety (deg) | beats |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in table:
+        print(f"| {r['song']} | {r['model']} | {cell(r['silence_ratio'], 3)} | {cell(r['loudness_r'])} | "
+              f"{cell(r['beat_modulation'])} | {cell(r['beat_control'], 3)} | {cell(r['mean_speed'], 0)} | "
+              f"{cell(r['variety'], 1)} | {r['beats']} |")
+
+
+if __name__ == "__main__":
+    main()
