@@ -3,9 +3,9 @@ submitted, what each task did, and each try's log. Every record is a small JSON 
 so a reader on another node never sees half of one.
 
     plan.json                  the tasks of the last submission, as the nodes run them
-    submissions/NNNN.json      each submission: engine, time, tasks, and the Slurm jobs that run them
-    arrays/NNNN-JOB.txt        a Slurm array's tasks, one a line (line i + 1 is array index i)
-    scripts/NNNN-JOB.sh        the batch script each Slurm job runs
+    submissions/<NNNN>.json    each submission: engine, time, tasks, and the Slurm jobs that run them
+    arrays/<NNNN>-<JOB>.txt    a Slurm array's tasks, one a line (line i + 1 is array index i)
+    scripts/<NNNN>-<JOB>.sh    the batch script each Slurm job runs
     tasks/TASK.json            one task's record: state, tries, each try's end and reason
     logs/TASK.TRY.log          what one try printed (Blender's output included)
     logs/slurm-JOB_INDEX.out   what Slurm itself caught of the batch script
