@@ -2,7 +2,7 @@
 # build/python/ (and the add-on's packaging copies it beside its Python code).
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(_core module.cpp errors.cpp hearing_bindings.cpp population_bindings.cpp
+pybind11_add_module(_core module.cpp python_errors.cpp hearing_bindings.cpp population_bindings.cpp
   dance_bindings.cpp)
 target_link_libraries(_core PRIVATE dancevo_core dancevo_warnings)
 target_sources(_core PRIVATE retarget_bindings.cpp)

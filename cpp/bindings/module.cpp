@@ -1,8 +1,8 @@
 // dance_evolution._core: the C++ core as the Blender add-on sees it.
 #include <pybind11/pybind11.h>
 
-#include "bindings/errors.hpp"
 #include "bindings/module_parts.hpp"
+#include "bindings/python_errors.hpp"
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Dance Evolution's compiled core: hearing, NEAT dancers, motion.";
@@ -10,7 +10,7 @@ PYBIND11_MODULE(_core, m) {
   // The add-on checks this before anything else, and refuses to register when
   // it is not the version it was written for.
   m.attr("ABI_VERSION") = 1;
-  dancevo::bindings::bind_errors(m);
+  dancevo::bindings::bind_python_errors(m);
   dancevo::bindings::bind_hearing(m);
   dancevo::bindings::bind_population(m);
   dancevo::bindings::bind_dance(m);

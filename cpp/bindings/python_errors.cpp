@@ -1,4 +1,4 @@
-#include "bindings/errors.hpp"
+#include "bindings/python_errors.hpp"
 
 #include "common/errors.hpp"
 
@@ -6,7 +6,7 @@ namespace py = pybind11;
 
 namespace dancevo::bindings {
 
-void bind_errors(py::module_& m) {
+void bind_python_errors(py::module_& m) {
   // pybind11 2.10's documented pattern: the exception type lives as long as the module.
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr thrown) {
