@@ -6,9 +6,9 @@
 
 #include "bindings/module_parts.hpp"
 #include "dance/choreographer.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
-#include "neat/dancer_file.hpp"
-#include "neat/population_file.hpp"
 #include "song/song.hpp"
 
 namespace py = pybind11;
@@ -51,7 +51,7 @@ void bind_dance(py::module_& m) {
           "Frames at fps covering the song: frame f is at time f/fps.")
       .def(
           "perform",
-          [](dance::Choreographer& c, const neat::PopulationFile& population,
+          [](dance::Choreographer& c, const formats::PopulationFile& population,
              const song::Heard& song, double fps, py::object out) {
             const auto frames = static_cast<py::ssize_t>(c.frames(song.inputs, fps));
             Degrees degrees = output_for(out, neat::kPopulationSize, frames);
@@ -76,7 +76,7 @@ as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
           "perform_dancer",
           [](dance::Choreographer& c, const std::string& dancer_json, const song::Heard& song,
              double fps) {
-            const auto dancer = neat::parse_dancer(dancer_json);
+            const auto dancer = formats::parse_dancer(dancer_json);
             const auto frames = static_cast<py::ssize_t>(c.frames(song.inputs, fps));
             Degrees degrees({frames, py::ssize_t{34}});
             std::span<double> target(degrees.mutable_data(),

@@ -8,9 +8,9 @@
 
 #include "bindings/module_parts.hpp"
 #include "common/errors.hpp"
-#include "neat/dancer_file.hpp"
-#include "neat/input_kinds.hpp"
-#include "neat/population_file.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/input_kinds.hpp"
+#include "formats/population_file.hpp"
 #include "song/hearing_json.hpp"
 
 namespace py = pybind11;
@@ -19,10 +19,10 @@ namespace dancevo::bindings {
 
 namespace {
 
-using neat::PopulationFile;
+using formats::PopulationFile;
 
 InputKind kind_named(const std::string& name) {
-  const auto kind = neat::input_kind_from_name(name);
+  const auto kind = formats::input_kind_from_name(name);
   if (!kind) throw py::value_error("unknown kind '" + name + "' (choose audio or midi)");
   return *kind;
 }
@@ -77,7 +77,7 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           [](std::uint64_t seed, const std::string& kind, const audio::HearingParams& hearing) {
             const InputKind k = kind_named(kind);
             PopulationFile file{.population = neat::Population::random(
-                                    k, neat::GenomeShape{neat::standard_input_count(k)}, seed)};
+                                    k, neat::GenomeShape{formats::standard_input_count(k)}, seed)};
             if (k == InputKind::audio) file.hearing = song::hearing_to_json(hearing);
             return file;
           },
@@ -90,21 +90,21 @@ The same seed and the same calls give the same dancers on any machine.)doc")
             if (texts.empty() || texts.size() > neat::kPopulationSize)
               throw py::value_error("a population starts from 1 to 5 dancers");
             std::vector<neat::Genome> genomes;
-            std::optional<neat::DancerFile> first;
+            std::optional<formats::DancerFile> first;
             for (std::size_t i = 0; i < texts.size(); ++i) {
               const std::string name =
                   i < names.size() ? names[i] : "<dancer " + std::to_string(i + 1) + ">";
-              auto dancer = neat::parse_dancer(texts[i], name);
+              auto dancer = formats::parse_dancer(texts[i], name);
               if (first && dancer.kind != first->kind)
                 throw InputError(name, "hears another kind of song than the first dancer");
               require_shape(dancer.genome,
-                            neat::GenomeShape{neat::standard_input_count(dancer.kind)}, name);
+                            neat::GenomeShape{formats::standard_input_count(dancer.kind)}, name);
               genomes.push_back(dancer.genome);
               if (!first) first = std::move(dancer);
             }
             PopulationFile file{.population = neat::Population::from_founders(
                                     first->kind,
-                                    neat::GenomeShape{neat::standard_input_count(first->kind)},
+                                    neat::GenomeShape{formats::standard_input_count(first->kind)},
                                     genomes, seed)};
             file.hearing = first->hearing;
             return file;
@@ -114,14 +114,14 @@ The same seed and the same calls give the same dancers on any machine.)doc")
       .def_static(
           "from_json",
           [](const std::string& text, const std::string& name) {
-            return neat::parse_population(text, name);
+            return formats::parse_population(text, name);
           },
           py::arg("text"), py::arg("name") = "<memory>",
           "Reads a population file's text. Raises InputError naming `name` and the problem.")
-      .def("to_json", [](const PopulationFile& f) { return neat::format_population(f); })
+      .def("to_json", [](const PopulationFile& f) { return formats::format_population(f); })
       .def_property_readonly("kind",
                              [](const PopulationFile& f) {
-                               return std::string(neat::input_kind_name(f.population.kind()));
+                               return std::string(formats::input_kind_name(f.population.kind()));
                              })
       .def_property_readonly("generation",
                              [](const PopulationFile& f) { return f.population.current_index(); })
@@ -168,12 +168,13 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           "load_dancer",
           [](PopulationFile& f, std::size_t dancer, const std::string& text,
              const std::string& name) {
-            const auto loaded = neat::parse_dancer(text, name);
+            const auto loaded = formats::parse_dancer(text, name);
             if (loaded.kind != f.population.kind())
-              throw InputError(name, std::string("this dancer hears ") +
-                                         std::string(neat::input_kind_name(loaded.kind)) +
-                                         " songs, the population " +
-                                         std::string(neat::input_kind_name(f.population.kind())));
+              throw InputError(name,
+                               std::string("this dancer hears ") +
+                                   std::string(formats::input_kind_name(loaded.kind)) +
+                                   " songs, the population " +
+                                   std::string(formats::input_kind_name(f.population.kind())));
             require_shape(loaded.genome, f.population.shape(), name);
             f.population.load(dancer, loaded.genome);
           },
@@ -202,7 +203,8 @@ The same seed and the same calls give the same dancers on any machine.)doc")
       .def(
           "dancer_json",
           [](const PopulationFile& f, std::size_t dancer, const std::string& name) {
-            return neat::format_dancer(neat::extract_dancer(f.population, dancer, name, f.hearing));
+            return formats::format_dancer(
+                formats::extract_dancer(f.population, dancer, name, f.hearing));
           },
           py::arg("dancer"), py::arg("name"), "A dancer file's text for dancer (0-4).")
       .def(

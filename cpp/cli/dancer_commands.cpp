@@ -7,10 +7,10 @@
 #include "cli/matrix_csv.hpp"
 #include "common/errors.hpp"
 #include "dance/choreographer.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/input_kinds.hpp"
+#include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
-#include "neat/dancer_file.hpp"
-#include "neat/input_kinds.hpp"
-#include "neat/population_file.hpp"
 #include "song/hearing_json.hpp"
 #include "song/song.hpp"
 
@@ -30,25 +30,25 @@ struct DanceOptions {
 };
 
 void run_extract(const ExtractOptions& o) {
-  const auto file = neat::read_population_file(o.input);
+  const auto file = formats::read_population_file(o.input);
   const std::string name = o.name.empty() ? "Dancer " + std::to_string(o.pick) : o.name;
-  neat::write_dancer_file(o.output,
-                          neat::extract_dancer(file.population, o.pick - 1, name, file.hearing));
+  formats::write_dancer_file(
+      o.output, formats::extract_dancer(file.population, o.pick - 1, name, file.hearing));
   std::cout << o.output.string() << ": dancer " << o.pick << " of generation "
             << file.population.current_index() << " as '" << name << "'\n";
 }
 
 void run_dance(const DanceOptions& o) {
-  const auto dancer = neat::read_dancer_file(o.dancer);
+  const auto dancer = formats::read_dancer_file(o.dancer);
   song::ListenOptions listen;
   if (dancer.kind == InputKind::audio)
     listen.hearing = song::hearing_from_json(dancer.hearing, o.dancer);
   const song::Heard heard = song::listen(o.song, listen);
   if (heard.inputs.kind != dancer.kind)
     throw InputError(o.dancer, std::string("this dancer hears ") +
-                                   std::string(neat::input_kind_name(dancer.kind)) +
+                                   std::string(formats::input_kind_name(dancer.kind)) +
                                    " songs, but " + o.song.string() + " is " +
-                                   std::string(neat::input_kind_name(heard.inputs.kind)));
+                                   std::string(formats::input_kind_name(heard.inputs.kind)));
   dance::Choreographer choreographer(motion::humanoid_34());
   const auto performance = choreographer.perform(dancer.genome, heard.inputs, o.fps);
   std::vector<std::string> names;

@@ -9,9 +9,9 @@
 #include "cli/commands.hpp"
 #include "cli/hearing_options.hpp"
 #include "common/errors.hpp"
-#include "neat/dancer_file.hpp"
-#include "neat/input_kinds.hpp"
-#include "neat/population_file.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/input_kinds.hpp"
+#include "formats/population_file.hpp"
 #include "song/hearing_json.hpp"
 
 namespace dancevo::cli {
@@ -39,38 +39,38 @@ struct ShowOptions {
 
 void run_new(const NewOptions& o) {
   if (o.founders.empty()) {
-    const auto kind = neat::input_kind_from_name(o.kind);
+    const auto kind = formats::input_kind_from_name(o.kind);
     if (!kind)
       throw std::invalid_argument("unknown --kind '" + o.kind + "' (choose audio or midi)");
-    const neat::GenomeShape shape{neat::standard_input_count(*kind)};
-    neat::PopulationFile file{.population = neat::Population::random(*kind, shape, o.seed)};
+    const neat::GenomeShape shape{formats::standard_input_count(*kind)};
+    formats::PopulationFile file{.population = neat::Population::random(*kind, shape, o.seed)};
     if (*kind == InputKind::audio) file.hearing = song::hearing_to_json(o.hearing.resolve());
-    neat::write_population_file(o.output, file);
+    formats::write_population_file(o.output, file);
   } else {
     std::vector<neat::Genome> genomes;
-    std::optional<neat::DancerFile> first;
+    std::optional<formats::DancerFile> first;
     for (const auto& path : o.founders) {
-      auto dancer = neat::read_dancer_file(path);
+      auto dancer = formats::read_dancer_file(path);
       if (first && dancer.kind != first->kind)
         throw InputError(path, std::string("hears ") +
-                                   std::string(neat::input_kind_name(dancer.kind)) + ", but " +
+                                   std::string(formats::input_kind_name(dancer.kind)) + ", but " +
                                    o.founders.front().string() + " hears " +
-                                   std::string(neat::input_kind_name(first->kind)));
+                                   std::string(formats::input_kind_name(first->kind)));
       genomes.push_back(dancer.genome);
       if (!first) first = std::move(dancer);
     }
-    const neat::GenomeShape shape{neat::standard_input_count(first->kind)};
-    neat::PopulationFile file{
+    const neat::GenomeShape shape{formats::standard_input_count(first->kind)};
+    formats::PopulationFile file{
         .population = neat::Population::from_founders(first->kind, shape, genomes, o.seed)};
     // The founders keep the hearing they were bred on.
     file.hearing = first->hearing;
-    neat::write_population_file(o.output, file);
+    formats::write_population_file(o.output, file);
   }
   std::cout << o.output.string() << ": a new population, seed " << o.seed << "\n";
 }
 
 void run_breed(const BreedOptions& o, bool mutation) {
-  auto file = neat::read_population_file(o.input);
+  auto file = formats::read_population_file(o.input);
   const std::size_t slot = o.pick - 1;
   if (mutation) {
     if (o.power)
@@ -80,12 +80,12 @@ void run_breed(const BreedOptions& o, bool mutation) {
   } else {
     file.population.crossover(slot);
   }
-  neat::write_population_file(o.output, file);
+  formats::write_population_file(o.output, file);
   std::cout << o.output.string() << ": generation " << file.population.current_index() << " by "
             << (mutation ? "mutating" : "crossing over") << " dancer " << o.pick << "\n";
 }
 
-nlohmann::json describe(const neat::PopulationFile& file) {
+nlohmann::json describe(const formats::PopulationFile& file) {
   const auto& population = file.population;
   nlohmann::json dancers = nlohmann::json::array();
   for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
@@ -99,14 +99,14 @@ nlohmann::json describe(const neat::PopulationFile& file) {
                        {"enabled_connections", dancer.genome.enabled_connection_count()},
                        {"parents", parents}});
   }
-  return {{"kind", neat::input_kind_name(population.kind())},
+  return {{"kind", formats::input_kind_name(population.kind())},
           {"generation", population.current_index()},
           {"generations", population.generation_count()},
           {"dancers", dancers}};
 }
 
 void run_show(const ShowOptions& o) {
-  const auto summary = describe(neat::read_population_file(o.input));
+  const auto summary = describe(formats::read_population_file(o.input));
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
     return;

@@ -11,7 +11,7 @@ endif()
 
 # The core libraries the targets reach get libFuzzer's coverage instrumentation;
 # AddressSanitizer and UBSan come from DANCEVO_SANITIZE (cpp/warnings.cmake).
-foreach(concern common audio midi song neat)
+foreach(concern common audio midi song neat formats)
   target_compile_options(dancevo_${concern} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -25,5 +25,5 @@ endfunction()
 
 dancevo_fuzzer(fuzz_midi dancevo_midi)
 dancevo_fuzzer(fuzz_audio dancevo_song)
-dancevo_fuzzer(fuzz_dancer dancevo_neat dancevo_song)
-dancevo_fuzzer(fuzz_population dancevo_neat)
+dancevo_fuzzer(fuzz_dancer dancevo_formats dancevo_song)
+dancevo_fuzzer(fuzz_population dancevo_formats)

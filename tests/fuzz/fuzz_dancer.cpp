@@ -10,21 +10,21 @@
 #include <vector>
 
 #include "common/errors.hpp"
-#include "neat/dancer_file.hpp"
+#include "formats/dancer_file.hpp"
 #include "network_check.hpp"
 #include "song/hearing_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  dancevo::neat::DancerFile dancer;
+  dancevo::formats::DancerFile dancer;
   try {
-    dancer = dancevo::neat::parse_dancer(text, "fuzz.json");
+    dancer = dancevo::formats::parse_dancer(text, "fuzz.json");
   } catch (const dancevo::InputError&) {
     return 0;  // refused with a message naming the file: what bad input must give
   }
   // Saving what was read must work and read back the same dancer.
-  const std::string saved = dancevo::neat::format_dancer(dancer);
-  if (!(dancevo::neat::parse_dancer(saved, "saved.json") == dancer)) std::abort();
+  const std::string saved = dancevo::formats::format_dancer(dancer);
+  if (!(dancevo::formats::parse_dancer(saved, "saved.json") == dancer)) std::abort();
   try {
     (void)dancevo::song::hearing_from_json(dancer.hearing, "fuzz.json");
   } catch (const dancevo::InputError&) {

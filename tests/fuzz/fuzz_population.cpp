@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/errors.hpp"
-#include "neat/population_file.hpp"
+#include "formats/population_file.hpp"
 #include "network_check.hpp"
 
 namespace {
@@ -25,16 +25,16 @@ void check_networks(const dancevo::neat::Population& population) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  std::optional<dancevo::neat::PopulationFile> read;
+  std::optional<dancevo::formats::PopulationFile> read;
   try {
-    read = dancevo::neat::parse_population(text, "fuzz.json");
+    read = dancevo::formats::parse_population(text, "fuzz.json");
   } catch (const dancevo::InputError&) {
     return 0;  // refused with a message naming the file: what bad input must give
   }
   auto& file = *read;
   // Saving what was read must work and read back the same population.
-  const dancevo::neat::PopulationFile again =
-      dancevo::neat::parse_population(dancevo::neat::format_population(file), "saved.json");
+  const dancevo::formats::PopulationFile again =
+      dancevo::formats::parse_population(dancevo::formats::format_population(file), "saved.json");
   if (!(again.population.state() == file.population.state()) || again.song != file.song ||
       again.hearing != file.hearing || again.channel_map != file.channel_map) {
     std::abort();
@@ -47,6 +47,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   population.crossover(1);
   population.load(2, visitor);
   check_networks(population);
-  (void)dancevo::neat::parse_population(dancevo::neat::format_population(file), "bred.json");
+  (void)dancevo::formats::parse_population(dancevo::formats::format_population(file), "bred.json");
   return 0;
 }

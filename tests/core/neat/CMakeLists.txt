@@ -6,7 +6,4 @@ dancevo_test(neat_tests LIBRARIES dancevo_neat SOURCES
   crossover_test.cpp
   network_test.cpp
   population_test.cpp
-  dancer_file_test.cpp
-  population_file_test.cpp
-  fuzz_regressions_test.cpp
 )

@@ -1,5 +1,4 @@
 #include "neat/population.hpp"
-#include "neat/population_file.hpp"
 
 #include <map>
 #include <utility>
@@ -236,12 +235,10 @@ TEST(PopulationLoad, PutsASavedDancerIntoOneSlotAndKeepsTheOthers) {
   for (const auto& c : in_slot.connections) sum_in += c.weight;
   for (const auto& c : saved.connections) sum_saved += c.weight;
   EXPECT_DOUBLE_EQ(sum_in, sum_saved);
-  // It breeds with the others, and the population stays valid for its file.
+  // It breeds with the others, and the population stays valid (its file:
+  // PopulationFile.ALoadedDancerReadsBack in tests/core/formats).
   population.crossover(3);
   EXPECT_FALSE(find_population_problem(population.state()).has_value());
-  const std::string text = format_population(PopulationFile{.population = population});
-  EXPECT_NE(text.find("\"loaded\""), std::string::npos);
-  EXPECT_EQ(parse_population(text).population, population);
 }
 
 TEST(PopulationLoad, RefusesOtherCountsAndBadSlots) {

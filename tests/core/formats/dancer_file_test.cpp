@@ -1,4 +1,4 @@
-#include "neat/dancer_file.hpp"
+#include "formats/dancer_file.hpp"
 
 #include <bit>
 #include <cmath>
@@ -9,15 +9,16 @@
 #include <gtest/gtest.h>
 
 #include "common/errors.hpp"
-#include "neat/timestamp.hpp"
+#include "formats/timestamp.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 namespace {
 
 using nlohmann::json;
 
 DancerFile sample_dancer(InputKind kind = InputKind::audio) {
-  Population population = Population::random(kind, {kind == InputKind::audio ? 16u : 4u, 34}, 21);
+  neat::Population population =
+      neat::Population::random(kind, {kind == InputKind::audio ? 16u : 4u, 34}, 21);
   for (int i = 0; i < 12; ++i) population.mutate(static_cast<std::size_t>(i % 5), 0.8);
   DancerFile dancer =
       extract_dancer(population, 2, "Twirly", json{{"preset", "musical"}, {"bands", {1, 2, 3}}});
@@ -55,7 +56,7 @@ TEST(DancerFile, KeepsHearingUntouched) {
 
 TEST(DancerFile, MidiDancerRoundTrips) {
   const DancerFile dancer = sample_dancer(InputKind::midi);
-  EXPECT_EQ(dancer.genome.count(NodeKind::input), 4u);
+  EXPECT_EQ(dancer.genome.count(neat::NodeKind::input), 4u);
   EXPECT_EQ(parse_dancer(format_dancer(dancer)), dancer);
 }
 
@@ -63,7 +64,7 @@ TEST(DancerFile, ExtractStampsNameTimeAndParents) {
   const DancerFile dancer = sample_dancer();
   EXPECT_EQ(dancer.metadata.name, "Twirly");
   EXPECT_TRUE(is_utc_timestamp(dancer.metadata.created)) << dancer.metadata.created;
-  EXPECT_EQ(dancer.metadata.parents, (std::vector<SlotRef>{{11, 1}}));
+  EXPECT_EQ(dancer.metadata.parents, (std::vector<neat::SlotRef>{{11, 1}}));
   EXPECT_EQ(dancer.channel_map, "humanoid-34");
 }
 
@@ -93,7 +94,7 @@ TEST(DancerFile, ReadsTheCommittedSamples) {
   EXPECT_EQ(audio.genome.connections.size(), 578u);
   const DancerFile midi = read_dancer_file(data / "neat" / "midi_dancer.json");
   EXPECT_EQ(midi.kind, InputKind::midi);
-  EXPECT_GT(midi.genome.count(NodeKind::hidden), 0u);
+  EXPECT_GT(midi.genome.count(neat::NodeKind::hidden), 0u);
 }
 
 // --- Bad files: each must fail with an InputError naming the file and the problem.
@@ -278,4 +279,4 @@ TEST(BadDancerFile, CommittedSamplesAreRejected) {
 }
 
 }  // namespace
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace dancevo::neat {
+namespace dancevo {
 
 // Parses text as JSON; InputError "not JSON (line L, column C): ..." otherwise.
 nlohmann::json parse_json(std::string_view text, const std::filesystem::path& file);
@@ -55,4 +55,4 @@ class JsonReader {
   std::string path_;
 };
 
-}  // namespace dancevo::neat
+}  // namespace dancevo

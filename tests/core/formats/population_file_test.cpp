@@ -1,4 +1,4 @@
-#include "neat/population_file.hpp"
+#include "formats/population_file.hpp"
 
 #include <bit>
 #include <cmath>
@@ -11,16 +11,16 @@
 #include <gtest/gtest.h>
 
 #include "common/errors.hpp"
-#include "neat/json_reader.hpp"
+#include "common/json_reader.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 namespace {
 
 using nlohmann::json;
 
 PopulationFile sample(std::uint64_t seed = 31) {
   // MIDI dancers keep the files small and the tests quick.
-  Population population = Population::random(InputKind::midi, {4, 34}, seed);
+  neat::Population population = neat::Population::random(InputKind::midi, {4, 34}, seed);
   for (int i = 0; i < 10; ++i) {
     population.mutate(static_cast<std::size_t>((i * 3) % 5));
     if (i % 4 == 3) population.crossover(static_cast<std::size_t>(i % 5));
@@ -43,7 +43,7 @@ TEST(PopulationFile, RoundTripIsExactAndBreedingContinuesIdentically) {
   const auto& a = original.population.generations();
   const auto& b = back.population.generations();
   for (std::size_t g = 0; g < a.size(); ++g) {
-    for (std::size_t s = 0; s < kPopulationSize; ++s) {
+    for (std::size_t s = 0; s < neat::kPopulationSize; ++s) {
       const auto& x = a[g].dancers[s].genome.connections;
       const auto& y = b[g].dancers[s].genome.connections;
       ASSERT_EQ(x.size(), y.size());
@@ -54,7 +54,7 @@ TEST(PopulationFile, RoundTripIsExactAndBreedingContinuesIdentically) {
     }
   }
   // The generator and the innovation counters came back too.
-  Population continued = original.population;
+  neat::Population continued = original.population;
   for (int i = 0; i < 5; ++i) {
     continued.mutate(static_cast<std::size_t>(i));
     back.population.mutate(static_cast<std::size_t>(i));
@@ -65,7 +65,7 @@ TEST(PopulationFile, RoundTripIsExactAndBreedingContinuesIdentically) {
 // Every weight the format must carry exactly, including ones nlohmann's own
 // writer would give a digit too many (so the shortest form is really needed).
 TEST(PopulationFile, RoundTripKeepsTrickyWeightsBitExact) {
-  PopulationState state = sample().population.state();
+  neat::PopulationState state = sample().population.state();
   const std::vector<double> tricky = {-0.0,
                                       0.1,
                                       1.0 / 3.0,
@@ -82,7 +82,8 @@ TEST(PopulationFile, RoundTripKeepsTrickyWeightsBitExact) {
   auto& connections = state.generations[2].dancers[1].genome.connections;
   ASSERT_GE(connections.size(), tricky.size());
   for (std::size_t i = 0; i < tricky.size(); ++i) connections[i].weight = tricky[i];
-  const PopulationFile original{Population(state), "humanoid-34", json::object(), json::object()};
+  const PopulationFile original{neat::Population(state), "humanoid-34", json::object(),
+                                json::object()};
   const std::string text = format_population(original);
   const PopulationFile read = parse_population(text);
   const auto& back = read.population.generation(2).dancers[1].genome.connections;
@@ -121,8 +122,8 @@ TEST(PopulationFile, WritesVersion2TablesOneRowPerLineAndKeptDancersOnce) {
   const auto& generations = original.population.generations();
   std::size_t expected_rows = 0;
   for (std::size_t g = 0; g < generations.size(); ++g) {
-    for (std::size_t s = 0; s < kPopulationSize; ++s) {
-      const Dancer& dancer = generations[g].dancers[s];
+    for (std::size_t s = 0; s < neat::kPopulationSize; ++s) {
+      const neat::Dancer& dancer = generations[g].dancers[s];
       const json& genome = document["generations"][g]["dancers"][s]["genome"];
       // The dancer a breeding step keeps is its parent's genome: written as a
       // reference to where that genome is written out.
@@ -141,7 +142,7 @@ TEST(PopulationFile, WritesVersion2TablesOneRowPerLineAndKeptDancersOnce) {
                 json({"source", "target", "weight", "enabled", "innovation"}));
       ASSERT_EQ(genome["connections"]["rows"].size(), dancer.genome.connections.size());
       const json& row = genome["connections"]["rows"][3];
-      const ConnectionGene& gene = dancer.genome.connections[3];
+      const neat::ConnectionGene& gene = dancer.genome.connections[3];
       EXPECT_EQ(row, json({gene.source, gene.target, gene.weight, gene.enabled, gene.innovation}));
       expected_rows += dancer.genome.nodes.size() + dancer.genome.connections.size();
     }
@@ -157,6 +158,20 @@ TEST(PopulationFile, WritesAndReadsFiles) {
   write_population_file(path, original);
   EXPECT_TRUE(read_population_file(path).population == original.population);
   std::filesystem::remove_all(directory);
+}
+
+// A saved dancer put into a slot (breeding "loaded") is written and read back
+// like any other generation.
+TEST(PopulationFile, ALoadedDancerReadsBack) {
+  neat::Population donor = neat::Population::random(InputKind::audio, {16, 34}, 99);
+  for (std::size_t pick : {0u, 2u, 4u}) donor.mutate(pick, 0.9);
+  neat::Population population = neat::Population::random(InputKind::audio, {16, 34}, 5);
+  population.mutate(1);
+  population.load(3, donor.dancer(2).genome);
+  population.crossover(3);
+  const std::string text = format_population(PopulationFile{.population = population});
+  EXPECT_NE(text.find("\"loaded\""), std::string::npos);
+  EXPECT_EQ(parse_population(text).population, population);
 }
 
 std::filesystem::path sample_path(const char* name) {
@@ -438,4 +453,4 @@ TEST(BadPopulationFile, GenomeReferencesMustPointAtAnEarlierGenomeWrittenInFull)
 }
 
 }  // namespace
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "common/errors.hpp"
-#include "neat/dancer_file.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/population_file.hpp"
 #include "neat/network.hpp"
-#include "neat/population_file.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 namespace {
 
 namespace fs = std::filesystem;
@@ -27,8 +27,8 @@ std::vector<fs::path> regressions(const std::string& target) {
   return files;
 }
 
-void expect_outputs_in_range(const Genome& genome, const fs::path& file) {
-  Network network(genome);
+void expect_outputs_in_range(const neat::Genome& genome, const fs::path& file) {
+  neat::Network network(genome);
   const std::vector<float> inputs(network.input_count(), 1.0f);
   for (int step = 0; step < 3; ++step) {
     network.step(inputs);
@@ -59,11 +59,11 @@ TEST(FuzzRegressions, InfiniteMinusInfiniteWeightsGiveTheMiddleOutput) {
   const fs::path file =
       fs::path(DANCEVO_TEST_DATA) / "fuzz-regressions" / "dancer" / "inf_minus_inf_weights.json";
   const DancerFile dancer = read_dancer_file(file);
-  Network network(dancer.genome);
+  neat::Network network(dancer.genome);
   network.step(std::vector<float>(network.input_count(), 1.0f));
   ASSERT_EQ(network.outputs().size(), 1u);
   EXPECT_FLOAT_EQ(network.outputs()[0], 0.5f);
 }
 
 }  // namespace
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_matrix.hpp"
-#include "neat/json_reader.hpp"
+#include "common/json_reader.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 // Rejects another format string and a version newer than `newest_version`
 // (or below 1). Returns the version.
@@ -31,4 +31,4 @@ nlohmann::ordered_json inputs_to_json(InputKind kind, std::size_t count);
 // empty object, anything else is std::invalid_argument.
 nlohmann::json opaque_object(const nlohmann::json& value, const char* name);
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 // Now, to the second.
 std::string utc_timestamp_now();
@@ -12,4 +12,4 @@ std::string utc_timestamp_now();
 // ("...:09.25Z"), with plausible field ranges.
 bool is_utc_timestamp(std::string_view text) noexcept;
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

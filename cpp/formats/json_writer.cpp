@@ -1,8 +1,8 @@
-#include "neat/json_writer.hpp"
+#include "formats/json_writer.hpp"
 
 #include <algorithm>
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 namespace {
 
@@ -73,4 +73,4 @@ std::string format_json_document(const nlohmann::ordered_json& document) {
   return out;
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

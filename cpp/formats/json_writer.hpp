@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 std::string format_json_document(const nlohmann::ordered_json& document);
 
@@ -23,4 +23,4 @@ void begin_item(bool& first, std::size_t indent, std::string& out);
 // Appends "key": (keys of ours are plain ASCII, so no escaping is needed).
 void append_key(std::string_view key, std::string& out);
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

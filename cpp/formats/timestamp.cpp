@@ -1,9 +1,9 @@
-#include "neat/timestamp.hpp"
+#include "formats/timestamp.hpp"
 
 #include <chrono>
 #include <cstdio>
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 namespace {
 
@@ -53,4 +53,4 @@ bool is_utc_timestamp(std::string_view text) noexcept {
          second <= 60;  // 60: a leap second
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -13,26 +13,26 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_reader.hpp"
 #include "neat/genome.hpp"
-#include "neat/json_reader.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 // The largest node id a file may use (one below NodeId's maximum, which the
 // history could never hand out).
 inline constexpr std::uint64_t kMaxNodeId = 0xFFFFFFFEu;
 
-nlohmann::ordered_json genome_to_json(const Genome& genome);
+nlohmann::ordered_json genome_to_json(const neat::Genome& genome);
 
 // The names files use for node kinds: "input", "bias", "hidden", "output".
-std::string_view node_kind_name(NodeKind kind);
+std::string_view node_kind_name(neat::NodeKind kind);
 // nullopt for a name that is none of them.
-std::optional<NodeKind> node_kind_from_name(std::string_view name);
+std::optional<neat::NodeKind> node_kind_from_name(std::string_view name);
 // InputError unless the reader holds one of the names.
-NodeKind node_kind_from(const JsonReader& reader);
+neat::NodeKind node_kind_from(const JsonReader& reader);
 
 // Reads and checks a genome (every rule of find_genome_problem); genes may be
 // listed in any order. Throws InputError naming the place and the problem.
-Genome genome_from_json(const JsonReader& reader);
+neat::Genome genome_from_json(const JsonReader& reader);
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -1,11 +1,11 @@
-#include "neat/file_header.hpp"
+#include "formats/file_header.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "neat/input_kinds.hpp"
+#include "formats/input_kinds.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 int check_format(const JsonReader& root, std::string_view format, int newest_version) {
   root.object();
@@ -49,4 +49,4 @@ nlohmann::json opaque_object(const nlohmann::json& value, const char* name) {
   return value;
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

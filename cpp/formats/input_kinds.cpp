@@ -1,6 +1,6 @@
-#include "neat/input_kinds.hpp"
+#include "formats/input_kinds.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 std::string_view input_kind_name(InputKind kind) noexcept {
   return kind == InputKind::midi ? "midi" : "audio";
@@ -16,4 +16,4 @@ std::size_t standard_input_count(InputKind kind) noexcept {
   return kind == InputKind::midi ? 4 : 16;
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -1,4 +1,4 @@
-#include "neat/json_reader.hpp"
+#include "common/json_reader.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "common/errors.hpp"
 
-namespace dancevo::neat {
+namespace dancevo {
 
 namespace {
 
@@ -243,4 +243,4 @@ std::uint64_t JsonReader::hex_word() const {
   return std::stoull(text, nullptr, 16);
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo

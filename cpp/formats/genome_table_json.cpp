@@ -1,4 +1,4 @@
-#include "neat/genome_table_json.hpp"
+#include "formats/genome_table_json.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "neat/genome_json.hpp"
-#include "neat/json_writer.hpp"
+#include "formats/genome_json.hpp"
+#include "formats/json_writer.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 namespace {
 
@@ -117,7 +117,7 @@ class Row {
     return value.is_boolean() ? value.get<bool>() : cell(column).boolean();
   }
 
-  NodeKind node_kind(std::size_t column) const {
+  neat::NodeKind node_kind(std::size_t column) const {
     const nlohmann::json& value = values_[column];
     if (value.is_string()) {
       if (const auto kind = node_kind_from_name(value.get_ref<const std::string&>())) return *kind;
@@ -148,13 +148,13 @@ enum ConnectionColumn : std::size_t { kSource, kTarget, kWeight, kEnabled, kInno
 
 }  // namespace
 
-void append_genome_tables(const Genome& genome, std::size_t indent, std::string& out) {
+void append_genome_tables(const neat::Genome& genome, std::size_t indent, std::string& out) {
   out.push_back('{');
   bool first = true;
   append_table(
       "nodes", kNodeColumns, genome.nodes.size(),
       [&](std::size_t i) {
-        const NodeGene& node = genome.nodes[i];
+        const neat::NodeGene& node = genome.nodes[i];
         out.push_back('[');
         append_number(node.id, out);
         out.append(",\"");
@@ -165,7 +165,7 @@ void append_genome_tables(const Genome& genome, std::size_t indent, std::string&
   append_table(
       "connections", kConnectionColumns, genome.connections.size(),
       [&](std::size_t i) {
-        const ConnectionGene& c = genome.connections[i];
+        const neat::ConnectionGene& c = genome.connections[i];
         out.push_back('[');
         append_number(c.source, out);
         out.push_back(',');
@@ -182,22 +182,22 @@ void append_genome_tables(const Genome& genome, std::size_t indent, std::string&
   out.push_back('}');
 }
 
-Genome genome_from_tables(const JsonReader& reader) {
-  Genome genome;
+neat::Genome genome_from_tables(const JsonReader& reader) {
+  neat::Genome genome;
   const JsonReader node_rows = table_rows(reader.field("nodes"), kNodeColumns);
   genome.nodes.reserve(node_rows.json().size());
   for (std::size_t i = 0; i < node_rows.json().size(); ++i) {
     const Row row(node_rows, i, kNodeColumns);
     genome.nodes.push_back(
-        {static_cast<NodeId>(row.unsigned_integer(0, kMaxNodeId)), row.node_kind(1)});
+        {static_cast<neat::NodeId>(row.unsigned_integer(0, kMaxNodeId)), row.node_kind(1)});
   }
   std::stable_sort(genome.nodes.begin(), genome.nodes.end(),
-                   [](const NodeGene& a, const NodeGene& b) { return a.id < b.id; });
+                   [](const neat::NodeGene& a, const neat::NodeGene& b) { return a.id < b.id; });
 
   // Each gene keeps its row number until the rows are sorted, so that a
   // problem of one gene can name its row.
   struct NumberedGene {
-    ConnectionGene gene;
+    neat::ConnectionGene gene;
     std::size_t row;
   };
   const JsonReader connection_rows = table_rows(reader.field("connections"), kConnectionColumns);
@@ -205,12 +205,13 @@ Genome genome_from_tables(const JsonReader& reader) {
   genes.reserve(connection_rows.json().size());
   for (std::size_t i = 0; i < connection_rows.json().size(); ++i) {
     const Row row(connection_rows, i, kConnectionColumns);
-    const ConnectionGene gene{row.unsigned_integer(kInnovation, UINT64_MAX),
-                              static_cast<NodeId>(row.unsigned_integer(kSource, kMaxNodeId)),
-                              static_cast<NodeId>(row.unsigned_integer(kTarget, kMaxNodeId)),
-                              row.finite_number(kWeight), row.boolean(kEnabled)};
+    const neat::ConnectionGene gene{
+        row.unsigned_integer(kInnovation, UINT64_MAX),
+        static_cast<neat::NodeId>(row.unsigned_integer(kSource, kMaxNodeId)),
+        static_cast<neat::NodeId>(row.unsigned_integer(kTarget, kMaxNodeId)),
+        row.finite_number(kWeight), row.boolean(kEnabled)};
     for (const auto end : {kSource, kTarget}) {
-      const NodeId id = end == kSource ? gene.source : gene.target;
+      const neat::NodeId id = end == kSource ? gene.source : gene.target;
       if (!genome.has_node(id)) {
         row.place().fail(std::string(kConnectionColumns[end]) + " " + std::to_string(id) +
                          " is not a node of this genome (dangling connection)");
@@ -231,8 +232,8 @@ Genome genome_from_tables(const JsonReader& reader) {
   }
   genome.connections.reserve(genes.size());
   for (const auto& numbered : genes) genome.connections.push_back(numbered.gene);
-  if (const auto problem = find_genome_problem(genome)) reader.fail(*problem);
+  if (const auto problem = neat::find_genome_problem(genome)) reader.fail(*problem);
   return genome;
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

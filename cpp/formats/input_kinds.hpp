@@ -7,7 +7,7 @@
 
 #include "common/input_matrix.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 // "audio" or "midi".
 std::string_view input_kind_name(InputKind kind) noexcept;
@@ -17,4 +17,4 @@ std::optional<InputKind> input_kind_from_name(std::string_view name) noexcept;
 // paper's two setups). Files are checked against this.
 std::size_t standard_input_count(InputKind kind) noexcept;
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -1,19 +1,19 @@
-#include "neat/dancer_file.hpp"
+#include "formats/dancer_file.hpp"
 
 #include <stdexcept>
 #include <utility>
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
-#include "neat/file_header.hpp"
-#include "neat/genome_json.hpp"
-#include "neat/input_kinds.hpp"
-#include "neat/json_reader.hpp"
-#include "neat/json_writer.hpp"
-#include "neat/slot_json.hpp"
-#include "neat/timestamp.hpp"
+#include "common/json_reader.hpp"
+#include "formats/file_header.hpp"
+#include "formats/genome_json.hpp"
+#include "formats/input_kinds.hpp"
+#include "formats/json_writer.hpp"
+#include "formats/slot_json.hpp"
+#include "formats/timestamp.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 namespace {
 
@@ -21,7 +21,7 @@ nlohmann::ordered_json dancer_to_json(const DancerFile& d) {
   return {
       {"format", kDancerFormat},
       {"version", kDancerVersion},
-      {"inputs", inputs_to_json(d.kind, d.genome.count(NodeKind::input))},
+      {"inputs", inputs_to_json(d.kind, d.genome.count(neat::NodeKind::input))},
       {"hearing", opaque_object(d.hearing, "hearing")},
       {"genome", genome_to_json(d.genome)},
       {"channel_map", d.channel_map},
@@ -33,25 +33,25 @@ nlohmann::ordered_json dancer_to_json(const DancerFile& d) {
 }
 
 // Checks the genome against the header and the channel map.
-void check_genome_fits(const JsonReader& root, const Genome& genome, std::size_t input_count,
+void check_genome_fits(const JsonReader& root, const neat::Genome& genome, std::size_t input_count,
                        const std::string& channel_map) {
-  const GenomeShape shape = genome.shape();
+  const neat::GenomeShape shape = genome.shape();
   if (shape.inputs != input_count) {
     root.field("genome").fail("has " + std::to_string(shape.inputs) +
                               " input nodes but inputs.count is " + std::to_string(input_count));
   }
   if (channel_map.empty()) root.field("channel_map").fail("must not be empty");
-  if (channel_map == kHumanoidChannelMap && shape.outputs != kHumanoidOutputs) {
+  if (channel_map == kHumanoidChannelMap && shape.outputs != neat::kHumanoidOutputs) {
     root.field("genome").fail("has " + std::to_string(shape.outputs) + " output nodes but " +
                               std::string(kHumanoidChannelMap) + " drives " +
-                              std::to_string(kHumanoidOutputs) + " channels");
+                              std::to_string(neat::kHumanoidOutputs) + " channels");
   }
 }
 
 }  // namespace
 
 std::string format_dancer(const DancerFile& dancer) {
-  if (const auto problem = find_genome_problem(dancer.genome)) {
+  if (const auto problem = neat::find_genome_problem(dancer.genome)) {
     throw std::invalid_argument("cannot save the dancer: " + *problem);
   }
   const std::string text = format_json_document(dancer_to_json(dancer));
@@ -94,9 +94,9 @@ void write_dancer_file(const std::filesystem::path& file, const DancerFile& danc
   write_file_atomically(file, format_dancer(dancer));
 }
 
-DancerFile extract_dancer(const Population& population, std::size_t slot, std::string name,
+DancerFile extract_dancer(const neat::Population& population, std::size_t slot, std::string name,
                           nlohmann::json hearing) {
-  const Dancer& source = population.dancer(slot);
+  const neat::Dancer& source = population.dancer(slot);
   DancerFile dancer;
   dancer.kind = population.kind();
   dancer.hearing = std::move(hearing);
@@ -105,4 +105,4 @@ DancerFile extract_dancer(const Population& population, std::size_t slot, std::s
   return dancer;
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

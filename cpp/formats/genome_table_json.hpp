@@ -15,10 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_reader.hpp"
 #include "neat/genome.hpp"
-#include "neat/json_reader.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 inline constexpr std::array<std::string_view, 2> kNodeColumns{"id", "kind"};
 inline constexpr std::array<std::string_view, 5> kConnectionColumns{"source", "target", "weight",
@@ -27,7 +27,7 @@ inline constexpr std::array<std::string_view, 5> kConnectionColumns{"source", "t
 // Appends the genome's JSON object as it sits at column `indent` of a
 // document (see json_writer.hpp); written straight to text because a
 // population file holds tens of thousands of rows.
-void append_genome_tables(const Genome& genome, std::size_t indent, std::string& out);
+void append_genome_tables(const neat::Genome& genome, std::size_t indent, std::string& out);
 
 // Reads and checks a genome in table form: the column lists must be exactly
 // the ones above, every row must have one value per column, rows may come in
@@ -35,6 +35,6 @@ void append_genome_tables(const Genome& genome, std::size_t indent, std::string&
 // node the genome lacks, an innovation used twice) name the row, e.g.
 // "genome.connections.rows[17]: has 4 values, expected 5"; the remaining rules
 // of find_genome_problem name the genome. Throws InputError.
-Genome genome_from_tables(const JsonReader& reader);
+neat::Genome genome_from_tables(const JsonReader& reader);
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

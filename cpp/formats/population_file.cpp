@@ -1,4 +1,4 @@
-#include "neat/population_file.hpp"
+#include "formats/population_file.hpp"
 
 #include <array>
 #include <cstdio>
@@ -8,37 +8,37 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
-#include "neat/file_header.hpp"
-#include "neat/genome_json.hpp"
-#include "neat/genome_table_json.hpp"
-#include "neat/input_kinds.hpp"
-#include "neat/json_reader.hpp"
-#include "neat/json_writer.hpp"
-#include "neat/parameters_json.hpp"
-#include "neat/slot_json.hpp"
+#include "common/json_reader.hpp"
+#include "formats/file_header.hpp"
+#include "formats/genome_json.hpp"
+#include "formats/genome_table_json.hpp"
+#include "formats/input_kinds.hpp"
+#include "formats/json_writer.hpp"
+#include "formats/parameters_json.hpp"
+#include "formats/slot_json.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 namespace {
 
 constexpr std::string_view kRandomAlgorithm = "xoshiro256**";
 
-constexpr std::array<std::pair<Breeding, std::string_view>, 5> kBreedingNames{{
-    {Breeding::random, "random"},
-    {Breeding::founders, "founders"},
-    {Breeding::mutation, "mutation"},
-    {Breeding::crossover, "crossover"},
-    {Breeding::loaded, "loaded"},
+constexpr std::array<std::pair<neat::Breeding, std::string_view>, 5> kBreedingNames{{
+    {neat::Breeding::random, "random"},
+    {neat::Breeding::founders, "founders"},
+    {neat::Breeding::mutation, "mutation"},
+    {neat::Breeding::crossover, "crossover"},
+    {neat::Breeding::loaded, "loaded"},
 }};
 
-std::string_view breeding_name(Breeding breeding) {
+std::string_view breeding_name(neat::Breeding breeding) {
   for (const auto& [b, name] : kBreedingNames) {
     if (b == breeding) return name;
   }
   return "mutation";
 }
 
-Breeding breeding_from(const JsonReader& reader) {
+neat::Breeding breeding_from(const JsonReader& reader) {
   const std::string text = reader.string();
   for (const auto& [breeding, name] : kBreedingNames) {
     if (name == text) return breeding;
@@ -61,16 +61,16 @@ nlohmann::ordered_json optional_to_json(const std::optional<T>& value) {
 // first parent (the dancer the user picked, which every breeding step keeps)
 // refers to that parent's genome instead of repeating it, which saves a fifth
 // of the file. References always point at a genome written in full.
-using GenomeHolders = std::vector<std::array<SlotRef, kPopulationSize>>;
+using GenomeHolders = std::vector<std::array<neat::SlotRef, neat::kPopulationSize>>;
 
-GenomeHolders genome_holders(const std::vector<Generation>& generations) {
+GenomeHolders genome_holders(const std::vector<neat::Generation>& generations) {
   GenomeHolders holders(generations.size());
   for (std::size_t g = 0; g < generations.size(); ++g) {
-    for (std::size_t s = 0; s < kPopulationSize; ++s) {
-      const Dancer& dancer = generations[g].dancers[s];
+    for (std::size_t s = 0; s < neat::kPopulationSize; ++s) {
+      const neat::Dancer& dancer = generations[g].dancers[s];
       holders[g][s] = {g, s};
       if (dancer.parents.empty()) continue;
-      const SlotRef parent = dancer.parents.front();
+      const neat::SlotRef parent = dancer.parents.front();
       if (parent.generation < g &&
           generations[parent.generation].dancers[parent.slot].genome == dancer.genome) {
         holders[g][s] = holders[parent.generation][parent.slot];
@@ -80,9 +80,10 @@ GenomeHolders genome_holders(const std::vector<Generation>& generations) {
   return holders;
 }
 
-void append_generation(const std::vector<Generation>& generations, const GenomeHolders& holders,
-                       std::size_t g, std::size_t indent, std::string& out) {
-  const Generation& generation = generations[g];
+void append_generation(const std::vector<neat::Generation>& generations,
+                       const GenomeHolders& holders, std::size_t g, std::size_t indent,
+                       std::string& out) {
+  const neat::Generation& generation = generations[g];
   const nlohmann::ordered_json fields = {{"parent", optional_to_json(generation.parent)},
                                          {"breeding", breeding_name(generation.breeding)},
                                          {"pick", optional_to_json(generation.pick)},
@@ -98,14 +99,14 @@ void append_generation(const std::vector<Generation>& generations, const GenomeH
   append_key("dancers", out);
   out.push_back('[');
   bool first_dancer = true;
-  for (std::size_t s = 0; s < kPopulationSize; ++s) {
+  for (std::size_t s = 0; s < neat::kPopulationSize; ++s) {
     begin_item(first_dancer, indent + 4, out);
     out.push_back('{');
     bool first_field = true;
     begin_item(first_field, indent + 6, out);
     append_key("genome", out);
-    const SlotRef holder = holders[g][s];
-    if (holder == SlotRef{g, s}) {
+    const neat::SlotRef holder = holders[g][s];
+    if (holder == neat::SlotRef{g, s}) {
       append_genome_tables(generation.dancers[s].genome, indent + 6, out);
     } else {
       append_json({{"same_as", {{"generation", holder.generation}, {"slot", holder.slot}}}},
@@ -126,7 +127,7 @@ void append_generation(const std::vector<Generation>& generations, const GenomeH
 }
 
 std::string population_text(const PopulationFile& file) {
-  const Population& population = file.population;
+  const neat::Population& population = file.population;
   nlohmann::ordered_json words = nlohmann::ordered_json::array();
   for (const auto word : population.random().state()) words.push_back(hex(word));
   const nlohmann::ordered_json header = {
@@ -172,20 +173,20 @@ class GenerationsReader {
   explicit GenerationsReader(int version) : version_(version) {}
 
   void read(const JsonReader& reader) {
-    Generation g;
+    neat::Generation g;
     const JsonReader parent = reader.field("parent");
     if (!parent.json().is_null()) g.parent = parent.unsigned_integer(1u << 30);
     g.breeding = breeding_from(reader.field("breeding"));
     const JsonReader pick = reader.field("pick");
-    if (!pick.json().is_null()) g.pick = pick.unsigned_integer(kPopulationSize - 1);
+    if (!pick.json().is_null()) g.pick = pick.unsigned_integer(neat::kPopulationSize - 1);
     const JsonReader power = reader.field("power");
     if (!power.json().is_null()) g.power = power.finite_number();
     const JsonReader dancers = reader.field("dancers");
-    if (dancers.array_size() != kPopulationSize) {
-      dancers.fail("must list exactly " + std::to_string(kPopulationSize) + " dancers");
+    if (dancers.array_size() != neat::kPopulationSize) {
+      dancers.fail("must list exactly " + std::to_string(neat::kPopulationSize) + " dancers");
     }
-    std::array<bool, kPopulationSize> in_full{};
-    for (std::size_t s = 0; s < kPopulationSize; ++s) {
+    std::array<bool, neat::kPopulationSize> in_full{};
+    for (std::size_t s = 0; s < neat::kPopulationSize; ++s) {
       const JsonReader dancer = dancers.element(s);
       const JsonReader genome = dancer.field("genome");
       in_full[s] = !(version_ >= 2 && genome.optional_field("same_as"));
@@ -196,22 +197,22 @@ class GenerationsReader {
     in_full_.push_back(in_full);
   }
 
-  std::vector<Generation> take() && { return std::move(generations_); }
+  std::vector<neat::Generation> take() && { return std::move(generations_); }
 
  private:
   // Version 1 held genomes as one object per gene, version 2 as tables; both
   // give the same Genome, so reading a version 1 file is its migration.
-  Genome genome_in_full(const JsonReader& reader) const {
+  neat::Genome genome_in_full(const JsonReader& reader) const {
     return version_ == 1 ? genome_from_json(reader) : genome_from_tables(reader);
   }
 
-  Genome referenced(const JsonReader& genome) const {
+  neat::Genome referenced(const JsonReader& genome) const {
     const JsonReader same_as = genome.field("same_as");
     const JsonReader generation = same_as.field("generation");
     const auto g = static_cast<std::size_t>(generation.unsigned_integer(1u << 30));
     if (g >= generations_.size()) generation.fail("must be an earlier generation");
     const auto s =
-        static_cast<std::size_t>(same_as.field("slot").unsigned_integer(kPopulationSize - 1));
+        static_cast<std::size_t>(same_as.field("slot").unsigned_integer(neat::kPopulationSize - 1));
     if (!in_full_[g][s]) {
       same_as.fail("generation " + std::to_string(g) + ", slot " + std::to_string(s) +
                    " does not hold its genome in full (a reference must point at one that does)");
@@ -220,8 +221,8 @@ class GenerationsReader {
   }
 
   int version_;
-  std::vector<Generation> generations_;
-  std::vector<std::array<bool, kPopulationSize>> in_full_;
+  std::vector<neat::Generation> generations_;
+  std::vector<std::array<bool, neat::kPopulationSize>> in_full_;
 };
 
 }  // namespace
@@ -231,7 +232,7 @@ std::string format_population(const PopulationFile& file) {
   // are checked here (reparsing a large file to check it would double the cost).
   const auto& outputs = file.population.shape().outputs;
   if (file.channel_map.empty()) throw std::invalid_argument("the channel map name is empty");
-  if (file.channel_map == kHumanoidChannelMap && outputs != kHumanoidOutputs) {
+  if (file.channel_map == kHumanoidChannelMap && outputs != neat::kHumanoidOutputs) {
     throw std::invalid_argument("humanoid-34 needs 34 outputs");
   }
   if (file.population.shape().inputs != standard_input_count(file.population.kind())) {
@@ -244,16 +245,16 @@ PopulationFile parse_population(std::string_view text, const std::filesystem::pa
   const nlohmann::json document = parse_json(text, file);
   const JsonReader root(document, file);
   const int version = check_format(root, kPopulationFormat, kPopulationVersion);
-  PopulationState state;
+  neat::PopulationState state;
   const InputsHeader inputs = read_inputs(root);
   state.kind = inputs.kind;
   state.shape.inputs = inputs.count;
   state.shape.outputs = static_cast<std::size_t>(root.field("outputs").unsigned_integer(1u << 20));
   const std::string channel_map = root.field("channel_map").string();
   if (channel_map.empty()) root.field("channel_map").fail("must not be empty");
-  if (channel_map == kHumanoidChannelMap && state.shape.outputs != kHumanoidOutputs) {
+  if (channel_map == kHumanoidChannelMap && state.shape.outputs != neat::kHumanoidOutputs) {
     root.field("outputs").fail(std::string(kHumanoidChannelMap) + " drives " +
-                               std::to_string(kHumanoidOutputs) + " channels");
+                               std::to_string(neat::kHumanoidOutputs) + " channels");
   }
   nlohmann::json hearing = root.field("hearing").object();
   nlohmann::json song = root.field("song").object();
@@ -271,7 +272,7 @@ PopulationFile parse_population(std::string_view text, const std::filesystem::pa
 
   const JsonReader innovation = root.field("innovation");
   state.next_node_id =
-      static_cast<NodeId>(innovation.field("next_node_id").unsigned_integer(0xFFFFFFFFu));
+      static_cast<neat::NodeId>(innovation.field("next_node_id").unsigned_integer(0xFFFFFFFFu));
   state.next_innovation = innovation.field("next_innovation").unsigned_integer();
   state.current = static_cast<std::size_t>(root.field("current_generation").unsigned_integer());
 
@@ -283,7 +284,7 @@ PopulationFile parse_population(std::string_view text, const std::filesystem::pa
   state.generations = std::move(generations_reader).take();
   // The constructor checks the whole state (find_population_problem) and says
   // what is wrong; checking here as well would read every genome once more.
-  std::optional<Population> population;
+  std::optional<neat::Population> population;
   try {
     population.emplace(std::move(state));
   } catch (const std::invalid_argument& error) {
@@ -300,4 +301,4 @@ void write_population_file(const std::filesystem::path& file, const PopulationFi
   write_file_atomically(file, format_population(population));
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

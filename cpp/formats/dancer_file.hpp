@@ -12,7 +12,7 @@
 #include "neat/genome.hpp"
 #include "neat/population.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 inline constexpr std::string_view kDancerFormat = "dance-evolution/dancer";
 inline constexpr int kDancerVersion = 1;  // the newest version this code reads and writes
@@ -20,8 +20,8 @@ inline constexpr std::string_view kHumanoidChannelMap = "humanoid-34";
 
 struct DancerMetadata {
   std::string name;
-  std::string created;           // ISO 8601 UTC, see timestamp.hpp
-  std::vector<SlotRef> parents;  // in the population the dancer was bred in (0-based slots)
+  std::string created;                 // ISO 8601 UTC, see timestamp.hpp
+  std::vector<neat::SlotRef> parents;  // in the population the dancer was bred in (0-based slots)
   friend bool operator==(const DancerMetadata&, const DancerMetadata&) = default;
 };
 
@@ -30,7 +30,7 @@ struct DancerFile {
   // What the audio layer needs to hear as this dancer was bred to (preset name
   // and parameters). Stored and returned untouched; must be a JSON object.
   nlohmann::json hearing = nlohmann::json::object();
-  Genome genome;
+  neat::Genome genome;
   std::string channel_map{kHumanoidChannelMap};
   DancerMetadata metadata;
   friend bool operator==(const DancerFile&, const DancerFile&) = default;
@@ -50,7 +50,7 @@ DancerFile read_dancer_file(const std::filesystem::path& file);
 void write_dancer_file(const std::filesystem::path& file, const DancerFile& dancer);
 
 // A dancer of the population's current generation (slot 0-based), stamped now.
-DancerFile extract_dancer(const Population& population, std::size_t slot, std::string name,
+DancerFile extract_dancer(const neat::Population& population, std::size_t slot, std::string name,
                           nlohmann::json hearing = nlohmann::json::object());
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

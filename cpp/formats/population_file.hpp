@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "neat/dancer_file.hpp"
+#include "formats/dancer_file.hpp"
 #include "neat/population.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
 inline constexpr std::string_view kPopulationFormat = "dance-evolution/population";
 // Version 2 stores genomes as tables (genome_table_json.hpp); version 1 files
@@ -20,7 +20,7 @@ inline constexpr std::string_view kPopulationFormat = "dance-evolution/populatio
 inline constexpr int kPopulationVersion = 2;
 
 struct PopulationFile {
-  Population population;
+  neat::Population population;
   std::string channel_map{kHumanoidChannelMap};
   // The hearing preset all dancers of this population hear with; opaque.
   nlohmann::json hearing = nlohmann::json::object();
@@ -41,4 +41,4 @@ PopulationFile read_population_file(const std::filesystem::path& file);
 // Atomic: on failure the old file is left as it was.
 void write_population_file(const std::filesystem::path& file, const PopulationFile& population);
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats

@@ -1,8 +1,8 @@
-#include "neat/parameters_json.hpp"
+#include "formats/parameters_json.hpp"
 
-namespace dancevo::neat {
+namespace dancevo::formats {
 
-nlohmann::ordered_json parameters_to_json(const NeatParameters& p) {
+nlohmann::ordered_json parameters_to_json(const neat::NeatParameters& p) {
   const auto& m = p.mutation;
   const auto& c = p.compatibility;
   return {
@@ -30,8 +30,8 @@ nlohmann::ordered_json parameters_to_json(const NeatParameters& p) {
   };
 }
 
-NeatParameters parameters_from_json(const JsonReader& reader) {
-  NeatParameters p;
+neat::NeatParameters parameters_from_json(const JsonReader& reader) {
+  neat::NeatParameters p;
   const JsonReader m = reader.field("mutation");
   auto number = [](const JsonReader& in, const char* key) { return in.field(key).finite_number(); };
   p.mutation.power = number(m, "power");
@@ -59,4 +59,4 @@ NeatParameters parameters_from_json(const JsonReader& reader) {
   return p;
 }
 
-}  // namespace dancevo::neat
+}  // namespace dancevo::formats
