@@ -1,5 +1,6 @@
 #include "common/json_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -111,7 +112,8 @@ std::string error_place(std::string_view text) {
 
 }  // namespace
 
-nlohmann::json parse_json(std::string_view text, const std::filesystem::path& file) {
+nlohmann::json parse_json(std::string_view text, const std::filesystem::path& file,
+                          std::string_view not_json) {
   // JSON allows an object to repeat a key and nlohmann keeps the last one; a
   // file that says two things is refused instead.
   std::vector<std::set<std::string>> keys_per_open_object;
@@ -134,7 +136,7 @@ nlohmann::json parse_json(std::string_view text, const std::filesystem::path& fi
     // nlohmann reports the byte where it stopped; lines and columns are counted
     // here so that the message does not depend on the library's wording.
     const auto position = position_of(text, error.byte == 0 ? 0 : error.byte - 1);
-    throw InputError(file, "not JSON (" + at(position) + "): " + reason_of(error));
+    throw InputError(file, std::string(not_json) + " (" + at(position) + "): " + reason_of(error));
   } catch (const nlohmann::json::out_of_range& error) {
     // The only range error while parsing: a number beyond double, e.g. 1e999.
     std::string reason = error.what();
@@ -167,6 +169,11 @@ void JsonReader::fail(const std::string& problem) const {
   throw InputError(*file_, (path_.empty() ? std::string() : path_ + ": ") + problem);
 }
 
+void JsonReader::fail_rule(const std::string& rule) const {
+  if (path_.empty() || wording_ == JsonWording::labelled) fail(rule);
+  throw InputError(*file_, path_ + " " + rule);
+}
+
 std::string JsonReader::type_name() const {
   const auto& v = *value_;
   if (v.is_number()) return "a number";
@@ -178,7 +185,7 @@ std::string JsonReader::type_name() const {
 }
 
 const nlohmann::json& JsonReader::object() const {
-  if (!value_->is_object()) fail("must be an object, not " + type_name());
+  if (!value_->is_object()) fail_rule("must be an object, not " + type_name());
   return *value_;
 }
 
@@ -187,39 +194,59 @@ JsonReader JsonReader::field(std::string_view key) const {
   const auto found = o.find(key);
   if (found == o.end()) fail("missing field \"" + std::string(key) + "\"");
   return JsonReader(*found, *file_,
-                    path_.empty() ? std::string(key) : path_ + "." + std::string(key));
+                    path_.empty() ? std::string(key) : path_ + "." + std::string(key), wording_);
 }
 
 std::optional<JsonReader> JsonReader::optional_field(std::string_view key) const {
-  const auto& o = object();
-  if (o.find(key) == o.end()) return std::nullopt;
+  if (!has_field(key)) return std::nullopt;
   return field(key);
 }
 
+bool JsonReader::has_field(std::string_view key) const {
+  const auto& o = object();
+  return o.find(key) != o.end();
+}
+
+void JsonReader::only_fields(std::initializer_list<std::string_view> allowed) const {
+  for (const auto& [key, value] : object().items())
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      fail("unknown field \"" + key + "\"");
+}
+
+JsonReader JsonReader::noted(std::string_view note) const {
+  return JsonReader(*value_, *file_, path_ + " (" + std::string(note) + ")", wording_);
+}
+
 std::size_t JsonReader::array_size() const {
-  if (!value_->is_array()) fail("must be an array, not " + type_name());
+  if (!value_->is_array()) fail_rule("must be an array, not " + type_name());
   return value_->size();
 }
 
 JsonReader JsonReader::element(std::size_t index) const {
   if (index >= array_size()) fail("has no element " + std::to_string(index));
-  return JsonReader((*value_)[index], *file_, path_ + "[" + std::to_string(index) + "]");
+  return JsonReader((*value_)[index], *file_, path_ + "[" + std::to_string(index) + "]", wording_);
 }
 
 std::string JsonReader::string() const {
-  if (!value_->is_string()) fail("must be a string, not " + type_name());
+  if (!value_->is_string()) fail_rule("must be a string, not " + type_name());
   return value_->get<std::string>();
 }
 
+std::string JsonReader::non_empty_string() const {
+  std::string text = string();
+  if (text.empty()) fail_rule("must not be empty");
+  return text;
+}
+
 bool JsonReader::boolean() const {
-  if (!value_->is_boolean()) fail("must be true or false, not " + type_name());
+  if (!value_->is_boolean()) fail_rule("must be true or false, not " + type_name());
   return value_->get<bool>();
 }
 
 double JsonReader::finite_number() const {
-  if (!value_->is_number()) fail("must be a number, not " + type_name());
+  if (!value_->is_number()) fail_rule("must be a number, not " + type_name());
   const double value = value_->get<double>();
-  if (!std::isfinite(value)) fail("must be a finite number (it is infinite or NaN)");
+  if (!std::isfinite(value)) fail_rule("must be a finite number (it is infinite or NaN)");
   return value;
 }
 
@@ -227,18 +254,18 @@ std::uint64_t JsonReader::unsigned_integer(std::uint64_t max) const {
   if (!value_->is_number_integer() ||
       (value_->is_number_integer() && !value_->is_number_unsigned() &&
        value_->get<std::int64_t>() < 0)) {
-    fail("must be a whole number >= 0, not " +
-         (value_->is_number() ? std::string("the number ") + value_->dump() : type_name()));
+    fail_rule("must be a whole number >= 0, not " +
+              (value_->is_number() ? std::string("the number ") + value_->dump() : type_name()));
   }
   const auto value = value_->get<std::uint64_t>();
-  if (value > max) fail("must be at most " + std::to_string(max));
+  if (value > max) fail_rule("must be at most " + std::to_string(max));
   return value;
 }
 
 std::uint64_t JsonReader::hex_word() const {
   const std::string text = string();
   if (text.size() != 16 || text.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos) {
-    fail("must be 16 hexadecimal digits");
+    fail_rule("must be 16 hexadecimal digits");
   }
   return std::stoull(text, nullptr, 16);
 }

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/errors.hpp"
-#include "motion/json_reader.hpp"
+#include "common/json_reader.hpp"
 
 namespace dancevo::motion {
 
@@ -23,76 +23,74 @@ using nlohmann::json;
 
 constexpr std::string_view kAxisLetters = "XYZ";
 
-void read_header(const JsonReader& reader, const json& document, BoneMap& map) {
-  if (!document.is_object()) reader.fail("a bone map must be a JSON object");
-  reader.only_fields(
-      document, "document",
+void read_header(const JsonReader& document, BoneMap& map) {
+  if (!document.json().is_object()) document.fail("a bone map must be a JSON object");
+  document.only_fields(
       {"format", "version", "name", "description", "rest", "keep_rest", "channels", "properties"});
-  if (reader.text(document, "document", "format") != kBoneMapFormat)
-    reader.fail("format must be \"" + std::string(kBoneMapFormat) + "\"");
-  const json& version = reader.field(document, "document", "version");
-  if (!version.is_number_integer()) reader.fail("version must be an integer");
+  if (document.field("format").string() != kBoneMapFormat)
+    document.fail("format must be \"" + std::string(kBoneMapFormat) + "\"");
+  const json& version = document.field("version").json();
+  if (!version.is_number_integer()) document.fail("version must be an integer");
   if (version.get<long long>() != kBoneMapVersion)
-    reader.fail("version " + std::to_string(version.get<long long>()) +
-                " is not supported (this build reads version " + std::to_string(kBoneMapVersion) +
-                ")");
-  map.name = reader.name(document, "document", "name");
-  if (document.contains("description"))
-    map.description = reader.text(document, "document", "description");
-  if (document.contains("rest")) {
-    const std::string rest = reader.text(document, "document", "rest");
+    document.fail("version " + std::to_string(version.get<long long>()) +
+                  " is not supported (this build reads version " + std::to_string(kBoneMapVersion) +
+                  ")");
+  map.name = document.field("name").non_empty_string();
+  if (document.has_field("description")) map.description = document.field("description").string();
+  if (document.has_field("rest")) {
+    const std::string rest = document.field("rest").string();
     if (rest == "dancer")
       map.rest = RestAlignment::dancer;
     else if (rest == "target")
       map.rest = RestAlignment::target;
     else
-      reader.fail("rest must be \"dancer\" or \"target\", not \"" + rest + "\"");
+      document.fail("rest must be \"dancer\" or \"target\", not \"" + rest + "\"");
   }
 }
 
-BoneMapChannel read_row(const JsonReader& reader, const json& row, const std::string& where,
-                        const ChannelMap& body, std::size_t& channel_index) {
-  if (!row.is_object()) reader.fail(where + " must be an object");
-  reader.only_fields(row, where, {"channel", "bone", "axis", "sign", "min_degrees", "max_degrees"});
+BoneMapChannel read_row(const JsonReader& row, const ChannelMap& body, std::size_t& channel_index) {
+  row.object();
+  row.only_fields({"channel", "bone", "axis", "sign", "min_degrees", "max_degrees"});
   BoneMapChannel result;
-  result.channel = reader.name(row, where, "channel");
+  result.channel = row.field("channel").non_empty_string();
   const auto index = body.channel_index(result.channel);
-  if (!index) reader.fail(where + ": \"" + result.channel + "\" is not a channel of " + body.name);
+  if (!index) row.fail("\"" + result.channel + "\" is not a channel of " + body.name);
   channel_index = *index;
-  const std::string here = where + " (\"" + result.channel + "\")";
-  const json& bone = reader.field(row, here, "bone");
-  if (bone.is_null()) {
+  const JsonReader here = row.noted("\"" + result.channel + "\"");
+  const JsonReader bone = here.field("bone");
+  if (bone.json().is_null()) {
     result.bone.clear();
-  } else if (bone.is_string() && !bone.get<std::string>().empty()) {
-    result.bone = bone.get<std::string>();
+  } else if (bone.json().is_string() && !bone.string().empty()) {
+    result.bone = bone.string();
   } else {
-    reader.fail(here + ".bone must be a bone name, or null to leave the channel out");
+    bone.fail_rule("must be a bone name, or null to leave the channel out");
   }
-  const std::string axis = reader.text(row, here, "axis");
+  const JsonReader axis_field = here.field("axis");
+  const std::string axis = axis_field.string();
   if (axis.size() != 1 || kAxisLetters.find(axis[0]) == std::string_view::npos)
-    reader.fail(here + ".axis must be \"X\", \"Y\" or \"Z\", not \"" + axis + "\"");
+    axis_field.fail_rule("must be \"X\", \"Y\" or \"Z\", not \"" + axis + "\"");
   result.axis = kAxisLetters.find(axis[0]);
-  const json& sign = reader.field(row, here, "sign");
+  const JsonReader sign_field = here.field("sign");
+  const json& sign = sign_field.json();
   if (!sign.is_number_integer() || (sign.get<long long>() != 1 && sign.get<long long>() != -1))
-    reader.fail(here + ".sign must be 1 or -1, not " + sign.dump());
+    sign_field.fail_rule("must be 1 or -1, not " + sign.dump());
   result.sign = static_cast<int>(sign.get<long long>());
-  result.min_degrees = reader.number(row, here, "min_degrees");
-  result.max_degrees = reader.number(row, here, "max_degrees");
+  result.min_degrees = here.field("min_degrees").finite_number();
+  result.max_degrees = here.field("max_degrees").finite_number();
   for (const double limit : {result.min_degrees, result.max_degrees})
     if (limit < -180.0 || limit > 180.0)
-      reader.fail(here + ": limit " + json(limit).dump() + " is outside [-180, 180]");
+      here.fail("limit " + json(limit).dump() + " is outside [-180, 180]");
   if (result.min_degrees >= result.max_degrees)
-    reader.fail(here + ": min_degrees " + json(result.min_degrees).dump() + " >= max_degrees " +
-                json(result.max_degrees).dump());
+    here.fail("min_degrees " + json(result.min_degrees).dump() + " >= max_degrees " +
+              json(result.max_degrees).dump());
   return result;
 }
 
 // One target bone takes the channels of one dancer bone, each axis once: the
 // rest-relative math (BONE_MAPS.md) needs one dancer rest frame per target bone.
-void check_targets(const JsonReader& reader, const BoneMap& map, const ChannelMap& body) {
+void check_targets(const JsonReader& document, const BoneMap& map, const ChannelMap& body) {
   std::map<std::string, std::string> dancer_bone_of;
   std::set<std::pair<std::string, std::size_t>> axes;
-  std::set<std::string> driven_dancer_bones;
   for (std::size_t i = 0; i < map.channels.size(); ++i) {
     const BoneMapChannel& row = map.channels[i];
     if (row.bone.empty()) continue;
@@ -100,57 +98,53 @@ void check_targets(const JsonReader& reader, const BoneMap& map, const ChannelMa
     const std::string where = "channel \"" + row.channel + "\"";
     const auto [found, fresh] = dancer_bone_of.emplace(row.bone, dancer_bone);
     if (!fresh && found->second != dancer_bone)
-      reader.fail(where + ": target bone \"" + row.bone + "\" already takes the channels of \"" +
-                  found->second + "\"; one target bone follows one dancer bone");
+      document.fail(where + ": target bone \"" + row.bone + "\" already takes the channels of \"" +
+                    found->second + "\"; one target bone follows one dancer bone");
     if (!axes.emplace(row.bone, row.axis).second)
-      reader.fail(where + ": two channels turn \"" + row.bone + "\" about " +
-                  std::string(1, kAxisLetters[row.axis]));
+      document.fail(where + ": two channels turn \"" + row.bone + "\" about " +
+                    std::string(1, kAxisLetters[row.axis]));
   }
   std::map<std::string, std::string> target_of;
   for (const auto& [target, dancer_bone] : dancer_bone_of) {
     const auto [found, fresh] = target_of.emplace(dancer_bone, target);
     if (!fresh)
-      reader.fail("dancer bone \"" + dancer_bone + "\" is mapped onto two target bones, \"" +
-                  found->second + "\" and \"" + target + "\"");
+      document.fail("dancer bone \"" + dancer_bone + "\" is mapped onto two target bones, \"" +
+                    found->second + "\" and \"" + target + "\"");
   }
 }
 
-std::vector<BoneMapProperty> read_properties(const JsonReader& reader, const json& document) {
+std::vector<BoneMapProperty> read_properties(const JsonReader& document) {
   std::vector<BoneMapProperty> result;
-  if (!document.contains("properties")) return result;
-  const json& list = document["properties"];
-  if (!list.is_array()) reader.fail("properties must be an array");
+  const auto list = document.optional_field("properties");
+  if (!list) return result;
   std::set<std::pair<std::string, std::string>> seen;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string where = "properties[" + std::to_string(i) + "]";
-    if (!list[i].is_object()) reader.fail(where + " must be an object");
-    reader.only_fields(list[i], where, {"bone", "property", "value"});
-    BoneMapProperty property{reader.name(list[i], where, "bone"),
-                             reader.name(list[i], where, "property"),
-                             reader.number(list[i], where, "value")};
+  for (std::size_t i = 0; i < list->array_size(); ++i) {
+    const JsonReader entry = list->element(i);
+    entry.object();
+    entry.only_fields({"bone", "property", "value"});
+    BoneMapProperty property{entry.field("bone").non_empty_string(),
+                             entry.field("property").non_empty_string(),
+                             entry.field("value").finite_number()};
     if (!seen.emplace(property.bone, property.property).second)
-      reader.fail(where + ": \"" + property.bone + "\" [\"" + property.property +
-                  "\"] is set twice");
+      entry.fail("\"" + property.bone + "\" [\"" + property.property + "\"] is set twice");
     result.push_back(std::move(property));
   }
   return result;
 }
 
-std::vector<std::string> read_keep_rest(const JsonReader& reader, const json& document,
-                                        const BoneMap& map) {
+std::vector<std::string> read_keep_rest(const JsonReader& document, const BoneMap& map) {
   std::vector<std::string> result;
-  if (!document.contains("keep_rest")) return result;
-  const json& list = document["keep_rest"];
-  if (!list.is_array()) reader.fail("keep_rest must be an array of target bone names");
+  const auto list = document.optional_field("keep_rest");
+  if (!list) return result;
+  if (!list->json().is_array()) list->fail_rule("must be an array of target bone names");
   const auto targets = map.target_bones();
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string where = "keep_rest[" + std::to_string(i) + "]";
-    if (!list[i].is_string()) reader.fail(where + " must be a string");
-    const std::string bone = list[i].get<std::string>();
+  for (std::size_t i = 0; i < list->array_size(); ++i) {
+    const JsonReader entry = list->element(i);
+    const std::string bone = entry.string();
     if (std::find(targets.begin(), targets.end(), bone) == targets.end())
-      reader.fail(where + ": \"" + bone + "\" is not a target bone of this map");
+      entry.fail("\"" + bone + "\" is not a target bone of this map");
     if (std::find(result.begin(), result.end(), bone) != result.end())
-      reader.fail(where + ": \"" + bone + "\" is listed twice");
+      entry.fail("\"" + bone + "\" is listed twice");
     result.push_back(bone);
   }
   return result;
@@ -177,32 +171,29 @@ std::string_view rest_alignment_name(RestAlignment rest) noexcept {
 
 BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& source,
                        const ChannelMap& body) {
-  const JsonReader reader(source);
-  const json document = reader.parse(json_text, "not JSON");
+  const json parsed = parse_json(json_text, source);
+  const JsonReader document(parsed, source, "", JsonWording::sentences);
   BoneMap map;
-  read_header(reader, document, map);
-  const json& rows = reader.array(document, "channels");
+  read_header(document, map);
+  const JsonReader rows = document.field("channels");
   std::vector<std::optional<BoneMapChannel>> ordered(body.channels.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
+  for (std::size_t i = 0; i < rows.array_size(); ++i) {
     std::size_t index = 0;
-    BoneMapChannel row =
-        read_row(reader, rows[i], "channels[" + std::to_string(i) + "]", body, index);
-    if (ordered[index])
-      reader.fail("channels[" + std::to_string(i) + "]: channel \"" + row.channel +
-                  "\" is listed twice");
+    BoneMapChannel row = read_row(rows.element(i), body, index);
+    if (ordered[index]) rows.element(i).fail("channel \"" + row.channel + "\" is listed twice");
     ordered[index] = std::move(row);
   }
   std::string missing;
   for (std::size_t i = 0; i < ordered.size(); ++i)
     if (!ordered[i]) missing += (missing.empty() ? "\"" : ", \"") + body.channels[i].name + "\"";
   if (!missing.empty())
-    reader.fail("channels: no row for " + missing +
-                " (every channel needs a row; bone null "
-                "leaves it out)");
+    rows.fail("no row for " + missing +
+              " (every channel needs a row; bone null "
+              "leaves it out)");
   for (auto& row : ordered) map.channels.push_back(std::move(*row));
-  check_targets(reader, map, body);
-  map.properties = read_properties(reader, document);
-  map.keep_rest = read_keep_rest(reader, document, map);
+  check_targets(document, map, body);
+  map.properties = read_properties(document);
+  map.keep_rest = read_keep_rest(document, map);
   return map;
 }
 

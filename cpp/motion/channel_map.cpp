@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/errors.hpp"
-#include "motion/json_reader.hpp"
+#include "common/json_reader.hpp"
 
 namespace dancevo::motion {
 
@@ -29,124 +29,127 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-void read_header(const JsonReader& reader, const json& document, ChannelMap& map) {
-  if (!document.is_object()) reader.fail("the document must be a JSON object");
-  const std::string format = reader.text(document, "document", "format");
+// An array of three finite numbers ("head", "tail", "z_axis").
+std::array<double, 3> vector3(const JsonReader& value) {
+  if (!value.json().is_array() || value.json().size() != 3)
+    value.fail_rule("must be an array of 3 numbers");
+  return {value.element(0).finite_number(), value.element(1).finite_number(),
+          value.element(2).finite_number()};
+}
+
+void read_header(const JsonReader& document, ChannelMap& map) {
+  if (!document.json().is_object()) document.fail("the document must be a JSON object");
+  const std::string format = document.field("format").string();
   if (format != kChannelMapFormat) {
-    reader.fail("format is \"" + format + "\", expected \"" + std::string(kChannelMapFormat) +
-                "\"");
+    document.fail("format is \"" + format + "\", expected \"" + std::string(kChannelMapFormat) +
+                  "\"");
   }
-  const json& version = reader.field(document, "document", "version");
-  if (!version.is_number_integer()) reader.fail("version must be an integer");
+  const json& version = document.field("version").json();
+  if (!version.is_number_integer()) document.fail("version must be an integer");
   // Compared as a double so that a huge version cannot wrap around into a small int.
   const double number = version.get<double>();
-  if (number < 1.0) reader.fail("version " + version.dump() + " is not valid");
+  if (number < 1.0) document.fail("version " + version.dump() + " is not valid");
   if (number > kChannelMapVersion) {
-    reader.fail("version " + version.dump() + " is newer than this program reads (" +
-                std::to_string(kChannelMapVersion) + ")");
+    document.fail("version " + version.dump() + " is newer than this program reads (" +
+                  std::to_string(kChannelMapVersion) + ")");
   }
   map.version = static_cast<int>(number);
-  map.name = reader.text(document, "document", "name");
-  if (map.name.empty()) reader.fail("name must not be empty");
-  map.description = reader.optional_text(document, "document", "description");
-  map.rest_pose = reader.optional_text(document, "document", "rest_pose");
-  map.rotation_mode = reader.text(document, "document", "rotation_mode");
+  map.name = document.field("name").non_empty_string();
+  if (document.has_field("description")) map.description = document.field("description").string();
+  if (document.has_field("rest_pose")) map.rest_pose = document.field("rest_pose").string();
+  map.rotation_mode = document.field("rotation_mode").string();
   std::string letters = map.rotation_mode;
   std::sort(letters.begin(), letters.end());
   if (letters != "XYZ") {
-    reader.fail("rotation_mode \"" + map.rotation_mode +
-                "\" is not an Euler order (a permutation of XYZ)");
+    document.fail("rotation_mode \"" + map.rotation_mode +
+                  "\" is not an Euler order (a permutation of XYZ)");
   }
 }
 
-void read_bones(const JsonReader& reader, const json& document, ChannelMap& map) {
-  const json& bones = reader.array(document, "bones");
-  if (bones.empty()) reader.fail("bones must not be empty");
+void read_bones(const JsonReader& document, ChannelMap& map) {
+  const JsonReader bones = document.field("bones");
+  if (bones.array_size() == 0) document.fail("bones must not be empty");
   std::set<std::string, std::less<>> seen;
-  for (std::size_t i = 0; i < bones.size(); ++i) {
-    const std::string where = "bones[" + std::to_string(i) + "]";
-    const json& entry = bones[i];
-    if (!entry.is_object()) reader.fail(where + " must be an object");
+  for (std::size_t i = 0; i < bones.array_size(); ++i) {
+    const JsonReader entry = bones.element(i);
+    entry.object();
     Bone bone;
-    bone.name = reader.name(entry, where, "name");
-    if (seen.contains(bone.name)) reader.fail(where + ": duplicate bone \"" + bone.name + "\"");
-    const json& parent = reader.field(entry, where, "parent");
-    if (parent.is_string()) {
-      bone.parent = parent.get<std::string>();
+    bone.name = entry.field("name").non_empty_string();
+    if (seen.contains(bone.name)) entry.fail("duplicate bone \"" + bone.name + "\"");
+    const JsonReader parent = entry.field("parent");
+    if (parent.json().is_string()) {
+      bone.parent = parent.string();
       // Parents first, so that the add-on can create the bones in file order.
       if (!seen.contains(bone.parent)) {
-        reader.fail(where + ": parent \"" + bone.parent + "\" of bone \"" + bone.name +
-                    "\" is not listed before it");
+        entry.fail("parent \"" + bone.parent + "\" of bone \"" + bone.name +
+                   "\" is not listed before it");
       }
-    } else if (!parent.is_null()) {
-      reader.fail(where + ".parent must be a bone name or null");
+    } else if (!parent.json().is_null()) {
+      parent.fail_rule("must be a bone name or null");
     }
-    bone.head = reader.vector3(entry, where, "head");
-    bone.tail = reader.vector3(entry, where, "tail");
-    bone.z_axis = reader.vector3(entry, where, "z_axis");
+    bone.head = vector3(entry.field("head"));
+    bone.tail = vector3(entry.field("tail"));
+    bone.z_axis = vector3(entry.field("z_axis"));
     const auto along = minus(bone.tail, bone.head);
-    if (length(along) < 1e-6) reader.fail(where + ": bone \"" + bone.name + "\" has no length");
+    if (length(along) < 1e-6) entry.fail("bone \"" + bone.name + "\" has no length");
     // align_roll needs a direction with a part across the bone.
     const double across = length(cross(along, bone.z_axis));
     if (across <= 1e-6 * length(along) * length(bone.z_axis)) {
-      reader.fail(where + ": z_axis of bone \"" + bone.name + "\" is zero or along the bone");
+      entry.fail("z_axis of bone \"" + bone.name + "\" is zero or along the bone");
     }
     seen.insert(bone.name);
     map.bones.push_back(std::move(bone));
   }
 }
 
-void read_channels(const JsonReader& reader, const json& document, ChannelMap& map) {
-  const json& channels = reader.array(document, "channels");
-  if (channels.size() != kChannelCount) {
-    reader.fail("has " + std::to_string(channels.size()) + " channels, expected " +
-                std::to_string(kChannelCount));
+void read_channels(const JsonReader& document, ChannelMap& map) {
+  const JsonReader channels = document.field("channels");
+  if (channels.array_size() != kChannelCount) {
+    document.fail("has " + std::to_string(channels.array_size()) + " channels, expected " +
+                  std::to_string(kChannelCount));
   }
   std::set<std::string, std::less<>> names;
   std::set<std::pair<std::string, Axis>> bone_axes;
-  for (std::size_t i = 0; i < channels.size(); ++i) {
-    const std::string where = "channels[" + std::to_string(i) + "]";
-    const json& entry = channels[i];
-    if (!entry.is_object()) reader.fail(where + " must be an object");
+  for (std::size_t i = 0; i < channels.array_size(); ++i) {
+    const JsonReader entry = channels.element(i);
+    entry.object();
     Channel channel;
-    channel.name = reader.name(entry, where, "name");
+    channel.name = entry.field("name").non_empty_string();
     if (names.contains(channel.name)) {
-      reader.fail(where + ": duplicate channel \"" + channel.name + "\"");
+      entry.fail("duplicate channel \"" + channel.name + "\"");
     }
-    channel.bone = reader.text(entry, where, "bone");
+    channel.bone = entry.field("bone").string();
     if (!map.bone_index(channel.bone)) {
-      reader.fail(where + ": channel \"" + channel.name + "\" is on unknown bone \"" +
-                  channel.bone + "\"");
+      entry.fail("channel \"" + channel.name + "\" is on unknown bone \"" + channel.bone + "\"");
     }
-    const std::string axis = reader.text(entry, where, "axis");
+    const std::string axis = entry.field("axis").string();
     const auto parsed_axis = axis_from_name(axis);
     if (!parsed_axis) {
-      reader.fail(where + ": unknown axis \"" + axis + "\" (expected pitch, heading or roll)");
+      entry.fail("unknown axis \"" + axis + "\" (expected pitch, heading or roll)");
     }
     channel.axis = *parsed_axis;
     // The Euler letter is redundant on purpose: it spells out the convention for
     // readers of the file, and a mismatch shows the file was written with another.
-    const std::string euler = reader.text(entry, where, "euler");
+    const std::string euler = entry.field("euler").string();
     const std::string expected_euler(1, euler_letter(channel.axis));
     if (euler != expected_euler) {
-      reader.fail(where + ": axis " + axis + " is Euler " + expected_euler + ", not \"" + euler +
-                  "\"");
+      entry.fail("axis " + axis + " is Euler " + expected_euler + ", not \"" + euler + "\"");
     }
     if (!bone_axes.emplace(channel.bone, channel.axis).second) {
-      reader.fail(where + ": bone \"" + channel.bone + "\" already has a " + axis + " channel");
+      entry.fail("bone \"" + channel.bone + "\" already has a " + axis + " channel");
     }
-    channel.min_degrees = reader.number(entry, where, "min_degrees");
-    channel.max_degrees = reader.number(entry, where, "max_degrees");
+    channel.min_degrees = entry.field("min_degrees").finite_number();
+    channel.max_degrees = entry.field("max_degrees").finite_number();
     if (!(channel.min_degrees < channel.max_degrees)) {
       std::ostringstream problem;
-      problem << where << ": channel \"" << channel.name << "\" has min_degrees "
-              << channel.min_degrees << " >= max_degrees " << channel.max_degrees;
-      reader.fail(problem.str());
+      problem << "channel \"" << channel.name << "\" has min_degrees " << channel.min_degrees
+              << " >= max_degrees " << channel.max_degrees;
+      entry.fail(problem.str());
     }
     if (channel.min_degrees < -180.0 || channel.max_degrees > 180.0) {
-      reader.fail(where + ": channel \"" + channel.name + "\" has limits outside [-180, 180]");
+      entry.fail("channel \"" + channel.name + "\" has limits outside [-180, 180]");
     }
-    channel.positive = reader.optional_text(entry, where, "positive");
+    if (entry.has_field("positive")) channel.positive = entry.field("positive").string();
     names.insert(channel.name);
     map.channels.push_back(std::move(channel));
   }
@@ -188,17 +191,17 @@ std::optional<std::size_t> ChannelMap::bone_index(std::string_view bone_name) co
 }
 
 ChannelMap parse_channel_map(std::string_view json_text, const std::filesystem::path& source) {
-  const JsonReader reader(source);
-  const json document = reader.parse(json_text, "not valid JSON");
+  const json parsed = parse_json(json_text, source, "not valid JSON");
+  const JsonReader document(parsed, source, "", JsonWording::sentences);
   ChannelMap map;
   try {
-    read_header(reader, document, map);
-    read_bones(reader, document, map);
-    read_channels(reader, document, map);
+    read_header(document, map);
+    read_bones(document, map);
+    read_channels(document, map);
   } catch (const json::exception& error) {
     // Only reachable through a value nlohmann cannot convert (e.g. a version
     // beyond int); every expected problem is reported above with its place.
-    reader.fail(std::string("unreadable value: ") + error.what());
+    document.fail(std::string("unreadable value: ") + error.what());
   }
   return map;
 }

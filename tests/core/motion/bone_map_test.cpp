@@ -114,6 +114,30 @@ TEST(BoneMapErrors, NotJsonOrNotAnObject) {
   EXPECT_THROW(parse_bone_map("[1, 2]", "m", humanoid_34()), InputError);
 }
 
+// The map is read by the same JSON reader as dancer files: text that says two
+// things, or holds a number beyond a double, is refused with its place.
+TEST(BoneMapErrors, RepeatedKeysAndHugeNumbersAreRefused) {
+  std::string text = dancer_document().dump();
+  std::string repeated = text;
+  repeated.insert(1, "\"name\":\"first\",");
+  try {
+    parse_bone_map(repeated, "map.json", humanoid_34());
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.problem(), "the key \"name\" appears twice in one object");
+  }
+  const auto limit = text.find("\"max_degrees\":") + std::string("\"max_degrees\":").size();
+  text.replace(limit, text.find_first_of(",}", limit) - limit, "1e999");
+  try {
+    parse_bone_map(text, "map.json", humanoid_34());
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(
+        error.problem().rfind("channels[0].max_degrees: the number 1e999 (line 1, column ", 0), 0u)
+        << error.problem();
+  }
+}
+
 TEST(BoneMapErrors, HeaderFields) {
   EXPECT_NE(problem_after([](json& d) { d["format"] = "dancevo-channel-map"; }).find("format"),
             std::string::npos);

@@ -256,6 +256,21 @@ TEST(MotionChannelMap, RejectsTextThatIsNotJson) {
   }
 }
 
+TEST(MotionChannelMap, RejectsNumbersBeyondADoubleWithTheirPlace) {
+  std::string text(humanoid_34_json());
+  const std::string key = "\"max_degrees\":";
+  const auto limit = text.find(key) + key.size();
+  text.replace(limit, text.find_first_of(",}\n", limit) - limit, " 1e999");
+  try {
+    parse_channel_map(text, "big.json");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), "big.json");
+    EXPECT_EQ(error.problem().rfind("channels[0].max_degrees: the number 1e999 (line ", 0), 0u)
+        << error.problem();
+  }
+}
+
 TEST(MotionChannelMap, FileErrorsNameTheFile) {
   const auto missing = std::filesystem::temp_directory_path() / "dancevo_no_such_map.json";
   std::filesystem::remove(missing);
