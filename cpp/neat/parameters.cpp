@@ -1,7 +1,7 @@
 #include "neat/parameters.hpp"
 
 #include <cmath>
-#include <utility>
+#include <type_traits>
 
 namespace dancevo::neat {
 
@@ -12,35 +12,20 @@ bool is_range(double value) { return std::isfinite(value) && value >= 0.0; }
 
 }  // namespace
 
-std::optional<std::string> find_parameters_problem(const NeatParameters& p) {
-  const auto& m = p.mutation;
-  const std::pair<const char*, double> probabilities[] = {
-      {"mutation.power", m.power},
-      {"mutation.weight_mutation_probability", m.weight_mutation_probability},
-      {"mutation.weight_replace_probability", m.weight_replace_probability},
-      {"mutation.add_node_probability", m.add_node_probability},
-      {"mutation.add_connection_probability", m.add_connection_probability},
-      {"mutation.toggle_enable_probability", m.toggle_enable_probability},
-      {"crossover.disabled_gene_stays_disabled", p.crossover.disabled_gene_stays_disabled},
-  };
-  for (const auto& [name, value] : probabilities) {
-    if (!is_probability(value)) return std::string(name) + " must be between 0 and 1";
+std::optional<std::string> find_parameters_problem(const NeatParameters& parameters) {
+  std::optional<std::string> problem;
+  for (const ParameterRule rule : {ParameterRule::probability, ParameterRule::range}) {
+    for_each_parameter(parameters, [&](const ParameterField& field, const auto& value) {
+      if (problem || field.rule != rule) return;
+      if constexpr (std::is_same_v<std::remove_cvref_t<decltype(value)>, double>) {
+        if (rule == ParameterRule::probability && !is_probability(value))
+          problem = field.full_name() + " must be between 0 and 1";
+        if (rule == ParameterRule::range && !is_range(value))
+          problem = field.full_name() + " must be a finite number >= 0";
+      }
+    });
   }
-  const std::pair<const char*, double> ranges[] = {
-      {"mutation.perturbation_range", m.perturbation_range},
-      {"mutation.replacement_range", m.replacement_range},
-      {"mutation.weight_limit", m.weight_limit},
-      {"mutation.new_connection_weight_range", m.new_connection_weight_range},
-      {"compatibility.excess_coefficient", p.compatibility.excess_coefficient},
-      {"compatibility.disjoint_coefficient", p.compatibility.disjoint_coefficient},
-      {"compatibility.weight_coefficient", p.compatibility.weight_coefficient},
-      {"compatibility.threshold", p.compatibility.threshold},
-      {"initial_weight_range", p.initial_weight_range},
-  };
-  for (const auto& [name, value] : ranges) {
-    if (!is_range(value)) return std::string(name) + " must be a finite number >= 0";
-  }
-  return std::nullopt;
+  return problem;
 }
 
 }  // namespace dancevo::neat

@@ -288,6 +288,38 @@ TEST(BadPopulationFile, ParameterProblemsNameTheirPlace) {
                  "parameters.crossover: missing field \"disabled_gene_stays_disabled\"");
 }
 
+// Every parameter of the list (neat::for_each_parameter) is written, and is
+// required and typed when read; a count beyond its bound is refused.
+TEST(BadPopulationFile, EveryParameterIsRequiredAndTyped) {
+  const neat::NeatParameters defaults;
+  const json written = json::parse(format_population(sample()))["parameters"];
+  std::size_t fields = 0;
+  neat::for_each_parameter(defaults, [&](const neat::ParameterField& field, const auto& value) {
+    ++fields;
+    const std::string group = std::string(field.group);
+    const std::string name = std::string(field.name);
+    const auto at = [&](json& d) -> json& {
+      return group.empty() ? d["parameters"] : d["parameters"][group];
+    };
+    EXPECT_EQ(group.empty() ? written.at(name) : written.at(group).at(name), json(value)) << name;
+    EXPECT_PROBLEM(problem_after([&](json& d) { at(d).erase(name); }),
+                   (group.empty() ? "parameters" : "parameters." + group) + ": missing field \"" +
+                       name + "\"");
+    EXPECT_PROBLEM(problem_after([&](json& d) { at(d)[name] = "x"; }),
+                   "parameters." + field.full_name() + ": must be ");
+    if (field.rule == neat::ParameterRule::count) {
+      EXPECT_PROBLEM(
+          problem_after([&](json& d) { at(d)[name] = field.max + 1; }),
+          "parameters." + field.full_name() + ": must be at most " + std::to_string(field.max));
+    }
+  });
+  // Nothing is written that the list does not hold.
+  std::size_t written_fields = 0;
+  for (const auto& [key, value] : written.items())
+    written_fields += value.is_object() ? value.size() : 1;
+  EXPECT_EQ(written_fields, fields);
+}
+
 TEST(BadPopulationFile, Version1GenomeProblemsNameTheirPlace) {
   EXPECT_PROBLEM(problem_after_v1([](json& d) {
                    d["generations"][1]["dancers"][3]["genome"]["connections"][2]["weight"] = "NaN";

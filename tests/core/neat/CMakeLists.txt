@@ -1,6 +1,7 @@
 # Tests of cpp/neat/.
 dancevo_test(neat_tests LIBRARIES dancevo_neat SOURCES
   random_test.cpp
+  parameters_test.cpp
   genome_test.cpp
   mutation_test.cpp
   crossover_test.cpp
