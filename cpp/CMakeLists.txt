@@ -1,5 +1,5 @@
 # The core, one static library per concern. The arrows point one way:
-#   song -> audio, midi     formats -> neat     dance -> neat, motion     figures -> audio
+#   song -> audio, midi     formats -> neat, motion     dance -> neat, motion     figures -> audio
 #   (all on common)         cli, bindings -> all
 # dancevo_core gathers them for the command-line tool and the Python module.
 function(dancevo_library name)

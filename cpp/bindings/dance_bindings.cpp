@@ -9,6 +9,7 @@
 #include "formats/dancer_file.hpp"
 #include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
+#include "motion/channel_map.hpp"
 #include "song/song.hpp"
 
 namespace py = pybind11;
@@ -19,24 +20,28 @@ namespace {
 
 using Degrees = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+constexpr auto kChannels = static_cast<py::ssize_t>(motion::kChannelCount);
+
 // `out` when it has the right shape (re-breeding reuses it: no fresh pages),
 // else a new array.
 Degrees output_for(py::object out, py::ssize_t dancers, py::ssize_t frames) {
   if (!out.is_none()) {
     auto given = out.cast<py::array_t<double>>();
     if (given.ndim() == 3 && given.shape(0) == dancers && given.shape(1) == frames &&
-        given.shape(2) == 34 && (given.flags() & py::array::c_style) && given.writeable())
+        given.shape(2) == kChannels && (given.flags() & py::array::c_style) && given.writeable())
       return given;
   }
-  return Degrees({dancers, frames, py::ssize_t{34}});
+  return Degrees({dancers, frames, kChannels});
 }
 
 }  // namespace
 
 void bind_dance(py::module_& m) {
+  // The body's channel count (cpp/motion/channel_map.hpp), the last axis of every dance array.
+  m.attr("CHANNEL_COUNT") = motion::kChannelCount;
   m.def(
       "channel_map_json", [] { return std::string(motion::humanoid_34_json()); },
-      "The built-in 34-channel body (bones, axes, limits) as JSON text.");
+      "The built-in body (bones, axes, limits of its CHANNEL_COUNT channels) as JSON text.");
 
   py::class_<dance::Choreographer>(
       m, "Choreographer",
@@ -69,7 +74,7 @@ void bind_dance(py::module_& m) {
           py::arg("population"), py::arg("song"), py::arg("fps"), py::arg("out") = py::none(),
           R"doc(The current generation's five dances over the whole song.
 
-Returns float64 degrees of shape (5, frames, 34): dancer, frame (frame f at
+Returns float64 degrees of shape (5, frames, CHANNEL_COUNT): dancer, frame (frame f at
 time f/fps), channel (in channel_map_json's order). Pass the previous result
 as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
       .def(
@@ -78,7 +83,7 @@ as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
              double fps) {
             const auto dancer = formats::parse_dancer(dancer_json);
             const auto frames = static_cast<py::ssize_t>(c.frames(song.inputs, fps));
-            Degrees degrees({frames, py::ssize_t{34}});
+            Degrees degrees({frames, kChannels});
             std::span<double> target(degrees.mutable_data(),
                                      static_cast<std::size_t>(degrees.size()));
             py::gil_scoped_release release;
@@ -86,7 +91,7 @@ as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
             return degrees;
           },
           py::arg("dancer_json"), py::arg("song"), py::arg("fps"),
-          "One dancer file's dance: float64 degrees of shape (frames, 34).");
+          "One dancer file's dance: float64 degrees of shape (frames, CHANNEL_COUNT).");
 }
 
 }  // namespace dancevo::bindings

@@ -76,8 +76,8 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           "new_random",
           [](std::uint64_t seed, const std::string& kind, const audio::HearingParams& hearing) {
             const InputKind k = kind_named(kind);
-            PopulationFile file{.population = neat::Population::random(
-                                    k, neat::GenomeShape{formats::standard_input_count(k)}, seed)};
+            PopulationFile file{.population =
+                                    neat::Population::random(k, formats::dancer_shape(k), seed)};
             if (k == InputKind::audio) file.hearing = song::hearing_to_json(hearing);
             return file;
           },
@@ -97,15 +97,13 @@ The same seed and the same calls give the same dancers on any machine.)doc")
               auto dancer = formats::parse_dancer(texts[i], name);
               if (first && dancer.kind != first->kind)
                 throw InputError(name, "hears another kind of song than the first dancer");
-              require_shape(dancer.genome,
-                            neat::GenomeShape{formats::standard_input_count(dancer.kind)}, name);
+              require_shape(dancer.genome, formats::dancer_shape(dancer.kind), name);
               genomes.push_back(dancer.genome);
               if (!first) first = std::move(dancer);
             }
-            PopulationFile file{.population = neat::Population::from_founders(
-                                    first->kind,
-                                    neat::GenomeShape{formats::standard_input_count(first->kind)},
-                                    genomes, seed)};
+            PopulationFile file{
+                .population = neat::Population::from_founders(
+                    first->kind, formats::dancer_shape(first->kind), genomes, seed)};
             file.hearing = first->hearing;
             return file;
           },

@@ -11,6 +11,7 @@
 #include "motion/bone_map.hpp"
 #include "motion/bone_map_presets.hpp"
 #include "motion/builtin_channel_maps.hpp"
+#include "motion/channel_map.hpp"
 #include "motion/retarget.hpp"
 #include "motion/retarget_simplify.hpp"
 
@@ -34,8 +35,9 @@ py::array_t<double> retarget(const std::string& map_json, const std::string& sou
                              double facing_degrees) {
   const auto map = motion::parse_bone_map(map_json, source, motion::humanoid_34());
   const auto bones = static_cast<py::ssize_t>(map.target_bones().size());
-  if (degrees.ndim() != 2 || degrees.shape(1) != 34)
-    throw py::value_error(source + ": degrees must have shape (frames, 34)");
+  if (degrees.ndim() != 2 || degrees.shape(1) != static_cast<py::ssize_t>(motion::kChannelCount))
+    throw py::value_error(source + ": degrees must have shape (frames, " +
+                          std::to_string(motion::kChannelCount) + ")");
   if (rests.ndim() != 3 || rests.shape(0) != bones || rests.shape(1) != 3 || rests.shape(2) != 3)
     throw py::value_error(source + ": rests must have shape (" + std::to_string(bones) +
                           ", 3, 3), one per target bone");
@@ -113,7 +115,7 @@ void bind_retarget(py::module_& m) {
       [](const std::string& name) { return std::string(motion::bone_map_preset_json(name)); },
       py::arg("name"), "A built-in bone map's JSON text (InputError for an unknown name).");
   m.def("check_bone_map", &normalised_bone_map, py::arg("text"), py::arg("source") = "<memory>",
-        R"doc(Checks a "dancevo-bone-map" document against the 34 channels.
+        R"doc(Checks a "dancevo-bone-map" document against the body's CHANNEL_COUNT channels.
 
 Returns the map as the core writes it (every row in channel order), or raises
 InputError naming `source` and the place of the problem.)doc");
@@ -128,7 +130,7 @@ InputError naming `source` and the place of the problem.)doc");
         py::arg("rests"), py::arg("ancestors"), py::arg("facing_degrees") = 0.0,
         R"doc(The dancer's angles as local rotations of the target rig's bones.
 
-degrees: float64 (frames, 34), the dancer's pose-bone Euler angles (degrees).
+degrees: float64 (frames, CHANNEL_COUNT), the dancer's pose-bone Euler angles (degrees).
 rests: float64 (bones, 3, 3), each target bone's rest rotation in world space
 (columns: the bone's X, Y, Z axes), bones in bone_map_target_bones order.
 ancestors: int (bones,), index of each bone's nearest mapped ancestor, or -1.

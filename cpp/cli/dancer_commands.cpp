@@ -11,6 +11,7 @@
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
+#include "motion/channel_map.hpp"
 #include "song/hearing_json.hpp"
 #include "song/song.hpp"
 
@@ -55,8 +56,8 @@ void run_dance(const DanceOptions& o) {
   for (const auto& channel : choreographer.channel_map().channels) names.push_back(channel.name);
   write_csv(o.csv,
             CsvTable<double>{names, performance.degrees, 1.0 / o.fps, 0, performance.frames, 8});
-  std::cout << o.csv.string() << ": " << performance.frames << " frames at " << o.fps
-            << " fps, 34 joint angles in degrees\n";
+  std::cout << o.csv.string() << ": " << performance.frames << " frames at " << o.fps << " fps, "
+            << names.size() << " joint angles in degrees\n";
 }
 
 }  // namespace
@@ -82,7 +83,10 @@ void add_dancer_commands(CLI::App& app) {
   dance->add_option("--fps", danced->fps, "Frames per second")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1000.0));
-  dance->add_option("--csv", danced->csv, "Write time, then the 34 channels in degrees")
+  dance
+      ->add_option(
+          "--csv", danced->csv,
+          "Write time, then the " + std::to_string(motion::kChannelCount) + " channels in degrees")
       ->required();
   dance->callback([danced] { run_dance(*danced); });
 }

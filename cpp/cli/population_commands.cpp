@@ -42,7 +42,7 @@ void run_new(const NewOptions& o) {
     const auto kind = formats::input_kind_from_name(o.kind);
     if (!kind)
       throw std::invalid_argument("unknown --kind '" + o.kind + "' (choose audio or midi)");
-    const neat::GenomeShape shape{formats::standard_input_count(*kind)};
+    const neat::GenomeShape shape = formats::dancer_shape(*kind);
     formats::PopulationFile file{.population = neat::Population::random(*kind, shape, o.seed)};
     if (*kind == InputKind::audio) file.hearing = song::hearing_to_json(o.hearing.resolve());
     formats::write_population_file(o.output, file);
@@ -59,7 +59,7 @@ void run_new(const NewOptions& o) {
       genomes.push_back(dancer.genome);
       if (!first) first = std::move(dancer);
     }
-    const neat::GenomeShape shape{formats::standard_input_count(first->kind)};
+    const neat::GenomeShape shape = formats::dancer_shape(first->kind);
     formats::PopulationFile file{
         .population = neat::Population::from_founders(first->kind, shape, genomes, o.seed)};
     // The founders keep the hearing they were bred on.

@@ -12,4 +12,6 @@ dancevo_library(formats
   dancer_file.cpp
   population_file.cpp
 )
-target_link_libraries(dancevo_formats PUBLIC dancevo_neat dancevo_common)
+# motion: a dancer file names the body its outputs drive, and the humanoid's
+# channel count lives there (motion::kChannelCount).
+target_link_libraries(dancevo_formats PUBLIC dancevo_neat dancevo_motion dancevo_common)

@@ -12,6 +12,7 @@
 #include "formats/json_writer.hpp"
 #include "formats/slot_json.hpp"
 #include "formats/timestamp.hpp"
+#include "motion/channel_map.hpp"
 
 namespace dancevo::formats {
 
@@ -41,10 +42,10 @@ void check_genome_fits(const JsonReader& root, const neat::Genome& genome, std::
                               " input nodes but inputs.count is " + std::to_string(input_count));
   }
   if (channel_map.empty()) root.field("channel_map").fail("must not be empty");
-  if (channel_map == kHumanoidChannelMap && shape.outputs != neat::kHumanoidOutputs) {
+  if (channel_map == motion::kDefaultChannelMapName && shape.outputs != motion::kChannelCount) {
     root.field("genome").fail("has " + std::to_string(shape.outputs) + " output nodes but " +
-                              std::string(kHumanoidChannelMap) + " drives " +
-                              std::to_string(neat::kHumanoidOutputs) + " channels");
+                              std::string(motion::kDefaultChannelMapName) + " drives " +
+                              std::to_string(motion::kChannelCount) + " channels");
   }
 }
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_matrix.hpp"
+#include "motion/builtin_channel_maps.hpp"
 #include "neat/genome.hpp"
 #include "neat/population.hpp"
 
@@ -16,7 +17,6 @@ namespace dancevo::formats {
 
 inline constexpr std::string_view kDancerFormat = "dance-evolution/dancer";
 inline constexpr int kDancerVersion = 1;  // the newest version this code reads and writes
-inline constexpr std::string_view kHumanoidChannelMap = "humanoid-34";
 
 struct DancerMetadata {
   std::string name;
@@ -31,7 +31,7 @@ struct DancerFile {
   // and parameters). Stored and returned untouched; must be a JSON object.
   nlohmann::json hearing = nlohmann::json::object();
   neat::Genome genome;
-  std::string channel_map{kHumanoidChannelMap};
+  std::string channel_map{motion::kDefaultChannelMapName};  // the body its outputs drive
   DancerMetadata metadata;
   friend bool operator==(const DancerFile&, const DancerFile&) = default;
 };

@@ -16,6 +16,8 @@
 #include "formats/json_writer.hpp"
 #include "formats/parameters_json.hpp"
 #include "formats/slot_json.hpp"
+#include "motion/builtin_channel_maps.hpp"
+#include "motion/channel_map.hpp"
 
 namespace dancevo::formats {
 
@@ -232,8 +234,9 @@ std::string format_population(const PopulationFile& file) {
   // are checked here (reparsing a large file to check it would double the cost).
   const auto& outputs = file.population.shape().outputs;
   if (file.channel_map.empty()) throw std::invalid_argument("the channel map name is empty");
-  if (file.channel_map == kHumanoidChannelMap && outputs != neat::kHumanoidOutputs) {
-    throw std::invalid_argument("humanoid-34 needs 34 outputs");
+  if (file.channel_map == motion::kDefaultChannelMapName && outputs != motion::kChannelCount) {
+    throw std::invalid_argument(std::string(motion::kDefaultChannelMapName) + " needs " +
+                                std::to_string(motion::kChannelCount) + " outputs");
   }
   if (file.population.shape().inputs != standard_input_count(file.population.kind())) {
     throw std::invalid_argument("the population's input count does not match its kind");
@@ -252,9 +255,10 @@ PopulationFile parse_population(std::string_view text, const std::filesystem::pa
   state.shape.outputs = static_cast<std::size_t>(root.field("outputs").unsigned_integer(1u << 20));
   const std::string channel_map = root.field("channel_map").string();
   if (channel_map.empty()) root.field("channel_map").fail("must not be empty");
-  if (channel_map == kHumanoidChannelMap && state.shape.outputs != neat::kHumanoidOutputs) {
-    root.field("outputs").fail(std::string(kHumanoidChannelMap) + " drives " +
-                               std::to_string(neat::kHumanoidOutputs) + " channels");
+  if (channel_map == motion::kDefaultChannelMapName &&
+      state.shape.outputs != motion::kChannelCount) {
+    root.field("outputs").fail(std::string(motion::kDefaultChannelMapName) + " drives " +
+                               std::to_string(motion::kChannelCount) + " channels");
   }
   nlohmann::json hearing = root.field("hearing").object();
   nlohmann::json song = root.field("song").object();

@@ -21,7 +21,7 @@ inline constexpr int kPopulationVersion = 2;
 
 struct PopulationFile {
   neat::Population population;
-  std::string channel_map{kHumanoidChannelMap};
+  std::string channel_map{motion::kDefaultChannelMapName};
   // The hearing preset all dancers of this population hear with; opaque.
   nlohmann::json hearing = nlohmann::json::object();
   // Whatever the add-on keeps about the song; opaque, stored untouched.

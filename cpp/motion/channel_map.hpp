@@ -13,7 +13,9 @@
 
 namespace dancevo::motion {
 
-// A dancer's network has exactly this many outputs, one per channel.
+// The humanoid body's channel count, and so a dancer network's output count
+// (one per channel): the one home of this number. formats::dancer_shape, the
+// command line and the Python module (_core.CHANNEL_COUNT) refer to it.
 inline constexpr std::size_t kChannelCount = 34;
 
 // The "format" and newest "version" of channel-map files this code reads.

@@ -143,7 +143,8 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
 
 void Retargeter::retarget(std::span<const double> degrees, std::span<double> out) const {
   if (degrees.size() % kChannelCount != 0)
-    throw std::invalid_argument("retarget: degrees must be frames x 34");
+    throw std::invalid_argument("retarget: degrees must be frames x " +
+                                std::to_string(kChannelCount));
   const std::size_t frames = degrees.size() / kChannelCount;
   const std::size_t bones = targets_.size();
   if (out.size() != frames * bones * 4)

@@ -5,7 +5,7 @@
 // on (see NEAT.md):
 //   inputs  0 .. I-1          (one per InputMatrix column)
 //   bias    I                 (always 1)
-//   outputs I+1 .. I+O        (one per joint channel, O = 34 for humanoid-34)
+//   outputs I+1 .. I+O        (one per joint channel of the body driven)
 //   hidden  I+O+1 and above   (handed out by the InnovationHistory)
 // The minimal genome connects every input and the bias to every output; the
 // connection from source index s (0..I, the bias being I) to output k has the
@@ -41,12 +41,13 @@ struct ConnectionGene {
   friend bool operator==(const ConnectionGene&, const ConnectionGene&) = default;
 };
 
-// The humanoid-34 channel map drives 34 joint rotation axes.
-inline constexpr std::size_t kHumanoidOutputs = 34;
-
+// NEAT knows no body: the counts come from what the networks hear and drive.
+// A dancer's shape (the kind's inputs, one output per channel of the humanoid
+// body, motion::kChannelCount) is formats::dancer_shape; zero counts are no
+// shape at all, and a population refuses them.
 struct GenomeShape {
-  std::size_t inputs = 16;  // the InputMatrix channel count: 16 audio, 4 MIDI
-  std::size_t outputs = kHumanoidOutputs;
+  std::size_t inputs = 0;   // the InputMatrix channel count: 16 audio, 4 MIDI
+  std::size_t outputs = 0;  // one per joint channel
   friend bool operator==(const GenomeShape&, const GenomeShape&) = default;
 };
 

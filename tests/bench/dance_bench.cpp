@@ -7,6 +7,7 @@
 
 #include "dance/choreographer.hpp"
 #include "motion/builtin_channel_maps.hpp"
+#include "motion/channel_map.hpp"
 #include "neat/population.hpp"
 
 namespace {
@@ -25,7 +26,7 @@ InputMatrix four_minute_song() {
 
 void BM_FiveDancersHeardAndPerformed(benchmark::State& state) {
   const InputMatrix song = four_minute_song();
-  auto population = neat::Population::random(InputKind::audio, {}, 1);
+  auto population = neat::Population::random(InputKind::audio, {16, motion::kChannelCount}, 1);
   for (int i = 0; i < state.range(0); ++i) population.mutate(static_cast<std::size_t>(i % 5), 0.7);
   std::vector<neat::Genome> five;
   for (const auto& dancer : population.current().dancers) five.push_back(dancer.genome);

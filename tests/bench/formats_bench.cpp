@@ -25,7 +25,7 @@ PopulationFile grown_audio_population_file() {
       population.mutate((step * 3) % neat::kPopulationSize);
     }
   }
-  return PopulationFile{population, std::string(kHumanoidChannelMap),
+  return PopulationFile{population, std::string(motion::kDefaultChannelMapName),
                         nlohmann::json{{"preset", "musical"}},
                         nlohmann::json{{"path", "/songs/a.mp3"}}};
 }

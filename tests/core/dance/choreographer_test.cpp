@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "motion/builtin_channel_maps.hpp"
+#include "motion/channel_map.hpp"
 #include "neat/mutation.hpp"
 #include "neat/network.hpp"
 #include "neat/population.hpp"
@@ -23,7 +24,7 @@ const InputMatrix& demo_song() {
 }
 
 neat::Population grown_population() {
-  auto population = neat::Population::random(InputKind::audio, {}, 2010);
+  auto population = neat::Population::random(InputKind::audio, {16, motion::kChannelCount}, 2010);
   for (std::size_t pick : {0u, 3u, 1u, 4u, 2u, 2u}) population.mutate(pick, 0.8);
   return population;
 }
@@ -82,7 +83,7 @@ TEST(Choreographer, RefusesADancerThatHearsAnotherKindOfSong) {
   EXPECT_THROW(choreographer.perform(midi_population.dancer(0).genome, demo_song(), 30),
                std::invalid_argument);
   std::vector<double> too_small(10);
-  const auto audio = neat::Population::random(InputKind::audio, {}, 1);
+  const auto audio = neat::Population::random(InputKind::audio, {16, motion::kChannelCount}, 1);
   EXPECT_THROW(
       choreographer.perform_into(std::span(&audio.dancer(0).genome, 1), demo_song(), 30, too_small),
       std::invalid_argument);

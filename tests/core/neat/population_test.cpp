@@ -210,11 +210,11 @@ namespace dancevo::neat {
 namespace {
 
 TEST(PopulationLoad, PutsASavedDancerIntoOneSlotAndKeepsTheOthers) {
-  auto donor = Population::random(InputKind::audio, {}, 99);
+  auto donor = Population::random(InputKind::audio, kAudio, 99);
   for (std::size_t pick : {0u, 2u, 4u}) donor.mutate(pick, 0.9);  // grown: hidden nodes, new links
   const Genome saved = donor.dancer(2).genome;
 
-  auto population = Population::random(InputKind::audio, {}, 5);
+  auto population = Population::random(InputKind::audio, kAudio, 5);
   population.mutate(1);
   const Generation before = population.current();
   const std::size_t parent = population.current_index();
@@ -242,7 +242,7 @@ TEST(PopulationLoad, PutsASavedDancerIntoOneSlotAndKeepsTheOthers) {
 }
 
 TEST(PopulationLoad, RefusesOtherCountsAndBadSlots) {
-  auto population = Population::random(InputKind::audio, {}, 5);
+  auto population = Population::random(InputKind::audio, kAudio, 5);
   const auto midi = Population::random(InputKind::midi, {4, 34}, 5);
   EXPECT_THROW(population.load(0, midi.dancer(0).genome), std::invalid_argument);
   EXPECT_THROW(population.load(5, population.dancer(0).genome), std::out_of_range);
