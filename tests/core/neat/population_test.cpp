@@ -112,6 +112,14 @@ TEST(Population, RejectsBadPicksAndPowers) {
   EXPECT_EQ(population.generation_count(), 1u);
 }
 
+// NEAT knows no body: a shape must say both counts (a dancer's comes from
+// formats::dancer_shape), and one without them is refused.
+TEST(Population, RefusesAShapeWithoutCounts) {
+  EXPECT_THROW(Population::random(InputKind::audio, {}, 1), std::invalid_argument);
+  EXPECT_THROW(Population::random(InputKind::audio, {16, 0}, 1), std::invalid_argument);
+  EXPECT_NO_THROW(Population::random(InputKind::audio, {16, 1}, 1));
+}
+
 TEST(Population, InnovationNumbersMeanOneThingAcrossTheWholeTree) {
   Population population = grown(7, 40);
   population.go_to(10);

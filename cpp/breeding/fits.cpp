@@ -1,0 +1,65 @@
+#include "breeding/fits.hpp"
+
+#include "common/errors.hpp"
+#include "formats/input_kinds.hpp"
+
+namespace dancevo::breeding {
+
+namespace {
+
+std::string kind_name(InputKind kind) { return std::string(formats::input_kind_name(kind)); }
+
+std::string counts(const neat::GenomeShape& shape) {
+  return std::to_string(shape.inputs) + " and " + std::to_string(shape.outputs);
+}
+
+}  // namespace
+
+FitTarget standard_dancer(InputKind kind) {
+  const neat::GenomeShape shape = formats::dancer_shape(kind);
+  const std::string dancers = kind_name(kind) + " dancers";
+  return {kind, shape, dancers + " hear " + kind_name(kind) + " songs",
+          dancers + " have " + counts(shape)};
+}
+
+FitTarget population_dancers(const neat::Population& population) {
+  return {population.kind(), population.shape(),
+          "the population hears " + kind_name(population.kind()) + " songs",
+          "the population's dancers have " + counts(population.shape())};
+}
+
+FitTarget first_founder(const formats::DancerFile& first, const std::filesystem::path& file) {
+  const std::string dancer = "dancer 1 (" + file.string() + ")";
+  const neat::GenomeShape shape = first.genome.shape();
+  return {first.kind, shape, dancer + " hears " + kind_name(first.kind) + " songs",
+          dancer + " has " + counts(shape)};
+}
+
+FitTarget song_of_kind(InputKind kind, const std::filesystem::path& song) {
+  FitTarget target = standard_dancer(kind);
+  target.hears =
+      song.string() + (kind == InputKind::audio ? " is an audio song" : " is a MIDI song");
+  return target;
+}
+
+void check_fits(const formats::DancerFile& dancer, const std::filesystem::path& file,
+                const FitTarget& target) {
+  if (dancer.kind != target.kind) {
+    throw InputError(file,
+                     "this dancer hears " + kind_name(dancer.kind) + " songs, but " + target.hears);
+  }
+  const neat::GenomeShape shape = dancer.genome.shape();
+  if (shape != target.shape) {
+    throw InputError(file, "this dancer has " + std::to_string(shape.inputs) + " inputs and " +
+                               std::to_string(shape.outputs) + " outputs, but " + target.has +
+                               " (it was made for another body or another kind of song)");
+  }
+}
+
+formats::DancerFile read_dancer(const DancerText& dancer, const std::optional<FitTarget>& target) {
+  formats::DancerFile read = formats::parse_dancer(dancer.text, dancer.name);
+  check_fits(read, dancer.name, target ? *target : standard_dancer(read.kind));
+  return read;
+}
+
+}  // namespace dancevo::breeding
