@@ -1,14 +1,16 @@
 // dancevo dancer extract and dancevo dance: one dancer out of a population,
-// and its dance to a song as joint angles for a pipeline.
+// and its dance to a song as joint angles for a pipeline (over cpp/breeding:
+// the dancer must be one of the humanoid body and hear the song's kind).
 #include <iostream>
 #include <memory>
 
+#include "breeding/dancers.hpp"
+#include "breeding/fits.hpp"
 #include "cli/commands.hpp"
 #include "cli/matrix_csv.hpp"
-#include "common/errors.hpp"
+#include "common/json_reader.hpp"
 #include "dance/choreographer.hpp"
 #include "formats/dancer_file.hpp"
-#include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
 #include "motion/channel_map.hpp"
@@ -33,23 +35,19 @@ struct DanceOptions {
 void run_extract(const ExtractOptions& o) {
   const auto file = formats::read_population_file(o.input);
   const std::string name = o.name.empty() ? "Dancer " + std::to_string(o.pick) : o.name;
-  formats::write_dancer_file(
-      o.output, formats::extract_dancer(file.population, o.pick - 1, name, file.hearing));
+  formats::write_dancer_file(o.output, breeding::dancer_file_of(file, o.pick - 1, name));
   std::cout << o.output.string() << ": dancer " << o.pick << " of generation "
             << file.population.current_index() << " as '" << name << "'\n";
 }
 
 void run_dance(const DanceOptions& o) {
-  const auto dancer = formats::read_dancer_file(o.dancer);
+  const std::string text = read_text_file(o.dancer);
+  const auto dancer = breeding::read_dancer({text, o.dancer});
   song::ListenOptions listen;
   if (dancer.kind == InputKind::audio)
     listen.hearing = song::hearing_from_json(dancer.hearing, o.dancer);
   const song::Heard heard = song::listen(o.song, listen);
-  if (heard.inputs.kind != dancer.kind)
-    throw InputError(o.dancer, std::string("this dancer hears ") +
-                                   std::string(formats::input_kind_name(dancer.kind)) +
-                                   " songs, but " + o.song.string() + " is " +
-                                   std::string(formats::input_kind_name(heard.inputs.kind)));
+  breeding::check_fits(dancer, o.dancer, breeding::song_of_kind(heard.inputs.kind, o.song));
   dance::Choreographer choreographer(motion::humanoid_34());
   const auto performance = choreographer.perform(dancer.genome, heard.inputs, o.fps);
   std::vector<std::string> names;

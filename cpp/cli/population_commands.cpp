@@ -1,18 +1,18 @@
 // dancevo population new|mutate|crossover|show: breeding from scripts, one
 // population file in, one out. Dancers count 1 to 5, as the user sees them.
+// A thin adapter over cpp/breeding, which the Python module shares.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "breeding/new_population.hpp"
+#include "breeding/summary.hpp"
 #include "cli/commands.hpp"
 #include "cli/hearing_options.hpp"
-#include "common/errors.hpp"
-#include "formats/dancer_file.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
-#include "song/hearing_json.hpp"
 
 namespace dancevo::cli {
 
@@ -37,35 +37,24 @@ struct ShowOptions {
   bool json = false;
 };
 
+InputKind kind_from(const std::string& name) {
+  const auto kind = formats::input_kind_from_name(name);
+  if (!kind) throw std::invalid_argument("unknown --kind '" + name + "' (choose audio or midi)");
+  return *kind;
+}
+
+formats::PopulationFile new_population(const NewOptions& o) {
+  if (!o.founders.empty()) return breeding::population_from_dancer_files(o.founders, o.seed);
+  const InputKind kind = kind_from(o.kind);
+  // The hearing options only matter (and are only checked) for audio.
+  return breeding::new_population(
+      {.seed = o.seed,
+       .kind = kind,
+       .hearing = kind == InputKind::audio ? o.hearing.resolve() : audio::musical_preset()});
+}
+
 void run_new(const NewOptions& o) {
-  if (o.founders.empty()) {
-    const auto kind = formats::input_kind_from_name(o.kind);
-    if (!kind)
-      throw std::invalid_argument("unknown --kind '" + o.kind + "' (choose audio or midi)");
-    const neat::GenomeShape shape = formats::dancer_shape(*kind);
-    formats::PopulationFile file{.population = neat::Population::random(*kind, shape, o.seed)};
-    if (*kind == InputKind::audio) file.hearing = song::hearing_to_json(o.hearing.resolve());
-    formats::write_population_file(o.output, file);
-  } else {
-    std::vector<neat::Genome> genomes;
-    std::optional<formats::DancerFile> first;
-    for (const auto& path : o.founders) {
-      auto dancer = formats::read_dancer_file(path);
-      if (first && dancer.kind != first->kind)
-        throw InputError(path, std::string("hears ") +
-                                   std::string(formats::input_kind_name(dancer.kind)) + ", but " +
-                                   o.founders.front().string() + " hears " +
-                                   std::string(formats::input_kind_name(first->kind)));
-      genomes.push_back(dancer.genome);
-      if (!first) first = std::move(dancer);
-    }
-    const neat::GenomeShape shape = formats::dancer_shape(first->kind);
-    formats::PopulationFile file{
-        .population = neat::Population::from_founders(first->kind, shape, genomes, o.seed)};
-    // The founders keep the hearing they were bred on.
-    file.hearing = first->hearing;
-    formats::write_population_file(o.output, file);
-  }
+  formats::write_population_file(o.output, new_population(o));
   std::cout << o.output.string() << ": a new population, seed " << o.seed << "\n";
 }
 
@@ -88,15 +77,15 @@ void run_breed(const BreedOptions& o, bool mutation) {
 nlohmann::json describe(const formats::PopulationFile& file) {
   const auto& population = file.population;
   nlohmann::json dancers = nlohmann::json::array();
-  for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
-    const auto& dancer = population.dancer(slot);
+  const auto summary = breeding::summarize(population);
+  for (std::size_t slot = 0; slot < summary.size(); ++slot) {
     nlohmann::json parents = nlohmann::json::array();
-    for (const auto& p : dancer.parents)
+    for (const auto& p : summary[slot].parents)
       parents.push_back({{"generation", p.generation}, {"dancer", p.slot + 1}});
     dancers.push_back({{"dancer", slot + 1},
-                       {"nodes", dancer.genome.nodes.size()},
-                       {"connections", dancer.genome.connections.size()},
-                       {"enabled_connections", dancer.genome.enabled_connection_count()},
+                       {"nodes", summary[slot].nodes},
+                       {"connections", summary[slot].connections},
+                       {"enabled_connections", summary[slot].enabled_connections},
                        {"parents", parents}});
   }
   return {{"kind", formats::input_kind_name(population.kind())},
@@ -148,11 +137,7 @@ void add_population_commands(CLI::App& app) {
       ->capture_default_str();
   made->hearing.add_to(*create);
   create->add_option("-o,--output", made->output, "The population file to write")->required();
-  create->callback([made] {
-    if (made->founders.size() > neat::kPopulationSize)
-      throw std::invalid_argument("at most 5 dancers can found a population");
-    run_new(*made);
-  });
+  create->callback([made] { run_new(*made); });
 
   for (const bool mutation : {true, false}) {
     auto options = std::make_shared<BreedOptions>();

@@ -7,6 +7,9 @@
 #include <sstream>
 
 #include "command_fixture.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/input_kinds.hpp"
+#include "neat/population.hpp"
 
 namespace dancevo::cli {
 namespace {
@@ -110,6 +113,93 @@ TEST_F(PopulationCommand, ErrorsGoToStderrAndLeaveTheOutputUntouched) {
   EXPECT_EQ(midi.exit_code, 1);
   EXPECT_NE(midi.output.find("hears audio songs"), std::string::npos) << midi.output;
   EXPECT_EQ(read(path("out.json")), "keep me");
+}
+
+// A valid dancer file for another body: 16 inputs and 20 outputs, driving a
+// channel map that is not the humanoid.
+void write_other_body_dancer(const std::string& path) {
+  const auto population = neat::Population::random(InputKind::audio, {16, 20}, 5);
+  formats::DancerFile dancer = formats::extract_dancer(population, 0, "Quadruped");
+  dancer.channel_map = "quadruped-20";
+  formats::write_dancer_file(path, dancer);
+}
+
+// The command line checks founders as the add-on does: a founder for another
+// body gets its file's name and both shapes, and nothing is written.
+TEST_F(PopulationCommand, AWrongShapeFounderIsNamedWithBothShapes) {
+  ASSERT_EQ(dancevo({"population", "new", "--seed", "1", "-o", path("pop.json")}).exit_code, 0);
+  ASSERT_EQ(dancevo({"dancer", "extract", path("pop.json"), "--pick", "1", "-o", path("a.json")})
+                .exit_code,
+            0);
+  write_other_body_dancer(path("quad.json"));
+  std::ofstream(path("out.json")) << "keep me";
+  const auto alone = dancevo(
+      {"population", "new", "--seed", "2", "--from", path("quad.json"), "-o", path("out.json")});
+  EXPECT_EQ(alone.exit_code, 1);
+  EXPECT_NE(alone.output.find(path("quad.json") +
+                              ": this dancer has 16 inputs and 20 outputs, but audio dancers have "
+                              "16 and 34 (it was made for another body or another kind of song)"),
+            std::string::npos)
+      << alone.output;
+  const auto second = dancevo({"population", "new", "--seed", "2", "--from", path("a.json"),
+                               "--from", path("quad.json"), "-o", path("out.json")});
+  EXPECT_EQ(second.exit_code, 1);
+  EXPECT_NE(second.output.find(path("quad.json") +
+                               ": this dancer has 16 inputs and 20 outputs, but dancer 1 (" +
+                               path("a.json") + ") has 16 and 34"),
+            std::string::npos)
+      << second.output;
+  EXPECT_EQ(second.output.find("dancer 0"), std::string::npos) << second.output;
+  EXPECT_EQ(read(path("out.json")), "keep me");
+  // Dancing it is refused the same way.
+  const auto danced = dancevo({"dance", path("quad.json"), (kSamples / "demo_dnb.wav").string(),
+                               "--csv", path("out.json")});
+  EXPECT_EQ(danced.exit_code, 1);
+  EXPECT_NE(danced.output.find(path("quad.json") + ": this dancer has 16 inputs and 20 outputs"),
+            std::string::npos)
+      << danced.output;
+  EXPECT_EQ(read(path("out.json")), "keep me");
+}
+
+TEST_F(PopulationCommand, FoundersOfAnotherKindOrTooManyAreRefused) {
+  ASSERT_EQ(dancevo({"population", "new", "--seed", "1", "-o", path("audio.json")}).exit_code, 0);
+  ASSERT_EQ(dancevo({"population", "new", "--seed", "1", "--kind", "midi", "-o", path("midi.json")})
+                .exit_code,
+            0);
+  for (const char* population : {"audio", "midi"}) {
+    ASSERT_EQ(
+        dancevo({"dancer", "extract", path((std::string(population) + ".json").c_str()), "--pick",
+                 "1", "-o", path((std::string(population) + "_dancer.json").c_str())})
+            .exit_code,
+        0);
+  }
+  const auto mixed =
+      dancevo({"population", "new", "--seed", "3", "--from", path("audio_dancer.json"), "--from",
+               path("midi_dancer.json"), "-o", path("out.json")});
+  EXPECT_EQ(mixed.exit_code, 1);
+  EXPECT_NE(mixed.output.find(path("midi_dancer.json") +
+                              ": this dancer hears midi songs, but dancer 1 (" +
+                              path("audio_dancer.json") + ") hears audio songs"),
+            std::string::npos)
+      << mixed.output;
+  std::vector<std::string> six{"population", "new", "--seed", "3"};
+  for (int i = 0; i < 6; ++i) {
+    six.push_back("--from");
+    six.push_back(path("audio_dancer.json"));
+  }
+  six.push_back("-o");
+  six.push_back(path("out.json"));
+  const auto too_many = dancevo(six);
+  EXPECT_EQ(too_many.exit_code, 1);
+  EXPECT_NE(too_many.output.find("a population starts from 1 to 5 dancers, not 6"),
+            std::string::npos)
+      << too_many.output;
+  const auto unknown =
+      dancevo({"population", "new", "--seed", "3", "--kind", "polka", "-o", path("out.json")});
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.output.find("unknown --kind 'polka' (choose audio or midi)"), std::string::npos)
+      << unknown.output;
+  EXPECT_FALSE(std::filesystem::exists(path("out.json")));
 }
 
 }  // namespace
