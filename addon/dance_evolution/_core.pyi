@@ -70,6 +70,21 @@ class Population:
     def dancer_json(self, dancer: int, name: str) -> str: ...
     def summary(self) -> list[dict]: ...
 
+class DancerFile:
+    """A dancer file as check_dancer read it."""
+    kind: str                 # "audio" | "midi": the kind of song it hears
+    hearing: HearingParams    # how it hears audio songs (InputError naming the file when bad)
+    inputs: int
+    outputs: int
+    channel_map: str          # the body its outputs drive, e.g. "humanoid-34"
+    name: str                 # the dancer's own name (metadata)
+    file: str                 # the name check_dancer was given, as errors name it
+
+def check_dancer(text: str, name: str = "<memory>", population: Optional[Population] = None,
+                 song_kind: Optional[str] = None, song_name: str = "the song") -> DancerFile: ...
+    # Does this dancer file fit: the population's dancers when given (kind of song, input and output counts),
+    # else a standard dancer of its kind; with song_kind, a song of that kind. Raises InputError naming `name`.
+
 CHANNEL_COUNT: int            # the body's channels (34): the last axis of every dance array
 def channel_map_json() -> str: ...
 

@@ -1,13 +1,20 @@
 // The population of five, as the add-on breeds it: every call is quick
 // (microseconds), so the GIL is kept; files travel as JSON text, which the
-// add-on stores in the .blend.
+// add-on stores in the .blend. A thin adapter over cpp/breeding, which the
+// command line shares: the rules (what fits, how a population starts) live there.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "bindings/module_parts.hpp"
-#include "common/errors.hpp"
+#include "breeding/dancers.hpp"
+#include "breeding/fits.hpp"
+#include "breeding/generations.hpp"
+#include "breeding/new_population.hpp"
+#include "breeding/summary.hpp"
 #include "formats/dancer_file.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
@@ -27,41 +34,61 @@ InputKind kind_named(const std::string& name) {
   return *kind;
 }
 
-// A dancer file made for another body (other output count) or other inputs is refused with the
-// file's name: the core's own check (Population::load, from_founders) cannot name it.
-void require_shape(const neat::Genome& dancer, const neat::GenomeShape& wanted,
-                   const std::string& name) {
-  const auto shape = dancer.shape();
-  if (shape == wanted) return;
-  throw InputError(name,
-                   "this dancer has " + std::to_string(shape.inputs) + " inputs and " +
-                       std::to_string(shape.outputs) + " outputs, but the dancers here have " +
-                       std::to_string(wanted.inputs) + " and " + std::to_string(wanted.outputs) +
-                       " (it was made for another body or another kind of song)");
-}
+// A dancer file read and checked by check_dancer, with the name errors give it.
+struct CheckedDancer {
+  formats::DancerFile dancer;
+  std::string name;
+};
 
-// The generation a step forward leads to: the newest one bred from the current.
-std::optional<std::size_t> newest_child(const neat::Population& population) {
-  std::optional<std::size_t> child;
-  for (std::size_t g = 0; g < population.generation_count(); ++g)
-    if (population.generation(g).parent == population.current_index()) child = g;
-  return child;
+CheckedDancer check_dancer(const std::string& text, const std::string& name,
+                           const PopulationFile* population,
+                           const std::optional<std::string>& song_kind,
+                           const std::string& song_name) {
+  std::optional<breeding::FitTarget> target;
+  if (population) target = breeding::population_dancers(population->population);
+  CheckedDancer checked{breeding::read_dancer({text, name}, target), name};
+  if (song_kind) {
+    breeding::check_fits(checked.dancer, name,
+                         breeding::song_of_kind(kind_named(*song_kind), song_name));
+  }
+  return checked;
 }
 
 py::list summary(const neat::Population& population) {
   py::list dancers;
-  for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
-    const auto& dancer = population.dancer(slot);
+  for (const auto& dancer : breeding::summarize(population)) {
     py::list parents;
     for (const auto& p : dancer.parents) parents.append(py::make_tuple(p.generation, p.slot));
     py::dict d;
-    d["nodes"] = dancer.genome.nodes.size();
-    d["connections"] = dancer.genome.connections.size();
-    d["enabled_connections"] = dancer.genome.enabled_connection_count();
+    d["nodes"] = dancer.nodes;
+    d["connections"] = dancer.connections;
+    d["enabled_connections"] = dancer.enabled_connections;
     d["parents"] = parents;
     dancers.append(d);
   }
   return dancers;
+}
+
+void bind_checked_dancer(py::module_& m) {
+  py::class_<CheckedDancer>(m, "DancerFile",
+                            "A dancer file as check_dancer read it: what it hears and its counts.")
+      .def_property_readonly("kind",
+                             [](const CheckedDancer& d) {
+                               return std::string(formats::input_kind_name(d.dancer.kind));
+                             })
+      .def_property_readonly(
+          "hearing",
+          [](const CheckedDancer& d) { return song::hearing_from_json(d.dancer.hearing, d.name); },
+          "How the dancer hears audio songs (InputError naming the file when its settings are "
+          "bad).")
+      .def_property_readonly("inputs",
+                             [](const CheckedDancer& d) { return d.dancer.genome.shape().inputs; })
+      .def_property_readonly("outputs",
+                             [](const CheckedDancer& d) { return d.dancer.genome.shape().outputs; })
+      .def_property_readonly("channel_map",
+                             [](const CheckedDancer& d) { return d.dancer.channel_map; })
+      .def_property_readonly("name", [](const CheckedDancer& d) { return d.dancer.metadata.name; })
+      .def_property_readonly("file", [](const CheckedDancer& d) { return d.name; });
 }
 
 }  // namespace
@@ -75,40 +102,25 @@ The same seed and the same calls give the same dancers on any machine.)doc")
       .def_static(
           "new_random",
           [](std::uint64_t seed, const std::string& kind, const audio::HearingParams& hearing) {
-            const InputKind k = kind_named(kind);
-            PopulationFile file{.population =
-                                    neat::Population::random(k, formats::dancer_shape(k), seed)};
-            if (k == InputKind::audio) file.hearing = song::hearing_to_json(hearing);
-            return file;
+            return breeding::new_population(
+                {.seed = seed, .kind = kind_named(kind), .hearing = hearing});
           },
           py::arg("seed"), py::arg("kind") = "audio", py::arg("hearing") = audio::musical_preset(),
-          "A random first generation.")
+          "A random first generation (ValueError for hearing out of range).")
       .def_static(
           "from_dancers",
           [](std::uint64_t seed, const std::vector<std::string>& texts,
              const std::vector<std::string>& names) {
-            if (texts.empty() || texts.size() > neat::kPopulationSize)
-              throw py::value_error("a population starts from 1 to 5 dancers");
-            std::vector<neat::Genome> genomes;
-            std::optional<formats::DancerFile> first;
-            for (std::size_t i = 0; i < texts.size(); ++i) {
-              const std::string name =
-                  i < names.size() ? names[i] : "<dancer " + std::to_string(i + 1) + ">";
-              auto dancer = formats::parse_dancer(texts[i], name);
-              if (first && dancer.kind != first->kind)
-                throw InputError(name, "hears another kind of song than the first dancer");
-              require_shape(dancer.genome, formats::dancer_shape(dancer.kind), name);
-              genomes.push_back(dancer.genome);
-              if (!first) first = std::move(dancer);
-            }
-            PopulationFile file{
-                .population = neat::Population::from_founders(
-                    first->kind, formats::dancer_shape(first->kind), genomes, seed)};
-            file.hearing = first->hearing;
-            return file;
+            std::vector<breeding::DancerText> dancers;
+            for (std::size_t i = 0; i < texts.size(); ++i)
+              dancers.push_back({texts[i], i < names.size()
+                                               ? names[i]
+                                               : "<dancer " + std::to_string(i + 1) + ">"});
+            return breeding::population_from_dancers(dancers, seed);
           },
           py::arg("seed"), py::arg("dancers"), py::arg("names") = std::vector<std::string>{},
-          "A first generation from saved dancer files (their JSON texts); mutants fill free slots.")
+          "A first generation from 1 to 5 saved dancer files (their JSON texts, named by `names`\n"
+          "in errors); mutants fill free slots. Each must fit the first (check_dancer).")
       .def_static(
           "from_json",
           [](const std::string& text, const std::string& name) {
@@ -128,8 +140,9 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           [](const PopulationFile& f) { return f.population.generation_count(); })
       .def_property_readonly("parent_generation",
                              [](const PopulationFile& f) { return f.population.current().parent; })
-      .def_property_readonly("child_generation",
-                             [](const PopulationFile& f) { return newest_child(f.population); })
+      .def_property_readonly(
+          "child_generation",
+          [](const PopulationFile& f) { return breeding::newest_child(f.population); })
       .def_property(
           "hearing",
           [](const PopulationFile& f) {
@@ -166,43 +179,24 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           "load_dancer",
           [](PopulationFile& f, std::size_t dancer, const std::string& text,
              const std::string& name) {
-            const auto loaded = formats::parse_dancer(text, name);
-            if (loaded.kind != f.population.kind())
-              throw InputError(name,
-                               std::string("this dancer hears ") +
-                                   std::string(formats::input_kind_name(loaded.kind)) +
-                                   " songs, the population " +
-                                   std::string(formats::input_kind_name(f.population.kind())));
-            require_shape(loaded.genome, f.population.shape(), name);
-            f.population.load(dancer, loaded.genome);
+            breeding::load_dancer(f, dancer, {text, name});
           },
           py::arg("dancer"), py::arg("text"), py::arg("name") = "<memory>",
           "A saved dancer file's text into slot dancer (0-4), as a new generation; the others "
-          "stay.")
+          "stay. InputError naming `name` when it does not fit (check_dancer).")
       .def(
           "go_to", [](PopulationFile& f, std::size_t g) { f.population.go_to(g); },
           py::arg("generation"))
       .def(
-          "back",
-          [](PopulationFile& f) {
-            const auto parent = f.population.current().parent;
-            if (parent) f.population.go_to(*parent);
-            return parent.has_value();
-          },
+          "back", [](PopulationFile& f) { return breeding::go_back(f.population); },
           "To the generation this one was bred from; False at the first.")
       .def(
-          "forward",
-          [](PopulationFile& f) {
-            const auto child = newest_child(f.population);
-            if (child) f.population.go_to(*child);
-            return child.has_value();
-          },
+          "forward", [](PopulationFile& f) { return breeding::go_forward(f.population); },
           "To the newest generation bred from this one; False when there is none.")
       .def(
           "dancer_json",
           [](const PopulationFile& f, std::size_t dancer, const std::string& name) {
-            return formats::format_dancer(
-                formats::extract_dancer(f.population, dancer, name, f.hearing));
+            return formats::format_dancer(breeding::dancer_file_of(f, dancer, name));
           },
           py::arg("dancer"), py::arg("name"), "A dancer file's text for dancer (0-4).")
       .def(
@@ -211,6 +205,20 @@ The same seed and the same calls give the same dancers on any machine.)doc")
       .def("__eq__", [](const PopulationFile& a, const PopulationFile& b) {
         return a.population == b.population && a.hearing == b.hearing && a.song == b.song;
       });
+
+  bind_checked_dancer(m);
+  m.def("check_dancer", &check_dancer, py::arg("text"), py::arg("name") = "<memory>",
+        py::arg("population") = nullptr, py::arg("song_kind") = py::none(),
+        py::arg("song_name") = "the song",
+        R"doc(Reads a dancer file's text and checks that it fits: the population's
+dancers when one is given (the kind of song they hear, their input and output
+counts), else a standard dancer of its own kind; and, with song_kind ("audio" or
+"midi"), a song of that kind, named song_name in errors.
+
+Returns the DancerFile (kind, hearing, inputs, outputs, ...). Raises InputError
+naming `name` and the problem, e.g. "this dancer hears midi songs, but the
+population hears audio songs" (the one check the core, the command line and the
+add-on share: cpp/breeding/fits.hpp).)doc");
 }
 
 }  // namespace dancevo::bindings
