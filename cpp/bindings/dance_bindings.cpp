@@ -5,8 +5,8 @@
 #include <pybind11/stl.h>
 
 #include "bindings/module_parts.hpp"
+#include "breeding/fits.hpp"
 #include "dance/choreographer.hpp"
-#include "formats/dancer_file.hpp"
 #include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
 #include "motion/channel_map.hpp"
@@ -81,7 +81,10 @@ as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
           "perform_dancer",
           [](dance::Choreographer& c, const std::string& dancer_json, const song::Heard& song,
              double fps) {
-            const auto dancer = formats::parse_dancer(dancer_json);
+            // A dancer of the body that hears the song's kind (cpp/breeding's fits-check).
+            const auto dancer = breeding::read_dancer({dancer_json, "<memory>"});
+            breeding::check_fits(dancer, "<memory>",
+                                 breeding::song_of_kind(song.inputs.kind, "the song"));
             const auto frames = static_cast<py::ssize_t>(c.frames(song.inputs, fps));
             Degrees degrees({frames, kChannels});
             std::span<double> target(degrees.mutable_data(),
