@@ -21,6 +21,11 @@ class PopulationCommand : public CommandTest {
     EXPECT_EQ(run.exit_code, 0) << run.output;
     return nlohmann::json::parse(run.output);
   }
+  // The run failed (exit code 1) and said `message`.
+  static void expect_error(const ProcessResult& run, const std::string& message) {
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find(message), std::string::npos) << run.output;
+  }
 };
 
 TEST_F(PopulationCommand, BreedsAndShowsTheCurrentGeneration) {
@@ -135,29 +140,20 @@ TEST_F(PopulationCommand, AWrongShapeFounderIsNamedWithBothShapes) {
   std::ofstream(path("out.json")) << "keep me";
   const auto alone = dancevo(
       {"population", "new", "--seed", "2", "--from", path("quad.json"), "-o", path("out.json")});
-  EXPECT_EQ(alone.exit_code, 1);
-  EXPECT_NE(alone.output.find(path("quad.json") +
-                              ": this dancer has 16 inputs and 20 outputs, but audio dancers have "
-                              "16 and 34 (it was made for another body or another kind of song)"),
-            std::string::npos)
-      << alone.output;
+  expect_error(alone, path("quad.json") +
+                          ": this dancer has 16 inputs and 20 outputs, but audio dancers have "
+                          "16 and 34 (it was made for another body or another kind of song)");
   const auto second = dancevo({"population", "new", "--seed", "2", "--from", path("a.json"),
                                "--from", path("quad.json"), "-o", path("out.json")});
-  EXPECT_EQ(second.exit_code, 1);
-  EXPECT_NE(second.output.find(path("quad.json") +
-                               ": this dancer has 16 inputs and 20 outputs, but dancer 1 (" +
-                               path("a.json") + ") has 16 and 34"),
-            std::string::npos)
-      << second.output;
+  expect_error(second, path("quad.json") +
+                           ": this dancer has 16 inputs and 20 outputs, but dancer 1 (" +
+                           path("a.json") + ") has 16 and 34");
   EXPECT_EQ(second.output.find("dancer 0"), std::string::npos) << second.output;
   EXPECT_EQ(read(path("out.json")), "keep me");
   // Dancing it is refused the same way.
   const auto danced = dancevo({"dance", path("quad.json"), (kSamples / "demo_dnb.wav").string(),
                                "--csv", path("out.json")});
-  EXPECT_EQ(danced.exit_code, 1);
-  EXPECT_NE(danced.output.find(path("quad.json") + ": this dancer has 16 inputs and 20 outputs"),
-            std::string::npos)
-      << danced.output;
+  expect_error(danced, path("quad.json") + ": this dancer has 16 inputs and 20 outputs");
   EXPECT_EQ(read(path("out.json")), "keep me");
 }
 
@@ -176,12 +172,8 @@ TEST_F(PopulationCommand, FoundersOfAnotherKindOrTooManyAreRefused) {
   const auto mixed =
       dancevo({"population", "new", "--seed", "3", "--from", path("audio_dancer.json"), "--from",
                path("midi_dancer.json"), "-o", path("out.json")});
-  EXPECT_EQ(mixed.exit_code, 1);
-  EXPECT_NE(mixed.output.find(path("midi_dancer.json") +
-                              ": this dancer hears midi songs, but dancer 1 (" +
-                              path("audio_dancer.json") + ") hears audio songs"),
-            std::string::npos)
-      << mixed.output;
+  expect_error(mixed, path("midi_dancer.json") + ": this dancer hears midi songs, but dancer 1 (" +
+                          path("audio_dancer.json") + ") hears audio songs");
   std::vector<std::string> six{"population", "new", "--seed", "3"};
   for (int i = 0; i < 6; ++i) {
     six.push_back("--from");
@@ -190,15 +182,10 @@ TEST_F(PopulationCommand, FoundersOfAnotherKindOrTooManyAreRefused) {
   six.push_back("-o");
   six.push_back(path("out.json"));
   const auto too_many = dancevo(six);
-  EXPECT_EQ(too_many.exit_code, 1);
-  EXPECT_NE(too_many.output.find("a population starts from 1 to 5 dancers, not 6"),
-            std::string::npos)
-      << too_many.output;
+  expect_error(too_many, "a population starts from 1 to 5 dancers, not 6");
   const auto unknown =
       dancevo({"population", "new", "--seed", "3", "--kind", "polka", "-o", path("out.json")});
-  EXPECT_EQ(unknown.exit_code, 1);
-  EXPECT_NE(unknown.output.find("unknown --kind 'polka' (choose audio or midi)"), std::string::npos)
-      << unknown.output;
+  expect_error(unknown, "unknown --kind 'polka' (choose audio or midi)");
   EXPECT_FALSE(std::filesystem::exists(path("out.json")));
 }
 
