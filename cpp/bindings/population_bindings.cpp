@@ -185,6 +185,13 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           "A saved dancer file's text into slot dancer (0-4), as a new generation; the others "
           "stay. InputError naming `name` when it does not fit (check_dancer).")
       .def(
+          "check_song",
+          [](const PopulationFile& f, const std::string& song_kind, const std::string& song_name) {
+            breeding::check_song(f.population, kind_named(song_kind), song_name);
+          },
+          py::arg("song_kind"), py::arg("song_name"),
+          "InputError naming song_name unless the dancers hear songs of song_kind (audio|midi).")
+      .def(
           "go_to", [](PopulationFile& f, std::size_t g) { f.population.go_to(g); },
           py::arg("generation"))
       .def(

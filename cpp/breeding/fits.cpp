@@ -9,6 +9,10 @@ namespace {
 
 std::string kind_name(InputKind kind) { return std::string(formats::input_kind_name(kind)); }
 
+std::string a_song_of(InputKind kind) {
+  return kind == InputKind::audio ? "an audio song" : "a MIDI song";
+}
+
 std::string counts(const neat::GenomeShape& shape) {
   return std::to_string(shape.inputs) + " and " + std::to_string(shape.outputs);
 }
@@ -37,8 +41,7 @@ FitTarget first_founder(const formats::DancerFile& first, const std::filesystem:
 
 FitTarget song_of_kind(InputKind kind, const std::filesystem::path& song) {
   FitTarget target = standard_dancer(kind);
-  target.hears =
-      song.string() + (kind == InputKind::audio ? " is an audio song" : " is a MIDI song");
+  target.hears = song.string() + " is " + a_song_of(kind);
   return target;
 }
 
@@ -54,6 +57,13 @@ void check_fits(const formats::DancerFile& dancer, const std::filesystem::path& 
                                std::to_string(shape.outputs) + " outputs, but " + target.has +
                                " (it was made for another body or another kind of song)");
   }
+}
+
+void check_song(const neat::Population& population, InputKind song_kind,
+                const std::filesystem::path& song) {
+  if (song_kind == population.kind()) return;
+  throw InputError(song, "this is " + a_song_of(song_kind) + ", but the dancers hear " +
+                             kind_name(population.kind()) + " songs");
 }
 
 formats::DancerFile read_dancer(const DancerText& dancer, const std::optional<FitTarget>& target) {

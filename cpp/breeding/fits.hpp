@@ -46,6 +46,11 @@ FitTarget song_of_kind(InputKind kind, const std::filesystem::path& song);
 void check_fits(const formats::DancerFile& dancer, const std::filesystem::path& file,
                 const FitTarget& target);
 
+// A population dances to songs of the kind its dancers hear: InputError naming
+// `song` ("this is a MIDI song, but the dancers hear audio songs") otherwise.
+void check_song(const neat::Population& population, InputKind song_kind,
+                const std::filesystem::path& song);
+
 // Reads a dancer file's text (formats::parse_dancer) and checks that it fits
 // `target`, or without one a standard dancer of its own kind. InputError names
 // dancer.name.

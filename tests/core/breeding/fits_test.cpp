@@ -71,6 +71,20 @@ TEST(Fits, AnotherBodyIsRefusedNamingBothShapes) {
             "this dancer has 16 inputs and 20 outputs, but audio dancers have 16 and 34" + because);
 }
 
+TEST(Fits, APopulationDancesToSongsOfItsKind) {
+  const auto audio = new_population({.seed = 4});
+  EXPECT_NO_THROW(check_song(audio.population, InputKind::audio, "/s/a.wav"));
+  try {
+    check_song(audio.population, InputKind::midi, "/s/beat.mid");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), std::filesystem::path("/s/beat.mid"));
+    EXPECT_EQ(error.problem(), "this is a MIDI song, but the dancers hear audio songs");
+  }
+  const auto midi = new_population({.seed = 4, .kind = InputKind::midi});
+  EXPECT_THROW(check_song(midi.population, InputKind::audio, "/s/a.wav"), InputError);
+}
+
 TEST(Fits, ReadDancerChecksTheTextAndTheFit) {
   const std::string midi = sample_text(InputKind::midi);
   EXPECT_EQ(read_dancer({midi, "m.json"}).kind, InputKind::midi);
