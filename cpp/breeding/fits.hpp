@@ -27,9 +27,10 @@ struct DancerText {
 struct FitTarget {
   InputKind kind = InputKind::audio;
   neat::GenomeShape shape;
-  std::string
-      hears;  // ends "this dancer hears midi songs, but ...": "the population hears audio songs"
-  std::string has;  // ends "this dancer has 4 inputs and 20 outputs, but ...": "... have 16 and 34"
+  // Ends "this dancer hears midi songs, but ...": "the population hears audio songs".
+  std::string hears;
+  // Ends "this dancer has 4 inputs and 20 outputs, but ...": "... dancers have 16 and 34".
+  std::string has;
 };
 
 // A dancer of `kind` as new populations make them (formats::dancer_shape).
