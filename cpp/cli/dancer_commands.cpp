@@ -1,16 +1,19 @@
 // dancevo dancer extract and dancevo dance: one dancer out of a population,
-// and its dance to a song as joint angles for a pipeline.
+// and its dance to a song as joint angles for a pipeline (over cpp/breeding:
+// the dancer must be one of the humanoid body and hear the song's kind).
 #include <iostream>
 #include <memory>
 
+#include "breeding/dancers.hpp"
+#include "breeding/fits.hpp"
 #include "cli/commands.hpp"
 #include "cli/matrix_csv.hpp"
-#include "common/errors.hpp"
+#include "common/json_reader.hpp"
 #include "dance/choreographer.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
-#include "neat/dancer_file.hpp"
-#include "neat/input_kinds.hpp"
-#include "neat/population_file.hpp"
+#include "motion/channel_map.hpp"
 #include "song/hearing_json.hpp"
 #include "song/song.hpp"
 
@@ -30,33 +33,29 @@ struct DanceOptions {
 };
 
 void run_extract(const ExtractOptions& o) {
-  const auto file = neat::read_population_file(o.input);
+  const auto file = formats::read_population_file(o.input);
   const std::string name = o.name.empty() ? "Dancer " + std::to_string(o.pick) : o.name;
-  neat::write_dancer_file(o.output,
-                          neat::extract_dancer(file.population, o.pick - 1, name, file.hearing));
+  formats::write_dancer_file(o.output, breeding::dancer_file_of(file, o.pick - 1, name));
   std::cout << o.output.string() << ": dancer " << o.pick << " of generation "
             << file.population.current_index() << " as '" << name << "'\n";
 }
 
 void run_dance(const DanceOptions& o) {
-  const auto dancer = neat::read_dancer_file(o.dancer);
+  const std::string text = read_text_file(o.dancer);
+  const auto dancer = breeding::read_dancer({text, o.dancer});
   song::ListenOptions listen;
   if (dancer.kind == InputKind::audio)
     listen.hearing = song::hearing_from_json(dancer.hearing, o.dancer);
   const song::Heard heard = song::listen(o.song, listen);
-  if (heard.inputs.kind != dancer.kind)
-    throw InputError(o.dancer, std::string("this dancer hears ") +
-                                   std::string(neat::input_kind_name(dancer.kind)) +
-                                   " songs, but " + o.song.string() + " is " +
-                                   std::string(neat::input_kind_name(heard.inputs.kind)));
+  breeding::check_fits(dancer, o.dancer, breeding::song_of_kind(heard.inputs.kind, o.song));
   dance::Choreographer choreographer(motion::humanoid_34());
   const auto performance = choreographer.perform(dancer.genome, heard.inputs, o.fps);
   std::vector<std::string> names;
   for (const auto& channel : choreographer.channel_map().channels) names.push_back(channel.name);
   write_csv(o.csv,
             CsvTable<double>{names, performance.degrees, 1.0 / o.fps, 0, performance.frames, 8});
-  std::cout << o.csv.string() << ": " << performance.frames << " frames at " << o.fps
-            << " fps, 34 joint angles in degrees\n";
+  std::cout << o.csv.string() << ": " << performance.frames << " frames at " << o.fps << " fps, "
+            << names.size() << " joint angles in degrees\n";
 }
 
 }  // namespace
@@ -82,7 +81,10 @@ void add_dancer_commands(CLI::App& app) {
   dance->add_option("--fps", danced->fps, "Frames per second")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1000.0));
-  dance->add_option("--csv", danced->csv, "Write time, then the 34 channels in degrees")
+  dance
+      ->add_option(
+          "--csv", danced->csv,
+          "Write time, then the " + std::to_string(motion::kChannelCount) + " channels in degrees")
       ->required();
   dance->callback([danced] { run_dance(*danced); });
 }

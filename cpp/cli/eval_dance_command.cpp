@@ -15,9 +15,9 @@
 #include "dance/choreographer.hpp"
 #include "measure/dance_figures.hpp"
 #include "motion/builtin_channel_maps.hpp"
-#include "neat/dancer_file.hpp"
-#include "neat/json_reader.hpp"
-#include "neat/population_file.hpp"
+#include "common/json_reader.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/population_file.hpp"
 #include "song/hearing_json.hpp"
 #include "song/song.hpp"
 
@@ -44,11 +44,11 @@ struct Cast {
 };
 
 Cast read_cast(const std::filesystem::path& path) {
-  const std::string text = neat::read_text_file(path);
-  const auto document = neat::parse_json(text, path);
+  const std::string text = read_text_file(path);
+  const auto document = parse_json(text, path);
   Cast cast;
   if (document.is_object() && document.value("format", "") == "dance-evolution/population") {
-    const auto file = neat::parse_population(text, path);
+    const auto file = formats::parse_population(text, path);
     cast.kind = file.population.kind();
     cast.hearing = file.hearing;
     for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
@@ -56,7 +56,7 @@ Cast read_cast(const std::filesystem::path& path) {
       cast.names.push_back("dancer " + std::to_string(slot + 1));
     }
   } else {
-    const auto dancer = neat::parse_dancer(text, path);
+    const auto dancer = formats::parse_dancer(text, path);
     cast.kind = dancer.kind;
     cast.hearing = dancer.hearing;
     cast.genomes.push_back(dancer.genome);
