@@ -17,6 +17,15 @@ std::string counts(const neat::GenomeShape& shape) {
   return std::to_string(shape.inputs) + " and " + std::to_string(shape.outputs);
 }
 
+// "the musical model, grounded", "the paper model", "the musical model with other parameters".
+std::string motion_words(const motion::Motion& m, const motion::Motion* other = nullptr) {
+  std::string words = "the " + std::string(motion::motion_model_name(m.model)) + " model";
+  if (other && other->model == m.model && other->musical != m.musical)
+    words += " with other parameters";
+  if (m.grounded) words += ", grounded";
+  return words;
+}
+
 }  // namespace
 
 FitTarget standard_dancer(InputKind kind) {
@@ -32,11 +41,22 @@ FitTarget population_dancers(const neat::Population& population) {
           "the population's dancers have " + counts(population.shape())};
 }
 
+FitTarget population_dancers(const formats::PopulationFile& population) {
+  FitTarget target = population_dancers(population.population);
+  target.motion = population.motion;
+  target.moves = "the population's dancers move with " + motion_words(population.motion);
+  return target;
+}
+
 FitTarget first_founder(const formats::DancerFile& first, const std::filesystem::path& file) {
   const std::string dancer = "dancer 1 (" + file.string() + ")";
   const neat::GenomeShape shape = first.genome.shape();
-  return {first.kind, shape, dancer + " hears " + kind_name(first.kind) + " songs",
-          dancer + " has " + counts(shape)};
+  return {first.kind,
+          shape,
+          dancer + " hears " + kind_name(first.kind) + " songs",
+          dancer + " has " + counts(shape),
+          first.motion,
+          dancer + " moves with " + motion_words(first.motion)};
 }
 
 FitTarget song_of_kind(InputKind kind, const std::filesystem::path& song) {
@@ -56,6 +76,11 @@ void check_fits(const formats::DancerFile& dancer, const std::filesystem::path& 
     throw InputError(file, "this dancer has " + std::to_string(shape.inputs) + " inputs and " +
                                std::to_string(shape.outputs) + " outputs, but " + target.has +
                                " (it was made for another body or another kind of song)");
+  }
+  if (target.motion && dancer.motion != *target.motion) {
+    throw InputError(
+        file, "this dancer moves with " + motion_words(dancer.motion, &*target.motion) + ", but " +
+                  target.moves + " (start a new population from it to keep its dance)");
   }
 }
 

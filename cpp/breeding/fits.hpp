@@ -1,9 +1,10 @@
 #pragma once
 // Whether a dancer can join a population or dance to a song: the one check that
 // the command line, the Python module and (through it) the add-on make. A dancer
-// fits when it hears the same kind of song (audio or MIDI) and has the same
-// input and output counts as what it is compared with; otherwise an InputError
-// names the dancer's file and says both sides.
+// fits when it hears the same kind of song (audio or MIDI), has the same
+// input and output counts and (where the target has dancers) moves with the
+// same motion model as what it is compared with; otherwise an InputError names
+// the dancer's file and says both sides.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -11,6 +12,8 @@
 
 #include "common/input_matrix.hpp"
 #include "formats/dancer_file.hpp"
+#include "formats/population_file.hpp"
+#include "motion/motion_model.hpp"
 #include "neat/genome.hpp"
 #include "neat/population.hpp"
 
@@ -31,19 +34,25 @@ struct FitTarget {
   std::string hears;
   // Ends "this dancer has 4 inputs and 20 outputs, but ...": "... dancers have 16 and 34".
   std::string has;
+  // The motion the dancer must share (none for a standard dancer or a song), and
+  // the end of "this dancer moves with the paper model, but ...": "the population's
+  // dancers move with the musical model, grounded".
+  std::optional<motion::Motion> motion{};
+  std::string moves{};
 };
 
 // A dancer of `kind` as new populations make them (formats::dancer_shape).
 FitTarget standard_dancer(InputKind kind);
-// The dancers of a population.
+// The dancers of a population (and, with its file, how they move).
 FitTarget population_dancers(const neat::Population& population);
+FitTarget population_dancers(const formats::PopulationFile& population);
 // The first dancer of a new population, read from `file` ("dancer 1" in errors).
 FitTarget first_founder(const formats::DancerFile& first, const std::filesystem::path& file);
 // A song of `kind` read from `song`: a dancer dances to the kind of song it hears.
 FitTarget song_of_kind(InputKind kind, const std::filesystem::path& song);
 
-// Throws InputError(file, ...) when `dancer` hears another kind of song or has
-// other input or output counts than `target`.
+// Throws InputError(file, ...) when `dancer` hears another kind of song, has
+// other input or output counts than `target`, or moves otherwise than it.
 void check_fits(const formats::DancerFile& dancer, const std::filesystem::path& file,
                 const FitTarget& target);
 

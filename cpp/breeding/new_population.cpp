@@ -31,6 +31,9 @@ formats::PopulationFile new_population(const NewPopulation& settings) {
     audio::validate(settings.hearing);
     file.hearing = song::hearing_to_json(settings.hearing);
   }
+  if (const auto problem = motion::find_musical_problem(settings.motion.musical))
+    throw std::invalid_argument("musical motion: " + *problem);
+  file.motion = settings.motion;
   return file;
 }
 
@@ -54,6 +57,7 @@ formats::PopulationFile population_from_dancers(std::span<const DancerText> danc
                                    first->kind, first->genome.shape(), genomes, seed)};
   // The founders keep dancing as they were bred to: the first one's settings.
   file.hearing = first->hearing;
+  file.motion = first->motion;
   return file;
 }
 

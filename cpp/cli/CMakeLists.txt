@@ -2,6 +2,7 @@
 # tests can call them without spawning the program.
 dancevo_library(cli_commands
   hearing_options.cpp
+  motion_options.cpp
   matrix_csv.cpp
   subprocess.cpp
   pulses_command.cpp

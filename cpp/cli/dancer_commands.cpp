@@ -3,6 +3,8 @@
 // the dancer must be one of the humanoid body and hear the song's kind).
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <span>
 
 #include "breeding/dancers.hpp"
 #include "breeding/fits.hpp"
@@ -10,6 +12,8 @@
 #include "cli/matrix_csv.hpp"
 #include "common/json_reader.hpp"
 #include "dance/choreographer.hpp"
+#include "figures/dance_figure.hpp"
+#include "figures/stretch.hpp"
 #include "formats/dancer_file.hpp"
 #include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
@@ -28,7 +32,8 @@ struct ExtractOptions {
 };
 
 struct DanceOptions {
-  std::filesystem::path dancer, song, csv;
+  std::filesystem::path dancer, song, csv, png;
+  std::optional<double> from, to;
   double fps = 30;
 };
 
@@ -49,13 +54,29 @@ void run_dance(const DanceOptions& o) {
   const song::Heard heard = song::listen(o.song, listen);
   breeding::check_fits(dancer, o.dancer, breeding::song_of_kind(heard.inputs.kind, o.song));
   dance::Choreographer choreographer(motion::humanoid_34());
-  const auto performance = choreographer.perform(dancer.genome, heard.inputs, o.fps);
+  if (o.csv.empty() && o.png.empty())
+    throw std::invalid_argument("nothing to write: give --csv, --png or both");
+  // The dancer moves as its file says (files before the motion field: paper).
+  const auto performance =
+      choreographer.perform(dancer.genome, heard.inputs, heard.rhythm, dancer.motion, o.fps);
+  if (!o.png.empty()) {
+    const figures::DancerTrace trace{
+        dancer.metadata.name.empty() ? o.dancer.filename().string() : dancer.metadata.name,
+        &performance};
+    figures::write_dance_figure_png(
+        o.png, heard.rhythm, std::span(&trace, 1), figures::stretch_of(heard.inputs, o.from, o.to),
+        trace.name + " dancing to " + o.song.filename().string() + " (" +
+            std::string(motion::motion_model_name(dancer.motion.model)) + " motion)");
+    std::cout << o.png.string() << ": how the dancer moves with the song\n";
+  }
+  if (o.csv.empty()) return;
   std::vector<std::string> names;
   for (const auto& channel : choreographer.channel_map().channels) names.push_back(channel.name);
   write_csv(o.csv,
             CsvTable<double>{names, performance.degrees, 1.0 / o.fps, 0, performance.frames, 8});
   std::cout << o.csv.string() << ": " << performance.frames << " frames at " << o.fps << " fps, "
-            << names.size() << " joint angles in degrees\n";
+            << names.size() << " joint angles in degrees ("
+            << motion::motion_model_name(dancer.motion.model) << " motion)\n";
 }
 
 }  // namespace
@@ -81,11 +102,13 @@ void add_dancer_commands(CLI::App& app) {
   dance->add_option("--fps", danced->fps, "Frames per second")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1000.0));
-  dance
-      ->add_option(
-          "--csv", danced->csv,
-          "Write time, then the " + std::to_string(motion::kChannelCount) + " channels in degrees")
-      ->required();
+  dance->add_option(
+      "--csv", danced->csv,
+      "Write time, then the " + std::to_string(motion::kChannelCount) + " channels in degrees");
+  dance->add_option("--png", danced->png,
+                    "Draw how the dancer moves with the song (loudness, beats, joint speed)");
+  dance->add_option("--from", danced->from, "Start of the picture's stretch, in seconds");
+  dance->add_option("--to", danced->to, "End of the picture's stretch, in seconds");
   dance->callback([danced] { run_dance(*danced); });
 }
 

@@ -11,13 +11,14 @@
 
 #include "audio/onsets.hpp"
 #include "cli/commands.hpp"
+#include "cli/motion_options.hpp"
 #include "common/errors.hpp"
-#include "dance/choreographer.hpp"
-#include "measure/dance_figures.hpp"
-#include "motion/builtin_channel_maps.hpp"
 #include "common/json_reader.hpp"
+#include "dance/choreographer.hpp"
 #include "formats/dancer_file.hpp"
 #include "formats/population_file.hpp"
+#include "measure/dance_figures.hpp"
+#include "motion/builtin_channel_maps.hpp"
 #include "song/hearing_json.hpp"
 #include "song/song.hpp"
 
@@ -27,7 +28,7 @@ namespace {
 
 struct EvalDanceOptions {
   std::filesystem::path dancers, song, truth;
-  std::optional<std::string> motion;
+  MotionOptions motion;
   std::optional<double> silence_at;
   double silence_seconds = 20.0;
   double fps = 30.0;
@@ -51,6 +52,7 @@ Cast read_cast(const std::filesystem::path& path) {
     const auto file = formats::parse_population(text, path);
     cast.kind = file.population.kind();
     cast.hearing = file.hearing;
+    cast.motion = file.motion;
     for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
       cast.genomes.push_back(file.population.dancer(slot).genome);
       cast.names.push_back("dancer " + std::to_string(slot + 1));
@@ -59,18 +61,12 @@ Cast read_cast(const std::filesystem::path& path) {
     const auto dancer = formats::parse_dancer(text, path);
     cast.kind = dancer.kind;
     cast.hearing = dancer.hearing;
+    cast.motion = dancer.motion;
     cast.genomes.push_back(dancer.genome);
     cast.names.push_back(dancer.metadata.name.empty() ? path.filename().string()
                                                       : dancer.metadata.name);
   }
   return cast;
-}
-
-motion::Motion motion_named(const std::string& name) {
-  const auto model = motion::motion_model_from_name(name);
-  if (!model)
-    throw std::invalid_argument("unknown --motion '" + name + "' (choose paper or musical)");
-  return motion::Motion{*model, {}, false};
 }
 
 // Truth beats moved as the spliced silence moves the song.
@@ -88,7 +84,7 @@ nlohmann::json number(double value) {
 
 void run(const EvalDanceOptions& o) {
   Cast cast = read_cast(o.dancers);
-  if (o.motion) cast.motion = motion_named(*o.motion);
+  cast.motion = o.motion.resolve(cast.motion);
   song::ListenOptions listen;
   if (cast.kind == InputKind::audio)
     listen.hearing = song::hearing_from_json(cast.hearing, o.dancers);
@@ -168,8 +164,7 @@ void add_eval_dance_command(CLI::App& app) {
   command->add_option("SONG", options->song, "A song: audio or MIDI, as the dancers hear")
       ->required();
   command->add_option("--truth", options->truth, "Fold over a truth CSV's beat rows");
-  command->add_option("--motion", options->motion,
-                      "Dance with this model instead of the file's: paper or musical");
+  options->motion.add_to(*command, "default: as the file says");
   command->add_option("--silence-at", options->silence_at,
                       "Splice digital silence into the song at this second (audio only)");
   command->add_option("--silence-seconds", options->silence_seconds, "How long the silence is")

@@ -11,6 +11,7 @@
 #include "breeding/summary.hpp"
 #include "cli/commands.hpp"
 #include "cli/hearing_options.hpp"
+#include "cli/motion_options.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
 
@@ -23,6 +24,7 @@ struct NewOptions {
   std::vector<std::filesystem::path> founders;
   std::string kind = "audio";
   HearingOptions hearing;
+  MotionOptions motion;
   std::filesystem::path output;
 };
 
@@ -44,13 +46,20 @@ InputKind kind_from(const std::string& name) {
 }
 
 formats::PopulationFile new_population(const NewOptions& o) {
-  if (!o.founders.empty()) return breeding::population_from_dancer_files(o.founders, o.seed);
+  if (!o.founders.empty()) {
+    // Founders keep dancing as they were bred to: their file says how.
+    if (o.motion.given())
+      throw std::invalid_argument(
+          "--motion and --grounding do not apply with --from: the dancers move as their files say");
+    return breeding::population_from_dancer_files(o.founders, o.seed);
+  }
   const InputKind kind = kind_from(o.kind);
   // The hearing options only matter (and are only checked) for audio.
   return breeding::new_population(
       {.seed = o.seed,
        .kind = kind,
-       .hearing = kind == InputKind::audio ? o.hearing.resolve() : audio::musical_preset()});
+       .hearing = kind == InputKind::audio ? o.hearing.resolve() : audio::musical_preset(),
+       .motion = o.motion.resolve()});
 }
 
 void run_new(const NewOptions& o) {
@@ -89,6 +98,8 @@ nlohmann::json describe(const formats::PopulationFile& file) {
                        {"parents", parents}});
   }
   return {{"kind", formats::input_kind_name(population.kind())},
+          {"motion", std::string(motion::motion_model_name(file.motion.model))},
+          {"grounded", file.motion.grounded},
           {"generation", population.current_index()},
           {"generations", population.generation_count()},
           {"dancers", dancers}};
@@ -100,9 +111,11 @@ void run_show(const ShowOptions& o) {
     std::cout << summary.dump(2) << "\n";
     return;
   }
-  std::printf("%s: %s population at generation %zu (%zu generations kept)\n",
+  std::printf("%s: %s population at generation %zu (%zu generations kept), motion %s%s\n",
               o.input.string().c_str(), summary["kind"].get<std::string>().c_str(),
-              summary["generation"].get<std::size_t>(), summary["generations"].get<std::size_t>());
+              summary["generation"].get<std::size_t>(), summary["generations"].get<std::size_t>(),
+              summary["motion"].get<std::string>().c_str(),
+              summary["grounded"].get<bool>() ? ", grounded" : "");
   std::printf("dancer  nodes  connections  enabled  parents\n");
   for (const auto& d : summary["dancers"]) {
     std::string parents;
@@ -136,6 +149,7 @@ void add_population_commands(CLI::App& app) {
   create->add_option("--kind", made->kind, "audio or midi (a random population)")
       ->capture_default_str();
   made->hearing.add_to(*create);
+  made->motion.add_to(*create, "default: musical");
   create->add_option("-o,--output", made->output, "The population file to write")->required();
   create->callback([made] { run_new(*made); });
 

@@ -8,6 +8,7 @@ dancevo_library(formats
   genome_json.cpp
   genome_table_json.cpp
   parameters_json.cpp
+  motion_json.cpp
   slot_json.cpp
   dancer_file.cpp
   population_file.cpp

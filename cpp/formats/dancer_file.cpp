@@ -10,6 +10,7 @@
 #include "formats/genome_json.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/json_writer.hpp"
+#include "formats/motion_json.hpp"
 #include "formats/slot_json.hpp"
 #include "formats/timestamp.hpp"
 #include "motion/channel_map.hpp"
@@ -26,6 +27,7 @@ nlohmann::ordered_json dancer_to_json(const DancerFile& d) {
       {"hearing", opaque_object(d.hearing, "hearing")},
       {"genome", genome_to_json(d.genome)},
       {"channel_map", d.channel_map},
+      {"motion", motion_to_json(d.motion)},
       {"metadata",
        {{"name", d.metadata.name},
         {"created", d.metadata.created},
@@ -67,7 +69,7 @@ std::string format_dancer(const DancerFile& dancer) {
 DancerFile parse_dancer(std::string_view text, const std::filesystem::path& file) {
   const nlohmann::json document = parse_json(text, file);
   const JsonReader root(document, file);
-  check_format(root, kDancerFormat, kDancerVersion);
+  const int version = check_format(root, kDancerFormat, kDancerVersion);
   DancerFile dancer;
   const InputsHeader inputs = read_inputs(root);
   dancer.kind = inputs.kind;
@@ -76,6 +78,7 @@ DancerFile parse_dancer(std::string_view text, const std::filesystem::path& file
   dancer.genome = genome_from_json(root.field("genome"));
   dancer.channel_map = root.field("channel_map").string();
   check_genome_fits(root, dancer.genome, inputs.count, dancer.channel_map);
+  dancer.motion = version >= 2 ? motion_from_json(root.field("motion")) : legacy_motion();
   const JsonReader metadata = root.field("metadata");
   dancer.metadata.name = metadata.field("name").string();
   const JsonReader created = metadata.field("created");
@@ -96,12 +99,13 @@ void write_dancer_file(const std::filesystem::path& file, const DancerFile& danc
 }
 
 DancerFile extract_dancer(const neat::Population& population, std::size_t slot, std::string name,
-                          nlohmann::json hearing) {
+                          nlohmann::json hearing, const motion::Motion& motion) {
   const neat::Dancer& source = population.dancer(slot);
   DancerFile dancer;
   dancer.kind = population.kind();
   dancer.hearing = std::move(hearing);
   dancer.genome = source.genome;
+  dancer.motion = motion;
   dancer.metadata = {std::move(name), utc_timestamp_now(), source.parents};
   return dancer;
 }

@@ -10,13 +10,16 @@
 
 #include "common/input_matrix.hpp"
 #include "motion/builtin_channel_maps.hpp"
+#include "motion/motion_model.hpp"
 #include "neat/genome.hpp"
 #include "neat/population.hpp"
 
 namespace dancevo::formats {
 
 inline constexpr std::string_view kDancerFormat = "dance-evolution/dancer";
-inline constexpr int kDancerVersion = 1;  // the newest version this code reads and writes
+// The newest version this code reads and writes: 2 adds "motion" (version 1
+// files dance the paper model, as they were bred to).
+inline constexpr int kDancerVersion = 2;
 
 struct DancerMetadata {
   std::string name;
@@ -32,6 +35,7 @@ struct DancerFile {
   nlohmann::json hearing = nlohmann::json::object();
   neat::Genome genome;
   std::string channel_map{motion::kDefaultChannelMapName};  // the body its outputs drive
+  motion::Motion motion{};                                  // how its outputs move that body
   DancerMetadata metadata;
   friend bool operator==(const DancerFile&, const DancerFile&) = default;
 };
@@ -51,6 +55,7 @@ void write_dancer_file(const std::filesystem::path& file, const DancerFile& danc
 
 // A dancer of the population's current generation (slot 0-based), stamped now.
 DancerFile extract_dancer(const neat::Population& population, std::size_t slot, std::string name,
-                          nlohmann::json hearing = nlohmann::json::object());
+                          nlohmann::json hearing = nlohmann::json::object(),
+                          const motion::Motion& motion = motion::Motion{});
 
 }  // namespace dancevo::formats

@@ -14,6 +14,7 @@
 #include "formats/genome_table_json.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/json_writer.hpp"
+#include "formats/motion_json.hpp"
 #include "formats/parameters_json.hpp"
 #include "formats/slot_json.hpp"
 #include "motion/builtin_channel_maps.hpp"
@@ -139,6 +140,7 @@ std::string population_text(const PopulationFile& file) {
       {"outputs", population.shape().outputs},
       {"channel_map", file.channel_map},
       {"hearing", opaque_object(file.hearing, "hearing")},
+      {"motion", motion_to_json(file.motion)},
       {"song", opaque_object(file.song, "song")},
       {"parameters", parameters_to_json(population.parameters())},
       {"random", {{"algorithm", kRandomAlgorithm}, {"state", std::move(words)}}},
@@ -261,6 +263,8 @@ PopulationFile parse_population(std::string_view text, const std::filesystem::pa
                                std::to_string(motion::kChannelCount) + " channels");
   }
   nlohmann::json hearing = root.field("hearing").object();
+  const motion::Motion motion =
+      version >= 3 ? motion_from_json(root.field("motion")) : legacy_motion();
   nlohmann::json song = root.field("song").object();
   state.parameters = parameters_from_json(root.field("parameters"));
 
@@ -294,7 +298,8 @@ PopulationFile parse_population(std::string_view text, const std::filesystem::pa
   } catch (const std::invalid_argument& error) {
     throw InputError(file, error.what());
   }
-  return PopulationFile{std::move(*population), channel_map, std::move(hearing), std::move(song)};
+  return PopulationFile{std::move(*population), channel_map, std::move(hearing), std::move(song),
+                        motion};
 }
 
 PopulationFile read_population_file(const std::filesystem::path& file) {

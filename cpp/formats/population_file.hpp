@@ -15,9 +15,10 @@
 namespace dancevo::formats {
 
 inline constexpr std::string_view kPopulationFormat = "dance-evolution/population";
-// Version 2 stores genomes as tables (genome_table_json.hpp); version 1 files
-// (one object per gene) are still read.
-inline constexpr int kPopulationVersion = 2;
+// Version 2 stores genomes as tables (genome_table_json.hpp), version 3 adds
+// "motion" (formats/motion_json.hpp); versions 1 (one object per gene) and 2
+// are still read, and dance the paper model as they always did.
+inline constexpr int kPopulationVersion = 3;
 
 struct PopulationFile {
   neat::Population population;
@@ -26,14 +27,16 @@ struct PopulationFile {
   nlohmann::json hearing = nlohmann::json::object();
   // Whatever the add-on keeps about the song; opaque, stored untouched.
   nlohmann::json song = nlohmann::json::object();
+  // How all its dancers move (files before version 3: paper, not grounded).
+  motion::Motion motion{};
 };
 
-// Version 2: genomes as tables, one gene per line, and each kept dancer as a
+// Version 3: genomes as tables, one gene per line, and each kept dancer as a
 // reference to the genome it copies (FILE_FORMATS.md). Throws
 // std::invalid_argument when the result would not read back.
 std::string format_population(const PopulationFile& file);
 
-// Reads versions 1 (genomes as objects) and 2. Throws InputError "file: problem".
+// Reads versions 1 (genomes as objects), 2 and 3. Throws InputError "file: problem".
 PopulationFile parse_population(std::string_view text,
                                 const std::filesystem::path& file = "<memory>");
 

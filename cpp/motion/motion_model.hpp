@@ -11,6 +11,7 @@
 //   reach grows with loudness (motion/musical_drive.hpp; MUSICAL_MOTION.md has
 //   the formulas, each choice and the measurements).
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -66,7 +67,16 @@ struct MusicalParameters {
   friend bool operator==(const MusicalParameters&, const MusicalParameters&) = default;
 };
 
-// Why the parameters are unusable ("accent_floor must be in [0, 1]"), or nullopt.
+// One parameter as files name it, with the range it must lie in. Validation,
+// reading and writing all walk this one list (musical_parameter_fields).
+struct MusicalField {
+  const char* name;
+  double MusicalParameters::*member;
+  double low, high;
+};
+std::span<const MusicalField> musical_parameter_fields() noexcept;
+
+// Why the parameters are unusable ("accent_floor must be a number in [0, 1]"), or nullopt.
 std::optional<std::string> find_musical_problem(const MusicalParameters& parameters);
 
 // How a dancer moves: its model, the musical model's parameters (unused by
@@ -80,7 +90,13 @@ struct Motion {
   friend bool operator==(const Motion&, const Motion&) = default;
 };
 
+// A model with its default parameters, grounded when it is `musical` (the
+// paper's dancers never had feet on the floor).
+inline Motion motion_with_defaults(MotionModel model) {
+  return Motion{model, {}, model == MotionModel::musical};
+}
+
 // What new populations dance with: `musical` with its default parameters, grounded.
-inline Motion default_motion() { return Motion{MotionModel::musical, {}, true}; }
+inline Motion default_motion() { return motion_with_defaults(MotionModel::musical); }
 
 }  // namespace dancevo::motion

@@ -176,7 +176,7 @@ def main():
             write("audio", name, data)
     write("dancer", "tiny_dancer.json", dancer_seed())
     samples = os.path.join(HERE, "..", "data", "neat")
-    write("population", "small_v2.json", shrink_population(os.path.join(samples, "midi_population.json")))
+    write("population", "small_v2.json", shrink_population(os.path.join(samples, "midi_population_v2.json")))
     write("population", "small_v1.json", shrink_population(os.path.join(samples, "midi_population_v1.json")))
     return 0
 

@@ -3,6 +3,8 @@
 // a file names it (dancers count from 1 in messages).
 #include "breeding/new_population.hpp"
 
+#include "breeding/dancers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -45,15 +47,21 @@ TEST(NewPopulation, FromASeedWithItsKindAndHearing) {
   const auto midi = new_population({.seed = 7, .kind = InputKind::midi});
   EXPECT_EQ(midi.population.shape(), formats::dancer_shape(InputKind::midi));
   EXPECT_EQ(midi.hearing, nlohmann::json::object());
+  // New populations dance the musical model, grounded, unless told otherwise.
+  EXPECT_EQ(audio.motion, motion::default_motion());
+  EXPECT_EQ(new_population({.seed = 7, .motion = motion::Motion{}}).motion, motion::Motion{});
   // The same seed, the same dancers; another seed, others.
   EXPECT_EQ(new_population({.seed = 7}).population, new_population({.seed = 7}).population);
   EXPECT_FALSE(new_population({.seed = 8}).population == new_population({.seed = 7}).population);
 }
 
-TEST(NewPopulation, RefusesHearingOutOfRange) {
+TEST(NewPopulation, RefusesHearingOrMotionOutOfRange) {
   audio::HearingParams hearing = audio::musical_preset();
   hearing.history = 0;
   EXPECT_THROW(new_population({.seed = 1, .hearing = hearing}), std::invalid_argument);
+  motion::Motion motion = motion::default_motion();
+  motion.musical.accent_floor = -1.0;
+  EXPECT_THROW(new_population({.seed = 1, .motion = motion}), std::invalid_argument);
 }
 
 TEST(PopulationFromDancers, FoundersFillTheFirstSlotsAndBringTheirHearing) {
@@ -67,7 +75,20 @@ TEST(PopulationFromDancers, FoundersFillTheFirstSlotsAndBringTheirHearing) {
   EXPECT_TRUE(file.population.dancer(1).parents.empty());
   EXPECT_EQ(file.population.dancer(2).parents, (std::vector<neat::SlotRef>{{0, 0}}));
   EXPECT_EQ(file.hearing, formats::parse_dancer(a).hearing);
+  EXPECT_EQ(file.motion, formats::parse_dancer(a).motion);  // they keep dancing as they were bred
   EXPECT_EQ(population_from_dancers(dancers, 9).population, file.population);
+}
+
+TEST(PopulationFromDancers, FoundersMustMoveAlike) {
+  const auto population = new_population({.seed = 4});
+  const std::string musical = formats::format_dancer(dancer_file_of(population, 0, "m"));
+  const std::string paper = sample_text(InputKind::audio, 2);
+  const std::vector<DancerText> dancers{{musical, "m.json"}, {paper, "p.json"}};
+  EXPECT_EQ(refusal([&] { population_from_dancers(dancers, 1); }),
+            "p.json: this dancer moves with the paper model, but dancer 1 (m.json) moves with the "
+            "musical model, grounded (start a new population from it to keep its dance)");
+  EXPECT_EQ(population_from_dancers(std::span(dancers).first(1), 1).motion,
+            motion::default_motion());
 }
 
 TEST(PopulationFromDancers, RefusesNoneAndMoreThanFive) {

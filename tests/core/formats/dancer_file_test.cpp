@@ -95,6 +95,21 @@ TEST(DancerFile, ReadsTheCommittedSamples) {
   const DancerFile midi = read_dancer_file(data / "neat" / "midi_dancer.json");
   EXPECT_EQ(midi.kind, InputKind::midi);
   EXPECT_GT(midi.genome.count(neat::NodeKind::hidden), 0u);
+  // Both are version 1 files: they dance the paper model, not grounded, as before.
+  EXPECT_EQ(audio.motion, motion::Motion{});
+  EXPECT_EQ(midi.motion, motion::Motion{});
+}
+
+TEST(DancerFile, RecordsHowTheDancerMoves) {
+  DancerFile dancer = sample_dancer();
+  dancer.motion = motion::default_motion();
+  dancer.motion.musical.quiet_reach = 0.625;
+  const std::string text = format_dancer(dancer);
+  EXPECT_EQ(json::parse(text)["version"], 2);
+  EXPECT_EQ(parse_dancer(text).motion, dancer.motion);
+  dancer.motion = motion::Motion{};
+  const json paper = json::parse(format_dancer(dancer))["motion"];
+  EXPECT_EQ(paper, (json{{"model", "paper"}, {"grounded", false}}));
 }
 
 // --- Bad files: each must fail with an InputError naming the file and the problem.
@@ -225,11 +240,44 @@ TEST(BadDancerFile, WrongOutputCountForTheChannelMap) {
 }
 
 TEST(BadDancerFile, NewerVersionAndWrongFormat) {
-  EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 2; }),
-                 "version: version 2 is newer than this program supports (up to 1)");
+  EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 3; }),
+                 "version: version 3 is newer than this program supports (up to 2)");
   EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 0; }), "version: must be 1 or more");
   EXPECT_PROBLEM(problem_after([](json& d) { d["format"] = "dance-evolution/population"; }),
                  "format: is \"dance-evolution/population\", expected \"dance-evolution/dancer\"");
+}
+
+TEST(BadDancerFile, BadMotion) {
+  EXPECT_PROBLEM(problem_after([](json& d) { d.erase("motion"); }), "missing field \"motion\"");
+  EXPECT_PROBLEM(problem_after([](json& d) { d["motion"]["model"] = "robot"; }),
+                 "motion.model: unknown motion model \"robot\" (paper or musical)");
+  EXPECT_PROBLEM(problem_after([](json& d) { d["motion"]["grounded"] = "yes"; }),
+                 "motion.grounded: must be");
+  EXPECT_PROBLEM(problem_after([](json& d) { d["motion"]["model"] = "musical"; }),
+                 "motion: missing field \"musical\"");
+  const auto musical = [](json& d) {
+    d["motion"] = json::parse(format_dancer([] {
+      DancerFile m = sample_dancer();
+      m.motion = motion::default_motion();
+      return m;
+    }()))["motion"];
+  };
+  EXPECT_PROBLEM(problem_after([&](json& d) {
+                   musical(d);
+                   d["motion"]["musical"].erase("accent_peak");
+                 }),
+                 "motion.musical: missing field \"accent_peak\"");
+  EXPECT_PROBLEM(problem_after([&](json& d) {
+                   musical(d);
+                   d["motion"]["musical"]["accent_floor"] = 2.0;
+                 }),
+                 "motion.musical: accent_floor must be a number in [0, 1]");
+  // A version 1 file has no motion field, and needs none.
+  EXPECT_EQ(problem_after([](json& d) {
+              d["version"] = 1;
+              d.erase("motion");
+            }),
+            "(accepted)");
 }
 
 TEST(BadDancerFile, BadMetadata) {

@@ -114,11 +114,11 @@ std::size_t row_lines(const std::string& text) {
   return rows;
 }
 
-TEST(PopulationFile, WritesVersion2TablesOneRowPerLineAndKeptDancersOnce) {
+TEST(PopulationFile, WritesVersion3TablesOneRowPerLineAndKeptDancersOnce) {
   const PopulationFile original = sample();
   const std::string text = format_population(original);
   const json document = json::parse(text);
-  EXPECT_EQ(document["version"], 2);
+  EXPECT_EQ(document["version"], 3);
   const auto& generations = original.population.generations();
   std::size_t expected_rows = 0;
   for (std::size_t g = 0; g < generations.size(); ++g) {
@@ -188,16 +188,35 @@ TEST(PopulationFile, ReadsTheCommittedVersion1Sample) {
   EXPECT_EQ(file.song["title"], "sample");
 }
 
-// The same population saved by version 2 (made from the version 1 sample);
-// reading both must give the same population, and writing either gives the
-// committed version 2 text, so a change of the writer shows here.
-TEST(PopulationFile, Version1MigratesToTheCommittedVersion2Sample) {
+// The same population saved by versions 1, 2 and 3 (each made from the one
+// before); reading them must give the same population, dancing the paper model
+// as it always did, and writing any gives the committed version 3 text, so a
+// change of the writer shows here.
+TEST(PopulationFile, Versions1And2MigrateToTheCommittedVersion3Sample) {
   const PopulationFile v1 = read_population_file(sample_path("midi_population_v1.json"));
-  const PopulationFile v2 = read_population_file(sample_path("midi_population.json"));
+  const PopulationFile v2 = read_population_file(sample_path("midi_population_v2.json"));
+  const PopulationFile v3 = read_population_file(sample_path("midi_population.json"));
   EXPECT_TRUE(v1.population == v2.population);
+  EXPECT_TRUE(v1.population == v3.population);
   EXPECT_EQ(v1.song, v2.song);
   EXPECT_EQ(v1.hearing, v2.hearing);
+  EXPECT_EQ(v1.motion, motion::Motion{});
+  EXPECT_EQ(v2.motion, motion::Motion{});
+  EXPECT_EQ(v3.motion, motion::Motion{});
   EXPECT_EQ(format_population(v1), read_text_file(sample_path("midi_population.json")));
+  EXPECT_EQ(format_population(v2), read_text_file(sample_path("midi_population.json")));
+}
+
+TEST(PopulationFile, KeepsItsMotionModelAndEveryMusicalParameter) {
+  PopulationFile original = sample();
+  original.motion = motion::default_motion();
+  original.motion.musical.accent_floor = 0.375;  // not a default: it must survive as it is
+  const PopulationFile read = parse_population(format_population(original));
+  EXPECT_EQ(read.motion, original.motion);
+  const json document = json::parse(format_population(original));
+  EXPECT_EQ(document["motion"]["model"], "musical");
+  EXPECT_EQ(document["motion"]["grounded"], true);
+  EXPECT_EQ(document["motion"]["musical"].size(), motion::musical_parameter_fields().size());
 }
 
 std::string problem_of(const std::string& text) {
@@ -238,8 +257,8 @@ json& connection_rows(json& d, std::size_t g, std::size_t s) {
 TEST(BadPopulationFile, HeaderProblems) {
   EXPECT_PROBLEM(problem_after([](json& d) { d["format"] = "dance-evolution/dancer"; }),
                  "expected \"dance-evolution/population\"");
-  EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 3; }),
-                 "version: version 3 is newer than this program supports (up to 2)");
+  EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 4; }),
+                 "version: version 4 is newer than this program supports (up to 3)");
   EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 0; }), "version: must be 1 or more");
   EXPECT_PROBLEM(problem_after([](json& d) { d["inputs"]["count"] = 16; }), "wrong input count 16");
   EXPECT_PROBLEM(problem_after([](json& d) { d.erase("song"); }), "missing field \"song\"");
