@@ -42,6 +42,9 @@ class Song:
     seconds: float
     names: list[str]
     description: str
+    beats: np.ndarray         # float64 beat times in seconds (tracked for audio, quarter notes for MIDI)
+    beat_source: str          # "tracked" | "midi" | "none"
+    levels: np.ndarray        # float32 (steps,): each step's loudness, 10 log10(mean square) dB
 
 def listen(path: str, hearing: HearingParams = ..., progress: Optional[Callable[[float], bool]] = None,
            traces: bool = False) -> Song: ...
@@ -53,9 +56,12 @@ class Population:
     parent_generation: Optional[int]
     child_generation: Optional[int]
     hearing: HearingParams
+    motion: str               # "musical" | "paper": how the dancers move (older files: paper)
+    grounded: bool            # feet on the floor
     song: str                 # a JSON object's text, kept with the population
     @staticmethod
-    def new_random(seed: int, kind: str = "audio", hearing: HearingParams = ...) -> "Population": ...
+    def new_random(seed: int, kind: str = "audio", hearing: HearingParams = ..., motion: str = "musical",
+                   grounded: Optional[bool] = None) -> "Population": ...
     @staticmethod
     def from_dancers(seed: int, dancers: list[str], names: list[str] = ...) -> "Population": ...
     @staticmethod
@@ -75,6 +81,8 @@ class DancerFile:
     """A dancer file as check_dancer read it."""
     kind: str                 # "audio" | "midi": the kind of song it hears
     hearing: HearingParams    # how it hears audio songs (InputError naming the file when bad)
+    motion: str               # "musical" | "paper": how it moves (older files: paper)
+    grounded: bool
     inputs: int
     outputs: int
     channel_map: str          # the body its outputs drive, e.g. "humanoid-34"
@@ -103,6 +111,9 @@ def figure2(song: Song, from_seconds: Optional[float] = None, to_seconds: Option
             hearing: HearingParams = ..., title: str = "") -> np.ndarray: ...   # the paper's Figure 2
 def figure2_png(song: Song, from_seconds: Optional[float] = None, to_seconds: Optional[float] = None,
                 hearing: HearingParams = ..., title: str = "") -> bytes: ...
+def dance_figure(song: Song, dances: np.ndarray, fps: float, names: list[str],
+                 from_seconds: Optional[float] = None, to_seconds: Optional[float] = None,
+                 title: str = "") -> np.ndarray: ...   # loudness, beats, each dancer's joint speed
 def draw_label(text: str, width: int, height: int) -> np.ndarray: ...   # white text on near-black
 def encode_png(rgba: np.ndarray) -> bytes: ...
 

@@ -67,7 +67,8 @@ void bind_dance(py::module_& m) {
                                      static_cast<std::size_t>(degrees.size()));
             {
               py::gil_scoped_release release;
-              c.perform_into(genomes, song.inputs, fps, target);
+              // As the population moves (files before the motion models: paper).
+              c.perform_into(genomes, song.inputs, song.rhythm, population.motion, fps, target);
             }
             return degrees;
           },
@@ -75,8 +76,10 @@ void bind_dance(py::module_& m) {
           R"doc(The current generation's five dances over the whole song.
 
 Returns float64 degrees of shape (5, frames, CHANNEL_COUNT): dancer, frame (frame f at
-time f/fps), channel (in channel_map_json's order). Pass the previous result
-as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
+time f/fps), channel (in channel_map_json's order), danced with the population's
+motion model (the musical one times the moves by the song's rhythm). Pass the
+previous result as `out` to reuse its memory when the shape is unchanged. GIL
+released.)doc")
       .def(
           "perform_dancer",
           [](dance::Choreographer& c, const std::string& dancer_json, const song::Heard& song,
@@ -90,11 +93,13 @@ as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
             std::span<double> target(degrees.mutable_data(),
                                      static_cast<std::size_t>(degrees.size()));
             py::gil_scoped_release release;
-            c.perform_into(std::span(&dancer.genome, 1), song.inputs, fps, target);
+            c.perform_into(std::span(&dancer.genome, 1), song.inputs, song.rhythm, dancer.motion,
+                           fps, target);
             return degrees;
           },
           py::arg("dancer_json"), py::arg("song"), py::arg("fps"),
-          "One dancer file's dance: float64 degrees of shape (frames, CHANNEL_COUNT).");
+          "One dancer file's dance, as its file says it moves: float64 degrees of shape\n"
+          "(frames, CHANNEL_COUNT).");
 }
 
 }  // namespace dancevo::bindings

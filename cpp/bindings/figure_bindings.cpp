@@ -9,8 +9,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "bindings/module_parts.hpp"
+#include "figures/dance_figure.hpp"
 #include "figures/figure2.hpp"
 #include "figures/label.hpp"
 #include "figures/picture.hpp"
@@ -51,9 +53,60 @@ figures::Picture figure2_of(const song::Heard& song, std::optional<double> from,
   return figures::draw_figure2(song.inputs, song.traces, hearing.beta, stretch, title);
 }
 
+using Degrees = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// The dances of several dancers (dancers, frames, channels) as Performances the
+// figures read (copies: the drawing runs without the GIL).
+std::vector<motion::Performance> performances_of(const Degrees& degrees, double fps) {
+  if (degrees.ndim() != 3)
+    throw std::invalid_argument("dances must be an array of shape (dancers, frames, channels)");
+  std::vector<motion::Performance> performances(static_cast<std::size_t>(degrees.shape(0)));
+  const auto frames = static_cast<std::size_t>(degrees.shape(1));
+  const auto channels = static_cast<std::size_t>(degrees.shape(2));
+  for (std::size_t d = 0; d < performances.size(); ++d) {
+    auto& p = performances[d];
+    p.frames = frames, p.channels = channels, p.fps = fps;
+    const double* first = degrees.data() + d * frames * channels;
+    p.degrees.assign(first, first + frames * channels);
+  }
+  return performances;
+}
+
 }  // namespace
 
 void bind_figures(py::module_& m) {
+  m.def(
+      "dance_figure",
+      [](const song::Heard& song, const Degrees& dances, double fps,
+         const std::vector<std::string>& names, std::optional<double> from_seconds,
+         std::optional<double> to_seconds, const std::string& title) {
+        if (song.rhythm.steps() != song.inputs.steps())
+          throw std::invalid_argument("the song was heard without its rhythm");
+        const auto performances = performances_of(dances, fps);
+        if (names.size() != performances.size())
+          throw std::invalid_argument("give one name per dancer (" +
+                                      std::to_string(performances.size()) + ")");
+        std::vector<figures::DancerTrace> traces;
+        for (std::size_t d = 0; d < performances.size(); ++d)
+          traces.push_back({names[d], &performances[d]});
+        const figures::Stretch stretch = figures::stretch_of(song.inputs, from_seconds, to_seconds);
+        figures::Picture picture;
+        {
+          py::gil_scoped_release release;
+          picture = figures::draw_dance_figure(song.rhythm, traces, stretch, title);
+        }
+        return to_numpy(picture);
+      },
+      py::arg("song"), py::arg("dances"), py::arg("fps"), py::arg("names"),
+      py::arg("from_seconds") = py::none(), py::arg("to_seconds") = py::none(),
+      py::arg("title") = "",
+      R"doc(How dancers move with their song over a stretch: the song's loudness and
+beats, then each dancer's joint speed (cpp/figures/dance_figure.hpp).
+
+dances: float64 degrees (dancers, frames, channels) at fps, frame f at f/fps
+over the whole song (as Choreographer.perform gives them); names: one per
+dancer. Returns uint8 RGBA (height, width 1400, 4), rows top to bottom. Raises
+ValueError for a stretch outside the song or dances of another length.)doc");
   m.def(
       "figure2",
       [](const song::Heard& song, std::optional<double> from_seconds,

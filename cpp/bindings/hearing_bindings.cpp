@@ -90,7 +90,39 @@ void bind_hearing(py::module_& m) {
       .def_property_readonly("steps", [](const song::Heard& h) { return h.inputs.steps(); })
       .def_property_readonly("seconds", [](const song::Heard& h) { return h.inputs.seconds(); })
       .def_property_readonly("names", [](const song::Heard& h) { return h.inputs.names; })
-      .def_property_readonly("description", [](const song::Heard& h) { return h.description; });
+      .def_property_readonly("description", [](const song::Heard& h) { return h.description; })
+      .def_property_readonly(
+          "beats",
+          [](py::object self) {
+            const auto& heard = self.cast<const song::Heard&>();
+            py::array_t<double> beats(static_cast<py::ssize_t>(heard.rhythm.beats.size()));
+            std::copy(heard.rhythm.beats.begin(), heard.rhythm.beats.end(), beats.mutable_data());
+            return beats;
+          },
+          "float64 beat times in seconds (tracked for audio, the quarter notes for MIDI).")
+      .def_property_readonly(
+          "beat_source",
+          [](const song::Heard& h) {
+            switch (h.rhythm.beat_source) {
+              case BeatSource::tracked:
+                return "tracked";
+              case BeatSource::midi_grid:
+                return "midi";
+              case BeatSource::none:
+                break;
+            }
+            return "none";
+          },
+          "Where the beats come from: 'tracked', 'midi' or 'none'.")
+      .def_property_readonly(
+          "levels",
+          [](const song::Heard& h) {
+            py::array_t<float> levels(static_cast<py::ssize_t>(h.rhythm.level_db.size()));
+            std::copy(h.rhythm.level_db.begin(), h.rhythm.level_db.end(), levels.mutable_data());
+            return levels;
+          },
+          "float32 loudness of every step's window in dB (10 log10 of the mean square), "
+          "(steps,).");
 
   m.def(
       "listen",

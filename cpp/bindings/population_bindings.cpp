@@ -18,6 +18,7 @@
 #include "formats/dancer_file.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
+#include "motion/motion_model.hpp"
 #include "song/hearing_json.hpp"
 
 namespace py = pybind11;
@@ -27,6 +28,18 @@ namespace dancevo::bindings {
 namespace {
 
 using formats::PopulationFile;
+
+motion::Motion motion_named(const std::string& model, std::optional<bool> grounded) {
+  const auto parsed = motion::motion_model_from_name(model);
+  if (!parsed) throw py::value_error("unknown motion '" + model + "' (choose musical or paper)");
+  motion::Motion motion = motion::motion_with_defaults(*parsed);
+  if (grounded) motion.grounded = *grounded;
+  return motion;
+}
+
+std::string model_name(const motion::Motion& motion) {
+  return std::string(motion::motion_model_name(motion.model));
+}
 
 InputKind kind_named(const std::string& name) {
   const auto kind = formats::input_kind_from_name(name);
@@ -45,7 +58,7 @@ CheckedDancer check_dancer(const std::string& text, const std::string& name,
                            const std::optional<std::string>& song_kind,
                            const std::string& song_name) {
   std::optional<breeding::FitTarget> target;
-  if (population) target = breeding::population_dancers(population->population);
+  if (population) target = breeding::population_dancers(*population);
   CheckedDancer checked{breeding::read_dancer({text, name}, target), name};
   if (song_kind) {
     breeding::check_fits(checked.dancer, name,
@@ -87,6 +100,10 @@ void bind_checked_dancer(py::module_& m) {
                              [](const CheckedDancer& d) { return d.dancer.genome.shape().outputs; })
       .def_property_readonly("channel_map",
                              [](const CheckedDancer& d) { return d.dancer.channel_map; })
+      .def_property_readonly("motion",
+                             [](const CheckedDancer& d) { return model_name(d.dancer.motion); })
+      .def_property_readonly("grounded",
+                             [](const CheckedDancer& d) { return d.dancer.motion.grounded; })
       .def_property_readonly("name", [](const CheckedDancer& d) { return d.dancer.metadata.name; })
       .def_property_readonly("file", [](const CheckedDancer& d) { return d.name; });
 }
@@ -101,12 +118,17 @@ tree: going back and breeding again starts a new branch; nothing is lost.
 The same seed and the same calls give the same dancers on any machine.)doc")
       .def_static(
           "new_random",
-          [](std::uint64_t seed, const std::string& kind, const audio::HearingParams& hearing) {
-            return breeding::new_population(
-                {.seed = seed, .kind = kind_named(kind), .hearing = hearing});
+          [](std::uint64_t seed, const std::string& kind, const audio::HearingParams& hearing,
+             const std::string& motion, std::optional<bool> grounded) {
+            return breeding::new_population({.seed = seed,
+                                             .kind = kind_named(kind),
+                                             .hearing = hearing,
+                                             .motion = motion_named(motion, grounded)});
           },
           py::arg("seed"), py::arg("kind") = "audio", py::arg("hearing") = audio::musical_preset(),
-          "A random first generation (ValueError for hearing out of range).")
+          py::arg("motion") = "musical", py::arg("grounded") = py::none(),
+          "A random first generation (ValueError for hearing out of range). motion: 'musical'\n"
+          "(the default) or 'paper'; grounded: feet on the floor (default: for musical).")
       .def_static(
           "from_dancers",
           [](std::uint64_t seed, const std::vector<std::string>& texts,
@@ -143,6 +165,13 @@ The same seed and the same calls give the same dancers on any machine.)doc")
       .def_property_readonly(
           "child_generation",
           [](const PopulationFile& f) { return breeding::newest_child(f.population); })
+      .def_property_readonly(
+          "motion", [](const PopulationFile& f) { return model_name(f.motion); },
+          "How the dancers move: 'musical' or 'paper' (files made before the motion models: "
+          "paper).")
+      .def_property_readonly(
+          "grounded", [](const PopulationFile& f) { return f.motion.grounded; },
+          "Whether the dancers' feet are put on the floor (a root translation per frame).")
       .def_property(
           "hearing",
           [](const PopulationFile& f) {
@@ -210,7 +239,8 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           "summary", [](const PopulationFile& f) { return summary(f.population); },
           "Per dancer: nodes, connections, enabled_connections, parents [(generation, dancer)].")
       .def("__eq__", [](const PopulationFile& a, const PopulationFile& b) {
-        return a.population == b.population && a.hearing == b.hearing && a.song == b.song;
+        return a.population == b.population && a.hearing == b.hearing && a.song == b.song &&
+               a.motion == b.motion;
       });
 
   bind_checked_dancer(m);
@@ -219,13 +249,15 @@ The same seed and the same calls give the same dancers on any machine.)doc")
         py::arg("song_name") = "the song",
         R"doc(Reads a dancer file's text and checks that it fits: the population's
 dancers when one is given (the kind of song they hear, their input and output
-counts), else a standard dancer of its own kind; and, with song_kind ("audio" or
+counts, how they move), else a standard dancer of its own kind; and, with song_kind ("audio" or
 "midi"), a song of that kind, named song_name in errors.
 
-Returns the DancerFile (kind, hearing, inputs, outputs, ...). Raises InputError
-naming `name` and the problem, e.g. "this dancer hears midi songs, but the
-population hears audio songs" (the one check the core, the command line and the
-add-on share: cpp/breeding/fits.hpp).)doc");
+Returns the DancerFile (kind, hearing, motion, inputs, outputs, ...). Raises
+InputError naming `name` and the problem, e.g. "this dancer hears midi songs,
+but the population hears audio songs" or "this dancer moves with the paper
+model, but the population's dancers move with the musical model, grounded" (the
+one check the core, the command line and the add-on share:
+cpp/breeding/fits.hpp).)doc");
 }
 
 }  // namespace dancevo::bindings

@@ -35,8 +35,8 @@ class TemporaryFolder(unittest.TestCase):
         return os.path.join(self.folder, name)
 
 
-def twin(song_json):
-    population = _core.Population.new_random(SEED, hearing=_core.hearing_preset("musical"))
+def twin(song_json, motion="musical"):
+    population = _core.Population.new_random(SEED, hearing=_core.hearing_preset("musical"), motion=motion)
     population.song = song_json
     return population
 
@@ -58,14 +58,18 @@ CONTINUE_IN_NEW_BLENDER = textwrap.dedent("""
 
 
 class ReopenTests(TemporaryFolder):
+    """With the default motion model (musical); PaperReopenTests runs the same with the paper model."""
+    MOTION = 'MUSICAL'
+
     def setUp(self):
         super().setUp()
         self.scene = h.fresh_scene()
-        bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED)
+        bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED, motion=self.MOTION)
+        self.assertEqual(state.current(self.scene).motion, self.MOTION.lower())
         bpy.ops.dancevo.mutate(dancer=2, power=0.4)
         self.blend = self.path("bred.blend")
         bpy.ops.wm.save_as_mainfile(filepath=self.blend)
-        self.twin = twin(state.current(self.scene).song)
+        self.twin = twin(state.current(self.scene).song, self.MOTION.lower())
         self.twin.mutate(1, 0.4)
         self.song = _core.listen(h.SONG)
 
@@ -132,6 +136,46 @@ NO_ADDON_PLAYBACK = textwrap.dedent("""
     with open({out!r}, "w") as out:
         json.dump(report, out)
 """)
+
+
+class PaperReopenTests(ReopenTests):
+    MOTION = 'PAPER'
+
+
+class MotionModelTests(TemporaryFolder):
+    def test_the_models_dance_the_same_dancers_differently_and_say_so(self):
+        song = _core.listen(h.SONG)
+        keys = {}
+        for motion in ('PAPER', 'MUSICAL'):
+            h.fresh_scene()
+            self.assertEqual(bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED, motion=motion),
+                             {'FINISHED'})
+            population = state.current(bpy.context.scene)
+            self.assertEqual((population.motion, population.grounded), (motion.lower(), motion == 'MUSICAL'))
+            self.assertEqual(h.settings().motion_model, motion)
+            keys[motion] = h.all_keys()
+            np.testing.assert_allclose(keys[motion], h.expected_keys(population, song, h.scene_fps()),
+                                       atol=1e-9)
+        self.assertGreater(np.abs(keys['PAPER'] - keys['MUSICAL']).mean(), 5.0)
+
+    def test_the_scene_choice_is_what_a_new_population_dances_with(self):
+        h.fresh_scene()
+        h.settings().motion_model = 'PAPER'
+        self.assertEqual(bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED), {'FINISHED'})
+        self.assertEqual(state.current(bpy.context.scene).motion, "paper")
+
+    def test_a_dancer_keeps_its_model_in_a_population_made_from_it(self):
+        h.fresh_scene()
+        bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED, motion='PAPER')
+        path = self.path("paper_dancer.json")
+        self.assertEqual(bpy.ops.dancevo.save_dancer(dancer=3, filepath=path), {'FINISHED'})
+        h.fresh_scene()
+        h.settings().motion_model = 'MUSICAL'
+        fp = bpy.ops.dancevo.new_population_from_dancers
+        self.assertEqual(fp(filepaths=[{"name": path}], song=h.SONG),
+                         {'FINISHED'})
+        self.assertEqual(state.current(bpy.context.scene).motion, "paper")
+        self.assertEqual(h.settings().motion_model, 'PAPER')
 
 
 class WithoutTheAddonTests(TemporaryFolder):

@@ -164,6 +164,45 @@ class PulsesImageTests(PictureTestCase):
         self.assertEqual((image["dancevo_from_seconds"], image["dancevo_to_seconds"]), (0.0, 2.0))
 
 
+class DanceImageTests(PictureTestCase):
+    def pixels(self, image):
+        values = np.empty(image.size[0] * image.size[1] * 4, dtype=np.float32)
+        image.pixels.foreach_get(values)
+        return values
+
+    def test_dance_image_packed_saved_and_drawn_by_the_core(self):
+        image = pictures.dance_image(self.scene, 0.0, 4.0)
+        self.assert_scene_unchanged(allowed_new_images=[pictures.DANCE_IMAGE_NAME])
+        population = state.current(self.scene)
+        song = _core.listen(h.SONG, population.hearing)
+        fps = self.scene.render.fps / self.scene.render.fps_base
+        dances = _core.Choreographer().perform(population, song, fps)
+        expected = _core.dance_figure(song, dances, fps, [f"Dancer {k}" for k in range(1, 6)], 0.0, 4.0)
+        self.assertEqual(tuple(image.size), (expected.shape[1], expected.shape[0]))
+        self.assertIsNotNone(image.packed_file)
+        self.assertGreater(self.pixels(image).std(), 0.05)
+        folder = tempfile.mkdtemp(prefix="dancevo-dance-blend-")
+        try:
+            blend = os.path.join(folder, "scene.blend")
+            bpy.ops.wm.save_as_mainfile(filepath=blend, copy=True)
+            expected_pixels = self.pixels(image)
+            bpy.ops.wm.open_mainfile(filepath=blend)
+            self.__class__.scene = bpy.context.scene
+            np.testing.assert_allclose(self.pixels(bpy.data.images[pictures.DANCE_IMAGE_NAME]),
+                                       expected_pixels, atol=1.5 / 255)
+            self.assertEqual(os.listdir(folder), ["scene.blend"])
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
+
+    def test_the_operator_shows_it_and_refuses_a_stretch_outside_the_song(self):
+        self.assertEqual(bpy.ops.dancevo.show_dance(from_seconds=1.0, to_seconds=3.0), {'FINISHED'})
+        image = bpy.data.images[pictures.DANCE_IMAGE_NAME]
+        self.assertEqual((image["dancevo_from_seconds"], image["dancevo_to_seconds"]), (1.0, 3.0))
+        with self.assertRaises(ValueError) as caught:
+            pictures.dance_image(self.scene, 50.0, 60.0)
+        self.assertIn("outside the song", str(caught.exception))
+
+
 class BadInputTests(PictureTestCase):
     def assert_refused(self, call, *words):
         with self.assertRaises(ValueError) as caught:
@@ -204,7 +243,8 @@ class NoPopulationTests(unittest.TestCase):
         path = os.path.join(tempfile.gettempdir(), "dancevo-never-written.png")
         for call in (lambda: pictures.contact_sheet(scene, path),
                      lambda: pictures.preview_mp4(scene, path, 0.0, 1.0),
-                     lambda: pictures.pulses_image(scene, 0.0, 1.0)):
+                     lambda: pictures.pulses_image(scene, 0.0, 1.0),
+                     lambda: pictures.dance_image(scene, 0.0, 1.0)):
             with self.assertRaises(ValueError) as caught:
                 call()
             self.assertIn("make a new population first", str(caught.exception))

@@ -96,29 +96,53 @@ class DANCEVO_OT_preview_mp4(_WritesFile, bpy.types.Operator):
         return {'FINISHED'}
 
 
-class DANCEVO_OT_show_pulses(common.NeedsPopulation, bpy.types.Operator):
-    """Draw what the dancers hear over a stretch of the song (the paper's Figure 2) as an image, shown
-    in an Image Editor (Blender's image window if none is open)"""
-    bl_idname = "dancevo.show_pulses"
-    bl_label = "Show Pulses"
+class _StretchPicture(common.NeedsPopulation):
+    """A picture of a stretch of the song, drawn by the core into a packed image and shown in an Image
+    Editor (Blender's image window if none is open). Subclasses name what they draw."""
     bl_options = {'REGISTER'}
+    what = ""
 
     from_seconds: FloatProperty(name="From", description="Start of the stretch; not set: the scene's "
                                                          "setting", default=0.0, min=0.0)
     to_seconds: FloatProperty(name="To", description="End of the stretch; not set: the scene's setting",
                               default=6.0, min=0.0)
 
+    def _draw(self, scene, start, end):
+        raise NotImplementedError
+
     def _execute(self, context):
         options = picture_settings(context)
         start = _given_or(self, "from_seconds", options.pulses_from)
         end = _given_or(self, "to_seconds", options.pulses_to)
-        image = pictures.pulses_image(context.scene, start, end)
+        image = self._draw(context.scene, start, end)
         shown = pictures.show_image(image, context.window_manager)
         if not shown and context.window is not None and not bpy.app.background:
             shown = _new_image_window(context, image)
         where = "shown in the Image Editor" if shown else "open it in an Image Editor"
-        self.report({'INFO'}, f"Pulses from {start:g} s to {end:g} s: image '{image.name}' ({where})")
+        self.report({'INFO'}, f"{self.what} from {start:g} s to {end:g} s: image '{image.name}' ({where})")
         return {'FINISHED'}
+
+
+class DANCEVO_OT_show_pulses(_StretchPicture, bpy.types.Operator):
+    """Draw what the dancers hear over a stretch of the song (the paper's Figure 2) as an image, shown
+    in an Image Editor (Blender's image window if none is open)"""
+    bl_idname = "dancevo.show_pulses"
+    bl_label = "Show Pulses"
+    what = "Pulses"
+
+    def _draw(self, scene, start, end):
+        return pictures.pulses_image(scene, start, end)
+
+
+class DANCEVO_OT_show_dance(_StretchPicture, bpy.types.Operator):
+    """Draw how the five dancers move with the song over a stretch (its loudness and beats, each
+    dancer's joint speed) as an image, shown in an Image Editor"""
+    bl_idname = "dancevo.show_dance"
+    bl_label = "Show Dance"
+    what = "Dance"
+
+    def _draw(self, scene, start, end):
+        return pictures.dance_image(scene, start, end)
 
 
 def _new_image_window(context, image):

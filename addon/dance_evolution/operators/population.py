@@ -7,9 +7,10 @@ leaves the scene exactly as it was.
 import os
 
 import bpy
-from bpy.props import CollectionProperty, IntProperty, StringProperty
+from bpy.props import CollectionProperty, EnumProperty, IntProperty, StringProperty
 
 from .. import core, state
+from ..properties.settings import MOTION_MODELS
 from ..state import songs
 from . import common
 
@@ -35,6 +36,8 @@ class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
                                                    "MIDI; empty: the scene's song", subtype='FILE_PATH')
     seed: IntProperty(name="Seed", description="Seed of the random population; not set: the scene's seed",
                       default=1, min=0)
+    motion: EnumProperty(name="Motion", description="How the dancers move; not set: the scene's choice",
+                         items=MOTION_MODELS, default='MUSICAL')
     filepath: StringProperty(subtype='FILE_PATH', options={'HIDDEN', 'SKIP_SAVE'})
     filter_glob: StringProperty(default=SONG_GLOB, options={'HIDDEN'})
 
@@ -49,13 +52,16 @@ class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
         options = common.settings(context)
         song_path = self.song or self.filepath or options.song_path
         seed = self.seed if self.properties.is_property_set("seed") else options.seed
+        motion = self.motion if self.properties.is_property_set("motion") else options.motion_model
         hearing = state.hearing_from_settings(options)
         song = _hear(context, song_path, hearing)
-        population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing)
+        population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing,
+                                                          motion=motion.lower())
         state.start(scene, population, song, song_path)
         options.seed = seed
-        self.report({'INFO'}, f"New population (seed {seed}) dancing to {os.path.basename(song_path)} "
-                              f"({song.kind}, {song.seconds:.1f} s)")
+        options.motion_model = motion
+        self.report({'INFO'}, f"New population (seed {seed}, {motion.lower()} motion) dancing to "
+                              f"{os.path.basename(song_path)} ({song.kind}, {song.seconds:.1f} s)")
         return {'FINISHED'}
 
 
@@ -105,5 +111,6 @@ class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator
         options.seed = seed
         if population.kind == "audio":
             state.show_hearing(options, population.hearing)
+        options.motion_model = population.motion.upper()  # the founders' model
         self.report({'INFO'}, f"New population from {len(paths)} dancer file(s)")
         return {'FINISHED'}

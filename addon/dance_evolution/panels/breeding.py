@@ -64,4 +64,5 @@ def generation_text(current):
     """Generations count from 1 here (the core counts from 0)."""
     if current is None:
         return "No generation yet"
-    return f"Generation {current.generation + 1} of {current.generation_count}"
+    return (f"Generation {current.generation + 1} of {current.generation_count} · "
+            f"{current.motion.capitalize()} motion")

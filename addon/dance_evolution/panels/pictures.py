@@ -35,6 +35,8 @@ class DANCEVO_PT_pictures(DanceTabPanel, bpy.types.Panel):
 
         layout.separator()
         column = layout.column(align=True)
-        column.prop(options, "pulses_from", text="Pulses From")
+        column.prop(options, "pulses_from", text="Pictures From")
         column.prop(options, "pulses_to", text="To")
-        operator_button(column, "dancevo.show_pulses", "Show Pulses", 'SOUND')
+        row = column.row(align=True)
+        operator_button(row, "dancevo.show_pulses", "Show Pulses", 'SOUND')
+        operator_button(row, "dancevo.show_dance", "Show Dance", 'ARMATURE_DATA')

@@ -15,6 +15,7 @@ class DANCEVO_PT_population(DanceTabPanel, bpy.types.Panel):
         props = settings(context)
         column = layout.column(align=True)
         column.prop(props, "seed")
+        column.prop(props, "motion_model")
         # Both read the song and the seed from the scene's settings (and ask for a song if none is set).
         operator_button(column, "dancevo.new_population", "Random Dancers", 'FILE_NEW')
         column.separator()

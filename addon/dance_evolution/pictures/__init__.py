@@ -13,21 +13,26 @@ raises ValueError naming the object or file and the problem, leaving the scene a
 - pulses_image(scene, from_seconds, to_seconds) -> bpy.types.Image: the paper's Figure 2 (energies,
   ratios, pulses) of the population's song over the stretch, drawn by the core. show_image(image)
   puts it in every open Image Editor.
+- dance_image(scene, from_seconds, to_seconds) -> bpy.types.Image: how the five dancers move with the
+  song over the stretch (its loudness and beats, each dancer's joint speed), drawn by the core.
 
 Nothing is left behind: every render setting, the camera, the frame and the objects' visibility are
 restored exactly afterwards (keep.py); renders go to a private temporary folder that is removed (only
 Blender's own "Render Result" image stays, as after any render); files are written under a temporary
-name in the target's folder, then renamed over it. The pulses image is a generated image PACKED into the
-.blend with a fake user (PULSES_IMAGE_NAME, about 0.5 MB for 16 inputs): saved with the file, never
-written beside it; drawing it again for another stretch replaces its pixels.
+name in the target's folder, then renamed over it. The pulses and dance images are generated images
+PACKED into the .blend with a fake user (PULSES_IMAGE_NAME, about 0.5 MB for 16 inputs; DANCE_IMAGE_NAME):
+saved with the file, never written beside it; drawing one again for another stretch replaces its pixels.
 """
 
 from .contact_sheet import (CELL_SIZE, LABEL_HEIGHT, SHEET_MOMENTS, contact_sheet, contact_sheet_timed,
                             default_times)
+from .dance import DANCE_IMAGE_NAME, dance_image
+from .packed import show_image
 from .preview import PREVIEW_SIZE, preview_mp4
-from .pulses import PULSES_IMAGE_NAME, pulses_image, show_image
+from .pulses import PULSES_IMAGE_NAME, pulses_image
 
 __all__ = [
-    "CELL_SIZE", "LABEL_HEIGHT", "PREVIEW_SIZE", "PULSES_IMAGE_NAME", "SHEET_MOMENTS", "contact_sheet",
-    "contact_sheet_timed", "default_times", "preview_mp4", "pulses_image", "show_image",
+    "CELL_SIZE", "DANCE_IMAGE_NAME", "LABEL_HEIGHT", "PREVIEW_SIZE", "PULSES_IMAGE_NAME", "SHEET_MOMENTS",
+    "contact_sheet", "contact_sheet_timed", "dance_image", "default_times", "preview_mp4", "pulses_image",
+    "show_image",
 ]

@@ -2,20 +2,14 @@
 
 The core hears the song again with Figure 2's traces (energies and ratios, which the breeding cache
 leaves out to save memory) and with the population's own hearing, and draws the figure (cairo) for the
-stretch. The pixels go into one generated image, PULSES_IMAGE_NAME, that is then packed into the .blend
-(with a fake user, so that it is saved even when no Image Editor shows it): decided so because a
-generated image loses its pixels when the file is reopened, and a PNG written beside the .blend would
-be a stray file to manage. Drawing it again (another stretch, another song)
-replaces the pixels of the same image, so Image Editors showing it follow.
+stretch. The pixels go into one packed image, PULSES_IMAGE_NAME (packed.py says why).
 """
 
 import os
 
-import bpy
-import numpy as np
-
 from .. import core, state
 from ..state import songs
+from .packed import packed_image
 
 PULSES_IMAGE_NAME = "Dance Evolution Pulses"
 STRETCH_PROPS = ("dancevo_from_seconds", "dancevo_to_seconds")
@@ -42,18 +36,6 @@ def _title(path, population, from_seconds, to_seconds):
     return f"{os.path.basename(path)} - {hearing} - {from_seconds:g} s to {to_seconds:g} s"
 
 
-def _image(width, height):
-    """The pulses image, at width x height: the existing one (scaled if needed), else a new one."""
-    image = bpy.data.images.get(PULSES_IMAGE_NAME)
-    if image is None:
-        image = bpy.data.images.new(PULSES_IMAGE_NAME, width, height, alpha=False)
-    elif tuple(image.size) != (width, height):
-        image.scale(width, height)
-    # Shown nowhere, an image has no users and is dropped when the file is saved: keep it.
-    image.use_fake_user = True
-    return image
-
-
 def pulses_image(scene, from_seconds, to_seconds):
     """Figure 2 of the scene population's song over [from_seconds, to_seconds) as a packed Image.
 
@@ -68,24 +50,5 @@ def pulses_image(scene, from_seconds, to_seconds):
                                       title=_title(full, population, from_seconds, to_seconds))
     except (ValueError, TypeError) as error:
         raise ValueError(f"{full}: {error}") from error
-    height, width, _ = rgba.shape
-    image = _image(width, height)
-    # Blender stores rows bottom first; a byte image keeps the values as given (sRGB, like the PNG).
-    pixels = np.flipud(rgba).astype(np.float32) / 255.0
-    image.pixels.foreach_set(pixels.ravel())
-    image.pack()
-    image[STRETCH_PROPS[0]], image[STRETCH_PROPS[1]] = float(from_seconds), float(to_seconds)
-    return image
-
-
-def show_image(image, window_manager=None):
-    """Show `image` in every Image Editor of every window; returns how many there were."""
-    window_manager = window_manager or bpy.context.window_manager
-    shown = 0
-    for window in getattr(window_manager, "windows", []):
-        for area in window.screen.areas:
-            if area.type == 'IMAGE_EDITOR':
-                area.spaces.active.image = image
-                area.tag_redraw()
-                shown += 1
-    return shown
+    return packed_image(PULSES_IMAGE_NAME, rgba, **{STRETCH_PROPS[0]: float(from_seconds),
+                                                    STRETCH_PROPS[1]: float(to_seconds)})

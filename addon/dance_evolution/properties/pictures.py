@@ -27,10 +27,12 @@ class DanceEvolutionPictures(bpy.types.PropertyGroup):
         name="Length", description="How long the preview is (about a tenth of a second to render each "
                                    "frame)", default=4.0, min=0.1, soft_max=30.0, unit='TIME_ABSOLUTE')
     pulses_from: FloatProperty(
-        name="From", description="Start of the stretch of song the pulse picture shows", default=0.0,
+        name="From", description="Start of the stretch of song the pulse and dance pictures show",
+        default=0.0,
         min=0.0, unit='TIME_ABSOLUTE')
     pulses_to: FloatProperty(
-        name="To", description="End of the stretch of song the pulse picture shows", default=6.0,
+        name="To", description="End of the stretch of song the pulse and dance pictures show",
+        default=6.0,
         min=0.0, unit='TIME_ABSOLUTE')
 
 

@@ -16,6 +16,14 @@ MUSICAL = {"bands": 'LOG', "alpha": 1.0, "beta": 3.0, "gamma": 0.5}
 PAPER = {"bands": 'PAPER', "alpha": 1.0, "beta": 6.0, "gamma": 0.8}
 PRESETS = {'MUSICAL': MUSICAL, 'PAPER': PAPER}
 
+# The core's motion models (cpp/motion/motion_model.hpp), as the panel and the operator offer them.
+MOTION_MODELS = [
+    ('MUSICAL', "Musical", "Moves timed by the song: still in silence, bigger and faster when it is "
+                           "loud, hitting the beat; feet on the floor"),
+    ('PAPER', "Paper", "The 2010 paper's motor model exactly: each output sets a joint's speed, whatever "
+                       "the song does"),
+]
+
 
 def _copy_preset(settings, _context):
     """When custom hearing is switched on, start from the chosen preset's values."""
@@ -43,6 +51,13 @@ class DanceEvolutionSettings(bpy.types.PropertyGroup):
         name="Mutation Power",
         description="How far the mutants of a picked dancer move from it: 0 a little, 1 a lot",
         default=0.5, min=0.0, max=1.0, subtype='FACTOR',  # FACTOR: drawn as a slider
+    )
+    motion_model: EnumProperty(
+        name="Motion",
+        description="How a new population's dancers move (a population keeps its model; a saved dancer "
+                    "keeps it on another song)",
+        items=MOTION_MODELS,
+        default='MUSICAL',
     )
     hearing_preset: EnumProperty(
         name="Hearing",

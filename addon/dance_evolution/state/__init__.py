@@ -15,8 +15,9 @@ Public API (dancers are 0..4 here, as in _core):
   problem(scene) says why)
 - require(scene) -> _core.Population, or raises StateProblem
 - heard_song(scene, population=None, progress=None) -> _core.Song (raises songs.SongProblem)
-- perform_and_key(scene, population=None, song=None) -> degrees (5, frames, 34): re-key the five rigs from
-  the current generation. The array is the performance buffer, reused by the next call: copy it to keep.
+- dances(scene, population=None, song=None) -> degrees (5, frames, 34): the current generation's dances,
+  as the core performs them with the population's motion model (the performance buffer: copy it to keep)
+- perform_and_key(scene, population=None, song=None) -> degrees: the same, and re-key the five rigs.
 - breed(scene, change) -> change(population)'s result: hear, change, perform, key, store
 - start(scene, population, song, song_path) : make the scene for a new population and store it
 - store(scene, population); hearing_from_settings(settings); channel_map(); dancers(scene); forget()
@@ -25,11 +26,12 @@ Public API (dancers are 0..4 here, as in _core):
 from .breeding import breed, forget, start
 from .hearing import heard_song, hearing_from_settings, show_hearing
 from .live import StateProblem, current, problem, require, store
-from .performing import channel_map, choreographer, dancers, perform_and_key
+from .performing import channel_map, choreographer, dancers, dances, perform_and_key
 from .songs import SongProblem
 
 __all__ = [
-    "SongProblem", "StateProblem", "breed", "channel_map", "choreographer", "current", "dancers", "forget",
+    "SongProblem", "StateProblem", "breed", "channel_map", "choreographer", "current", "dancers", "dances",
+    "forget",
     "heard_song", "hearing_from_settings", "perform_and_key", "problem", "require", "show_hearing",
     "start", "store",
 ]

@@ -34,8 +34,9 @@ def dancers(scene):
     return found
 
 
-def perform_and_key(scene, population=None, song=None):
-    """Perform the current generation over the whole song and overwrite the five rigs' keys."""
+def dances(scene, population=None, song=None):
+    """The current generation's five dances over the whole song at the scene's frame rate, as the core
+    performs them (degrees (5, frames, channels)); the performance buffer, reused by the next call."""
     if population is None:
         population = require(scene)
     if song is None:
@@ -48,6 +49,17 @@ def perform_and_key(scene, population=None, song=None):
     if buffer is None:
         _buffers.clear()  # one song at a time: do not hoard buffers of other lengths
         _buffers[shape] = degrees
+    return degrees
+
+
+def perform_and_key(scene, population=None, song=None):
+    """Perform the current generation over the whole song and overwrite the five rigs' keys."""
+    if population is None:
+        population = require(scene)
+    if song is None:
+        song = heard_song(scene, population)
+    degrees = dances(scene, population, song)
+    shape = degrees.shape
     rigs.write_dances(dancers(scene), degrees, channel_map())
     frames = shape[1]
     if (scene.frame_start, scene.frame_end) != (1, frames):
