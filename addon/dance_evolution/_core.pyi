@@ -127,4 +127,5 @@ def retarget(bone_map_json: str, source: str, degrees: np.ndarray, rests: np.nda
              ancestors: np.ndarray, facing_degrees: float = 0.0) -> np.ndarray: ...
     # (frames,34),(bones,3,3),(bones,) -> (frames,bones,4); facing: the target's forward, CCW about +Z from -Y
 def quaternions_to_mode(quaternions: np.ndarray, mode: str) -> np.ndarray: ...  # (frames,4) -> (frames,3|4)
-def simplify_keys(samples: np.ndarray, quaternion: bool, tolerance: float) -> np.ndarray: ...  # int64 frames
+def simplify_keys(samples: np.ndarray, quaternion: bool, tolerance: float,
+                  order: str = "") -> np.ndarray: ...  # int64 frames; order: an Euler mode's, for its rotation

@@ -13,6 +13,7 @@
 #include "motion/builtin_channel_maps.hpp"
 #include "motion/channel_map.hpp"
 #include "motion/retarget.hpp"
+#include "motion/retarget_math.hpp"
 #include "motion/retarget_simplify.hpp"
 
 namespace py = pybind11;
@@ -79,19 +80,27 @@ py::array_t<double> to_mode(Doubles quaternions, const std::string& mode) {
   return out;
 }
 
-py::array_t<long long> simplify(Doubles samples, bool quaternion, double tolerance) {
+py::array_t<long long> simplify(Doubles samples, bool quaternion, double tolerance,
+                                const std::string& order) {
   if (samples.ndim() != 2 || samples.shape(0) < 1)
     throw py::value_error("samples must have shape (frames >= 1, width)");
   if (!(tolerance >= 0.0)) throw py::value_error("the error bound must be >= 0");
   if (quaternion && samples.shape(1) != 4)
     throw py::value_error("quaternion samples must have shape (frames, 4)");
+  motion::KeyMeasure measure{
+      quaternion ? motion::KeyError::quaternion_angle : motion::KeyError::component, {0, 1, 2}};
+  if (!quaternion && !order.empty()) {
+    if (!motion::rotation::parse_order(order, measure.order))
+      throw py::value_error("unknown Euler order '" + order + "' (a permutation of XYZ)");
+    if (samples.shape(1) != 3) throw py::value_error("Euler samples must have shape (frames, 3)");
+    measure.error = motion::KeyError::euler_angle;
+  }
   std::span<const double> in(samples.data(), static_cast<std::size_t>(samples.size()));
   std::vector<std::size_t> kept;
   {
     py::gil_scoped_release release;
-    kept = motion::simplify_keys(
-        in, static_cast<std::size_t>(samples.shape(1)),
-        quaternion ? motion::KeyError::quaternion_angle : motion::KeyError::component, tolerance);
+    kept =
+        motion::simplify_keys(in, static_cast<std::size_t>(samples.shape(1)), measure, tolerance);
   }
   py::array_t<long long> out(static_cast<py::ssize_t>(kept.size()));
   for (std::size_t i = 0; i < kept.size(); ++i)
@@ -143,10 +152,13 @@ rotation_quaternion, sign-continuous over frames. GIL released.)doc");
 them: (frames, 4) for QUATERNION and AXIS_ANGLE (angle, x, y, z), (frames, 3) radians
 X, Y, Z for an Euler order, continuous over frames. GIL released.)doc");
   m.def("simplify_keys", &simplify, py::arg("samples"), py::arg("quaternion"), py::arg("tolerance"),
+        py::arg("order") = "",
         R"doc(Frame indices (int64, increasing, first and last included) to key so that
 LINEAR interpolation stays within `tolerance` of every frame of samples
-(frames, width): the largest component difference, or with quaternion=True
-(width 4) the rotation angle, both in radians. GIL released.)doc");
+(frames, width), in radians: with quaternion=True (width 4) the rotation angle;
+with an Euler `order` ("XYZ", "YXZ", ...; width 3) the angle of the rotation
+between the interpolated angles and the true ones; else the largest component
+difference. GIL released.)doc");
 }
 
 }  // namespace dancevo::bindings

@@ -155,14 +155,18 @@ class BadDancerFileTests(Folder):
 
     def test_valid_dancers_for_another_body_report_and_leave_the_scene(self):
         """The fuzzers' dancers are valid files, with one output for another channel map: loaded into a
-        population or starting one, the report names the file and says why."""
+        population or starting one, the report names the file and says why (for a dancer of the other
+        kind of song, loaded into this audio population, that it hears another kind: said first)."""
         for path in self.fuzz_dancers():
+            with open(path) as handle:
+                kind = json.load(handle)["inputs"]["kind"]
             with self.subTest(file=os.path.basename(path)):
-                for operator, arguments in ((bpy.ops.dancevo.load_dancer, {"filepath": path, "dancer": 1}),
-                                            (bpy.ops.dancevo.new_population_from_dancers,
-                                             {"filepaths": [{"name": path}], "song": h.SONG})):
-                    self.check_fails_unchanged(operator, f"{path}: this dancer has ", "made for another body",
-                                               **arguments)
+                loading = ((f"{path}: this dancer has ", "made for another body") if kind == "audio" else
+                           (f"{path}: this dancer hears {kind} songs, but the population hears audio songs",))
+                self.check_fails_unchanged(bpy.ops.dancevo.load_dancer, *loading, filepath=path, dancer=1)
+                self.check_fails_unchanged(bpy.ops.dancevo.new_population_from_dancers,
+                                           f"{path}: this dancer has ", "made for another body",
+                                           filepaths=[{"name": path}], song=h.SONG)
 
 
 class FailingWriteTests(Folder):

@@ -133,16 +133,17 @@ class MixamoTests(BakeScene, unittest.TestCase):
               f"{coarse_keys} within {5 * bound} degrees")
         self.assertLess(total_keys, full_keys)
         self.assertLess(coarse_keys, total_keys)
+        # The bound is on each bone's rotation, as Blender evaluates its curves (an Euler mode's three
+        # angles interpolated one by one, then turned in the mode's order).
         for bone, want in reference.items():
             got = self.evaluate(simple, bone, range(1, 201))
-            if self.rig.pose.bones[bone].rotation_mode == 'QUATERNION':
-                for a, b in zip(want, got):
-                    angle = math.degrees(Quaternion(a).normalized().rotation_difference(
-                        Quaternion(b).normalized()).angle)
-                    self.assertLessEqual(angle, bound + 0.01, bone)
-            else:
-                self.assertLessEqual(math.degrees(np.max(np.abs(np.array(want) - np.array(got)))),
-                                     bound + 0.01, bone)
+            mode = self.rig.pose.bones[bone].rotation_mode
+            for a, b in zip(want, got):
+                if mode == 'QUATERNION':
+                    qa, qb = Quaternion(a).normalized(), Quaternion(b).normalized()
+                else:
+                    qa, qb = Euler(a, mode).to_quaternion(), Euler(b, mode).to_quaternion()
+                self.assertLessEqual(math.degrees(qa.rotation_difference(qb).angle), bound + 0.01, bone)
 
     def evaluate(self, action, bone, frames):
         curves = fcurves(self.rig, action)

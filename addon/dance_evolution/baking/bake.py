@@ -44,8 +44,10 @@ def _key_subsets(bone_names, modes, values, count, step, simplify_error_degrees)
     _core = core.require()
     subsets = []
     for name, mode, bone_values in zip(bone_names, modes, values):
+        # The bound is on each bone's rotation, however its curves interpolate (an Euler mode's three
+        # angles one by one: the core measures the rotation they make, in the mode's order).
         kept = _core.simplify_keys(np.ascontiguousarray(bone_values[base]), mode == 'QUATERNION',
-                                   math.radians(error))
+                                   math.radians(error), "" if mode == 'QUATERNION' else mode)
         subsets.append(base[kept])
     return subsets
 

@@ -33,11 +33,10 @@ def dance_from_file(dancer_path, song_path, fps):
     fps = _fps(fps)
     _core = core.require()
     full, text = files.read_text(dancer_path, "dancer file")
-    probe = _core.Population.from_dancers(0, [text], [full])  # checks the file; carries its hearing
+    dancer = _core.check_dancer(text, full)  # the core's one fits-check; carries its hearing
     song_full = os.path.abspath(song_path)
     if not os.path.isfile(song_full):
         raise ValueError(f"{song_full}: no such song file")
-    song = _core.listen(song_full, probe.hearing)
-    if song.kind != probe.kind:
-        raise ValueError(f"{song_full}: the dancer in {full} hears {probe.kind} songs, this is {song.kind}")
+    song = _core.listen(song_full, dancer.hearing)
+    _core.check_dancer(text, full, song_kind=song.kind, song_name=song_full)
     return np.asarray(state.choreographer().perform_dancer(text, song, fps), dtype=np.float64)

@@ -14,11 +14,6 @@ from ..pure import files
 from . import common
 
 
-def parse_dancer(_core, path, text):
-    """A one-dancer probe population: checks the file as the core reads it (raises InputError)."""
-    return _core.Population.from_dancers(0, [text], [path])
-
-
 class DANCEVO_OT_save_dancer(common.NeedsPopulation, bpy.types.Operator):
     """Save this dancer of the current generation to a dancer file (to load it later or elsewhere)"""
     bl_idname = "dancevo.save_dancer"
@@ -68,10 +63,8 @@ class DANCEVO_OT_load_dancer(common.NeedsPopulation, bpy.types.Operator):
         _core = core.require()
         population = state.require(context.scene)
         path, text = common.read_text(self.filepath)
-        probe = parse_dancer(_core, path, text)
-        if probe.kind != population.kind:
-            raise ValueError(f"{path}: this dancer hears {probe.kind} songs, but the population hears "
-                             f"{population.kind} songs")
+        # The core's one fits-check: the kind of song, the body, the motion (InputError naming the file).
+        _core.check_dancer(text, path, population=population)
         if not hasattr(_core.Population, "load_dancer"):
             raise RuntimeError(f"{path}: loading a dancer into a place needs a newer core (this one, "
                                f"version {getattr(_core, '__version__', '?')}, has no "

@@ -104,9 +104,8 @@ class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator
                                                    [name for name, _ in read])
         song_path = self.song or options.song_path
         song = _hear(context, song_path, population.hearing)
-        if song.kind != population.kind:
-            raise ValueError(f"{read[0][0]}: these dancers hear {population.kind} songs, but "
-                             f"{songs.absolute(song_path)} is {songs.kind_phrase(song.kind)}")
+        # The core's one fits-check: the first dancer's file is named, and the song.
+        _core.check_dancer(read[0][1], read[0][0], song_kind=song.kind, song_name=songs.absolute(song_path))
         state.start(context.scene, population, song, song_path)
         options.seed = seed
         if population.kind == "audio":

@@ -42,7 +42,8 @@ def heard_song(scene, population=None, progress=None):
         population = require(scene)
     path = songs.song_settings(population).get("path") or storage.settings(scene).song_path
     song = songs.listen(path, population.hearing, progress)
-    if song.kind != population.kind:
-        raise SongProblem(f"{songs.absolute(path)}: this is {songs.kind_phrase(song.kind)}, but the dancers hear "
-                          f"{population.kind} songs")
+    try:
+        population.check_song(song.kind, songs.absolute(path))  # the core's one check of the kind
+    except ValueError as error:
+        raise SongProblem(str(error)) from error
     return song

@@ -84,7 +84,3 @@ def set_song_settings(population, path, song):
 def forget():
     _heard.clear()
 
-
-def kind_phrase(kind):
-    """'an audio song' / 'a MIDI song', for reports."""
-    return "an audio song" if kind == "audio" else "a MIDI song"

@@ -100,5 +100,38 @@ TEST(RetargetSimplify, QuaternionAngleBound) {
   EXPECT_THROW(simplify_keys(samples, 4, KeyError::component, -1.0), std::invalid_argument);
 }
 
+// Three Euler angles each within the bound can make a rotation further off than
+// it: the Euler measure bounds the rotation itself, as a bake's option promises.
+TEST(RetargetSimplify, EulerAngleBoundsTheRotationNotEachAngle) {
+  std::vector<double> samples;
+  for (int f = 0; f < 400; ++f) {
+    const double t = 0.04 * f;
+    samples.insert(samples.end(),
+                   {0.9 * std::sin(t), 0.7 * std::sin(1.3 * t + 1), 1.1 * std::sin(0.7 * t)});
+  }
+  const double tolerance = 2.0 * std::numbers::pi / 180.0;
+  const KeyMeasure yxz{KeyError::euler_angle, {1, 0, 2}};
+  const auto kept = simplify_keys(samples, 3, yxz, tolerance);
+  EXPECT_LT(kept.size(), 200u);
+  double worst_rotation = 0.0;
+  for (std::size_t i = 0; i + 1 < kept.size(); ++i)
+    for (std::size_t s = kept[i] + 1; s < kept[i + 1]; ++s)
+      worst_rotation =
+          std::max(worst_rotation, key_error(samples, 3, yxz, kept[i], kept[i + 1], s));
+  EXPECT_LE(worst_rotation, tolerance);
+  // Bounding each angle instead lets the rotation stray beyond the bound.
+  const auto per_angle = simplify_keys(samples, 3, KeyError::component, tolerance);
+  double worst_of_per_angle = 0.0;
+  for (std::size_t i = 0; i + 1 < per_angle.size(); ++i)
+    for (std::size_t s = per_angle[i] + 1; s < per_angle[i + 1]; ++s)
+      worst_of_per_angle = std::max(worst_of_per_angle,
+                                    key_error(samples, 3, yxz, per_angle[i], per_angle[i + 1], s));
+  EXPECT_GT(worst_of_per_angle, tolerance);
+  EXPECT_THROW(simplify_keys(samples, 3, KeyMeasure{KeyError::euler_angle}, -1.0),
+               std::invalid_argument);
+  std::vector<double> four(8, 0.0);
+  EXPECT_THROW(simplify_keys(four, 4, yxz, 0.1), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace dancevo::motion
