@@ -23,19 +23,26 @@ using nlohmann::json;
 
 constexpr std::string_view kAxisLetters = "XYZ";
 
-void read_header(const JsonReader& reader, const json& document, BoneMap& map) {
+// The version read (1 or 2): only version 2 has "root_motion".
+int read_header(const JsonReader& reader, const json& document, BoneMap& map) {
   if (!document.is_object()) reader.fail("a bone map must be a JSON object");
-  reader.only_fields(
-      document, "document",
-      {"format", "version", "name", "description", "rest", "keep_rest", "channels", "properties"});
-  if (reader.text(document, "document", "format") != kBoneMapFormat)
-    reader.fail("format must be \"" + std::string(kBoneMapFormat) + "\"");
   const json& version = reader.field(document, "document", "version");
   if (!version.is_number_integer()) reader.fail("version must be an integer");
-  if (version.get<long long>() != kBoneMapVersion)
-    reader.fail("version " + std::to_string(version.get<long long>()) +
-                " is not supported (this build reads version " + std::to_string(kBoneMapVersion) +
-                ")");
+  const long long number = version.get<long long>();
+  if (number != 1 && number != kBoneMapVersion)
+    reader.fail("version " + std::to_string(number) +
+                " is not supported (this build reads versions 1 and " +
+                std::to_string(kBoneMapVersion) + ")");
+  if (number == 1)
+    reader.only_fields(document, "document",
+                       {"format", "version", "name", "description", "rest", "keep_rest", "channels",
+                        "properties"});
+  else
+    reader.only_fields(document, "document",
+                       {"format", "version", "name", "description", "rest", "keep_rest", "channels",
+                        "properties", "root_motion"});
+  if (reader.text(document, "document", "format") != kBoneMapFormat)
+    reader.fail("format must be \"" + std::string(kBoneMapFormat) + "\"");
   map.name = reader.name(document, "document", "name");
   if (document.contains("description"))
     map.description = reader.text(document, "document", "description");
@@ -48,6 +55,7 @@ void read_header(const JsonReader& reader, const json& document, BoneMap& map) {
     else
       reader.fail("rest must be \"dancer\" or \"target\", not \"" + rest + "\"");
   }
+  return static_cast<int>(number);
 }
 
 BoneMapChannel read_row(const JsonReader& reader, const json& row, const std::string& where,
@@ -156,6 +164,79 @@ std::vector<std::string> read_keep_rest(const JsonReader& reader, const json& do
   return result;
 }
 
+// The target bone of a dancer bone's channels, or "" (all its rows null).
+std::string target_of(const BoneMap& map, const ChannelMap& body, std::string_view dancer_bone) {
+  for (std::size_t i = 0; i < map.channels.size(); ++i)
+    if (body.channels[i].bone == dancer_bone && !map.channels[i].bone.empty())
+      return map.channels[i].bone;
+  return {};
+}
+
+// BONE_MAPS.md, "Root motion": without "root_motion", the bone of the hips
+// channels moves, and the bones of foot.L's and foot.R's channels are the soles.
+RootMotionBones default_root_motion(const BoneMap& map, const ChannelMap& body) {
+  RootMotionBones root;
+  root.bone = target_of(map, body, kDancerRootBone);
+  for (const auto& [dancer_foot, sole] :
+       {std::pair{kDancerFeet[0], &root.left_foot}, std::pair{kDancerFeet[1], &root.right_foot}}) {
+    const std::string bone = target_of(map, body, dancer_foot);
+    if (!bone.empty()) sole->push_back({bone, ""});
+  }
+  return root;
+}
+
+std::vector<SoleBone> read_sole(const JsonReader& reader, const json& root, const char* key,
+                                std::set<std::string>& seen) {
+  const std::string where = std::string("root_motion.") + key;
+  const json& list = reader.field(root, "root_motion", key);
+  if (!list.is_array() || list.empty())
+    reader.fail(where + " must be a non-empty array of bone names (the foot's sole bones)");
+  std::vector<SoleBone> sole;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string here = where + "[" + std::to_string(i) + "]";
+    SoleBone bone;
+    if (list[i].is_string()) {
+      bone.bone = list[i].get<std::string>();
+      if (bone.bone.empty()) reader.fail(here + " must not be empty");
+    } else if (list[i].is_object()) {
+      reader.only_fields(list[i], here, {"bone", "follows"});
+      bone.bone = reader.name(list[i], here, "bone");
+      bone.follows = reader.name(list[i], here, "follows");
+    } else {
+      reader.fail(here + " must be a bone name or {\"bone\": ..., \"follows\": ...}");
+    }
+    if (!seen.insert(bone.bone).second)
+      reader.fail(here + ": \"" + bone.bone + "\" is listed twice in the soles");
+    sole.push_back(std::move(bone));
+  }
+  return sole;
+}
+
+RootMotionBones read_root_motion(const JsonReader& reader, const json& document, int version,
+                                 const BoneMap& map, const ChannelMap& body) {
+  if (version < 2 || !document.contains("root_motion")) return default_root_motion(map, body);
+  const json& root = document["root_motion"];
+  if (!root.is_object()) reader.fail("root_motion must be an object");
+  reader.only_fields(root, "root_motion", {"bone", "left_foot", "right_foot"});
+  RootMotionBones result;
+  result.bone = reader.name(root, "root_motion", "bone");
+  std::set<std::string> seen;
+  result.left_foot = read_sole(reader, root, "left_foot", seen);
+  result.right_foot = read_sole(reader, root, "right_foot", seen);
+  if (seen.count(result.bone))
+    reader.fail("root_motion: \"" + result.bone +
+                "\" is the root-motion bone and a sole bone; the root carries the feet");
+  return result;
+}
+
+json sole_to_json(const std::vector<SoleBone>& sole) {
+  json list = json::array();
+  for (const auto& bone : sole)
+    list.push_back(bone.follows.empty() ? json(bone.bone)
+                                        : json{{"bone", bone.bone}, {"follows", bone.follows}});
+  return list;
+}
+
 }  // namespace
 
 bool BoneMap::aligns_to_dancer(std::string_view bone) const {
@@ -180,7 +261,7 @@ BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& 
   const JsonReader reader(source);
   const json document = reader.parse(json_text, "not JSON");
   BoneMap map;
-  read_header(reader, document, map);
+  const int version = read_header(reader, document, map);
   const json& rows = reader.array(document, "channels");
   std::vector<std::optional<BoneMapChannel>> ordered(body.channels.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -203,6 +284,7 @@ BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& 
   check_targets(reader, map, body);
   map.properties = read_properties(reader, document);
   map.keep_rest = read_keep_rest(reader, document, map);
+  map.root_motion = read_root_motion(reader, document, version, map, body);
   return map;
 }
 
@@ -236,6 +318,11 @@ std::string bone_map_to_json(const BoneMap& map) {
                    {"channels", rows}};
   if (!properties.empty()) document["properties"] = properties;
   if (!map.keep_rest.empty()) document["keep_rest"] = map.keep_rest;
+  const RootMotionBones& root = map.root_motion;
+  if (!root.bone.empty() && !root.left_foot.empty() && !root.right_foot.empty())
+    document["root_motion"] = {{"bone", root.bone},
+                               {"left_foot", sole_to_json(root.left_foot)},
+                               {"right_foot", sole_to_json(root.right_foot)}};
   return document.dump(2) + "\n";
 }
 

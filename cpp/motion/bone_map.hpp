@@ -1,7 +1,8 @@
 #pragma once
-// Which bone of another rig each of the dancer's 34 channels drives, and how:
-// the "dancevo-bone-map" JSON format (version 1, cpp/motion/BONE_MAPS.md).
-// A map is data; retarget.hpp does the rotation math with it.
+// Which bone of another rig each of the dancer's 34 channels drives, and how,
+// and which bones carry the dance's root motion: the "dancevo-bone-map" JSON
+// format (versions 1 and 2, cpp/motion/BONE_MAPS.md). A map is data;
+// retarget.hpp does the rotation math with it, cpp/grounding the root motion.
 #include <array>
 #include <cstddef>
 #include <filesystem>
@@ -14,7 +15,7 @@
 namespace dancevo::motion {
 
 inline constexpr std::string_view kBoneMapFormat = "dancevo-bone-map";
-inline constexpr int kBoneMapVersion = 1;
+inline constexpr int kBoneMapVersion = 2;  // the version written; 1 and 2 are read
 
 // What angle 0 on every channel means on the target rig.
 enum class RestAlignment {
@@ -41,6 +42,31 @@ struct BoneMapProperty {
   double value = 0.0;
 };
 
+// A bone whose rest head and tail are sole points of a foot: the ends the
+// grounding keeps on the floor. It moves rigidly with `follows` (empty: with
+// itself, through its parents), which lets a sole bone that a rig moves by a
+// constraint (Rigify's ORG-heel.02.L, copying foot_fk.L) name what it copies.
+struct SoleBone {
+  std::string bone;
+  std::string follows;
+  friend bool operator==(const SoleBone&, const SoleBone&) = default;
+};
+
+// Where the dance's root motion goes (version 2's "root_motion"; for version
+// 1 files, and version 2 files without it, the default of BONE_MAPS.md: the
+// bone taking the hips channels, and the bones taking foot.L's and foot.R's).
+struct RootMotionBones {
+  std::string bone;                 // gets the location keys; empty: the map has no root
+  std::vector<SoleBone> left_foot;  // empty: no left sole (grounding refuses such a map)
+  std::vector<SoleBone> right_foot;
+  friend bool operator==(const RootMotionBones&, const RootMotionBones&) = default;
+};
+
+// The dancer bones the root-motion default and the grounding start from
+// (humanoid-34's names): the root, and the left and right foot.
+inline constexpr std::string_view kDancerRootBone = "hips";
+inline constexpr std::array<std::string_view, 2> kDancerFeet{"foot.L", "foot.R"};
+
 struct BoneMap {
   std::string name;
   std::string description;
@@ -50,6 +76,7 @@ struct BoneMap {
   std::vector<std::string> keep_rest;
   std::vector<BoneMapChannel> channels;  // exactly kChannelCount, in the channel map's order
   std::vector<BoneMapProperty> properties;
+  RootMotionBones root_motion;
 
   // The target bones in order of first appearance (each once).
   std::vector<std::string> target_bones() const;
@@ -57,8 +84,9 @@ struct BoneMap {
   bool aligns_to_dancer(std::string_view bone) const;
 };
 
-// Parses and checks a bone-map document against `body` (the dancer's channel
-// map). Rows may come in any order; they are returned in channel order.
+// Parses and checks a bone-map document (version 1 or 2) against `body` (the
+// dancer's channel map). Rows may come in any order; they are returned in
+// channel order. root_motion is the file's or, when it has none, the default.
 // Throws InputError(source, problem) naming the place, e.g.
 // "channels[4] (\"spine.roll\"): sign must be 1 or -1, not 2".
 BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& source,
@@ -67,7 +95,8 @@ BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& 
 // Reads and parses a bone-map file (InputError(path, ...) when unreadable or bad).
 BoneMap load_bone_map(const std::filesystem::path& path, const ChannelMap& body);
 
-// The document of a map, pretty-printed (parse_bone_map reads it back equal).
+// The document of a map as version 2, pretty-printed (parse_bone_map reads it
+// back equal); root_motion is written whenever it names a bone and both soles.
 std::string bone_map_to_json(const BoneMap& map);
 
 std::string_view rest_alignment_name(RestAlignment rest) noexcept;

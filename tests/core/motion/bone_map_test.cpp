@@ -117,7 +117,7 @@ TEST(BoneMapErrors, NotJsonOrNotAnObject) {
 TEST(BoneMapErrors, HeaderFields) {
   EXPECT_NE(problem_after([](json& d) { d["format"] = "dancevo-channel-map"; }).find("format"),
             std::string::npos);
-  EXPECT_NE(problem_after([](json& d) { d["version"] = 2; }).find("version 2"), std::string::npos);
+  EXPECT_NE(problem_after([](json& d) { d["version"] = 3; }).find("version 3"), std::string::npos);
   EXPECT_NE(problem_after([](json& d) { d["version"] = "1"; }).find("integer"), std::string::npos);
   EXPECT_NE(problem_after([](json& d) { d.erase("name"); }).find("\"name\""), std::string::npos);
   EXPECT_NE(problem_after([](json& d) { d["name"] = ""; }).find("empty"), std::string::npos);
