@@ -7,6 +7,7 @@
 
 #include "common/errors.hpp"
 #include "motion/retarget_math.hpp"
+#include "motion/sine.hpp"
 
 namespace dancevo::motion {
 
@@ -32,21 +33,12 @@ Mat3 from_columns(const Vec3& x, const Vec3& y, const Vec3& z) {
   return {x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]};
 }
 
-// The dancer bone's rest frame as Blender builds it: Y from head to tail, Z
-// turned toward z_axis (EditBone.align_roll), X = Y x Z.
-Quaternion dancer_rest(const Bone& bone) {
-  const Vec3 y = normalised(
-      {bone.tail[0] - bone.head[0], bone.tail[1] - bone.head[1], bone.tail[2] - bone.head[2]});
-  const double along = dot(bone.z_axis, y);
-  const Vec3 z = normalised({bone.z_axis[0] - along * y[0], bone.z_axis[1] - along * y[1],
-                             bone.z_axis[2] - along * y[2]});
-  return rotation::from_matrix(from_columns(cross(y, z), y, z));
-}
+}  // namespace
 
 // The rest matrix Blender handed over, made exactly orthonormal (Y kept, Z
 // made square to it), or an InputError when it is not close to a rotation.
-Quaternion target_rest(const std::array<double, 9>& m, const std::string& bone,
-                       const std::filesystem::path& source) {
+Quaternion rest_orientation(const std::array<double, 9>& m, const std::string& bone,
+                            const std::filesystem::path& source) {
   const Vec3 x{m[0], m[3], m[6]}, y{m[1], m[4], m[7]}, z{m[2], m[5], m[8]};
   for (const double value : m)
     if (!std::isfinite(value))
@@ -66,7 +58,14 @@ Quaternion target_rest(const std::array<double, 9>& m, const std::string& bone,
   return rotation::from_matrix(from_columns(cross(yy, zz), yy, zz));
 }
 
-}  // namespace
+Quaternion dancer_bone_rest(const Bone& bone) {
+  const Vec3 y = normalised(
+      {bone.tail[0] - bone.head[0], bone.tail[1] - bone.head[1], bone.tail[2] - bone.head[2]});
+  const double along = dot(bone.z_axis, y);
+  const Vec3 z = normalised({bone.z_axis[0] - along * y[0], bone.z_axis[1] - along * y[1],
+                             bone.z_axis[2] - along * y[2]});
+  return rotation::from_matrix(from_columns(cross(y, z), y, z));
+}
 
 Quaternion quaternion_from_euler(const std::array<double, 3>& radians, std::string_view order) {
   std::array<std::size_t, 3> axes{};
@@ -87,10 +86,11 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
   // back by that angle about +Z: its rests are brought into the dancer's facing,
   // and the local rotations computed there turn it the same way in its own.
   const Quaternion unturn = rotation::axis_angle(2, -facing_degrees * kRadiansPerDegree);
-  if (!rotation::parse_order(body.rotation_mode, euler_order_))
+  std::array<std::size_t, 3> euler_order{};  // axes in the order they apply
+  if (!rotation::parse_order(body.rotation_mode, euler_order))
     throw InputError(source, "channel map rotation_mode \"" + body.rotation_mode + "\" is invalid");
   for (const Bone& bone : body.bones) {
-    dancer_rest_.push_back(dancer_rest(bone));
+    dancer_rest_.push_back(dancer_bone_rest(bone));
     dancer_parent_.push_back(bone.parent.empty() ? -1
                                                  : static_cast<int>(*body.bone_index(bone.parent)));
   }
@@ -98,9 +98,18 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
   if (rests.size() != names_.size())
     throw InputError(source, "the map drives " + std::to_string(names_.size()) + " bones but " +
                                  std::to_string(rests.size()) + " rests were given");
+  // Which channel turns which dancer bone about which axis, and how: a target's
+  // rows, or a dancer bone's own clamped channels when no target takes it.
+  struct Turning {
+    std::size_t channel, bone, axis;
+    double sign, min_degrees, max_degrees;
+  };
+  std::vector<Turning> turning;
+  std::vector<bool> driven(dancer_rest_.size(), false);
   for (std::size_t t = 0; t < names_.size(); ++t) {
     Target target;
-    target.rest = rotation::multiply(unturn, target_rest(rests[t].rotation, names_[t], source));
+    target.rest =
+        rotation::multiply(unturn, rest_orientation(rests[t].rotation, names_[t], source));
     target.ancestor = rests[t].ancestor;
     if (target.ancestor < -1 || target.ancestor >= static_cast<int>(names_.size()) ||
         target.ancestor == static_cast<int>(t))
@@ -110,9 +119,10 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
       const BoneMapChannel& row = map.channels[c];
       if (row.bone != names_[t]) continue;
       target.dancer_bone = *body.bone_index(body.channels[c].bone);
-      target.rows.push_back(
-          {c, row.axis, static_cast<double>(row.sign), row.min_degrees, row.max_degrees});
+      turning.push_back({c, target.dancer_bone, row.axis, static_cast<double>(row.sign),
+                         row.min_degrees, row.max_degrees});
     }
+    driven[target.dancer_bone] = true;
     target.alignment = {1.0, 0.0, 0.0, 0.0};
     if (map.aligns_to_dancer(names_[t])) {
       const Vec3 from = rotation::rotate(target.rest, {0.0, 1.0, 0.0});
@@ -122,15 +132,32 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
     }
     targets_.push_back(std::move(target));
   }
-  std::vector<bool> driven(dancer_rest_.size(), false);
-  for (const Target& target : targets_) driven[target.dancer_bone] = true;
   for (std::size_t c = 0; c < body.channels.size(); ++c) {
     const Channel& channel = body.channels[c];
     const std::size_t k = *body.bone_index(channel.bone);
     if (!driven[k])
-      free_rows_.push_back(
-          {k, Row{c, euler_index(channel.axis), 1.0, channel.min_degrees, channel.max_degrees}});
+      turning.push_back(
+          {c, k, euler_index(channel.axis), 1.0, channel.min_degrees, channel.max_degrees});
   }
+  // One slot per (dancer bone, axis) that something turns, bone by bone in the
+  // Euler order, each axis already turned by the bone's rest.
+  for (std::size_t k = 0; k < dancer_rest_.size(); ++k) {
+    first_slot_.push_back(slots_.size());
+    for (const std::size_t axis : euler_order) {
+      const bool used = std::any_of(turning.begin(), turning.end(), [&](const Turning& turn) {
+        return turn.bone == k && turn.axis == axis;
+      });
+      if (!used) continue;
+      Vec3 unit{};
+      unit[axis] = 1.0;
+      const std::size_t slot = slots_.size();
+      slots_.push_back({k, rotation::rotate(dancer_rest_[k], unit)});
+      for (const Turning& turn : turning)
+        if (turn.bone == k && turn.axis == axis)
+          rows_.push_back({turn.channel, slot, turn.sign, turn.min_degrees, turn.max_degrees});
+    }
+  }
+  first_slot_.push_back(slots_.size());
   // An ancestor chain must end: a cycle would mean the hierarchy handed over is wrong.
   for (std::size_t t = 0; t < targets_.size(); ++t) {
     int at = targets_[t].ancestor;
@@ -141,6 +168,52 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
   }
 }
 
+void Retargeter::dancer_turns(const double* frame_degrees, Scratch& scratch) const {
+  const std::size_t slots = slots_.size();
+  scratch.half_angles.assign(slots, 0.0);
+  scratch.sines.resize(slots);
+  scratch.cosines.resize(slots);
+  scratch.dancer_world.resize(dancer_rest_.size());
+  double* const half = scratch.half_angles.data();
+  for (const Row& r : rows_)
+    half[r.slot] += 0.5 * r.sign *
+                    std::clamp(frame_degrees[r.channel], r.min_degrees, r.max_degrees) *
+                    kRadiansPerDegree;
+  // Branch-free sines the compiler vectorises: std::sin and std::cos of every
+  // slot would cost more than all the quaternion products below.
+  double* const sines = scratch.sines.data();
+  double* const cosines = scratch.cosines.data();
+  for (std::size_t i = 0; i < slots; ++i) {
+    sines[i] = detail::vectorizable_sine(half[i]);
+    cosines[i] = detail::vectorizable_sine(half[i] + 0.5 * std::numbers::pi);
+  }
+  for (std::size_t k = 0; k < dancer_rest_.size(); ++k) {
+    // L_k = R_k E_k R_k^-1: the bone's rotation about its rest axes, in world
+    // space, as the product of turns about the rest-rotated axes.
+    Quaternion turn{1.0, 0.0, 0.0, 0.0};
+    for (std::size_t i = first_slot_[k]; i < first_slot_[k + 1]; ++i) {
+      const Vec3& u = slots_[i].world_axis;
+      turn =
+          rotation::multiply({cosines[i], sines[i] * u[0], sines[i] * u[1], sines[i] * u[2]}, turn);
+    }
+    scratch.dancer_world[k] =
+        dancer_parent_[k] < 0
+            ? turn
+            : rotation::multiply(scratch.dancer_world[static_cast<std::size_t>(dancer_parent_[k])],
+                                 turn);
+  }
+}
+
+void Retargeter::world_turns(std::span<const double> frame_degrees, std::span<Quaternion> out,
+                             Scratch& scratch) const {
+  if (frame_degrees.size() != kChannelCount || out.size() != targets_.size())
+    throw std::invalid_argument("world_turns: one frame of 34 angles, one turn per bone");
+  dancer_turns(frame_degrees.data(), scratch);
+  for (std::size_t t = 0; t < targets_.size(); ++t)
+    out[t] =
+        rotation::multiply(scratch.dancer_world[targets_[t].dancer_bone], targets_[t].alignment);
+}
+
 void Retargeter::retarget(std::span<const double> degrees, std::span<double> out) const {
   if (degrees.size() % kChannelCount != 0)
     throw std::invalid_argument("retarget: degrees must be frames x 34");
@@ -148,31 +221,10 @@ void Retargeter::retarget(std::span<const double> degrees, std::span<double> out
   const std::size_t bones = targets_.size();
   if (out.size() != frames * bones * 4)
     throw std::invalid_argument("retarget: out must be frames x bones x 4");
-  const std::size_t dancer_bones = dancer_rest_.size();
-  // Per dancer bone: the Euler angles the map makes of its channels.
-  std::vector<std::array<double, 3>> euler(dancer_bones);
-  std::vector<Quaternion> world(dancer_bones);  // D_k: rest-to-pose rotation in world space
+  Scratch scratch;
   for (std::size_t f = 0; f < frames; ++f) {
-    const double* row = degrees.data() + f * kChannelCount;
-    std::fill(euler.begin(), euler.end(), std::array<double, 3>{});
-    for (const Target& target : targets_)
-      for (const Row& r : target.rows)
-        euler[target.dancer_bone][r.axis] +=
-            r.sign * std::clamp(row[r.channel], r.min_degrees, r.max_degrees) * kRadiansPerDegree;
-    for (const auto& [k, r] : free_rows_)
-      euler[k][r.axis] +=
-          std::clamp(row[r.channel], r.min_degrees, r.max_degrees) * kRadiansPerDegree;
-    for (std::size_t k = 0; k < dancer_bones; ++k) {
-      Quaternion local{1.0, 0.0, 0.0, 0.0};
-      for (const std::size_t axis : euler_order_)
-        local = rotation::multiply(rotation::axis_angle(axis, euler[k][axis]), local);
-      // L_k = r_k E_k r_k^-1: the bone's rotation about its rest axes, in world space.
-      const Quaternion turn = rotation::multiply(rotation::multiply(dancer_rest_[k], local),
-                                                 rotation::conjugate(dancer_rest_[k]));
-      world[k] = dancer_parent_[k] < 0
-                     ? turn
-                     : rotation::multiply(world[static_cast<std::size_t>(dancer_parent_[k])], turn);
-    }
+    dancer_turns(degrees.data() + f * kChannelCount, scratch);
+    const std::vector<Quaternion>& world = scratch.dancer_world;  // D_k
     for (std::size_t t = 0; t < bones; ++t) {
       const Target& target = targets_[t];
       // Wanted world rotation of the target, relative to its parent chain's:

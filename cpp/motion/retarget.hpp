@@ -30,8 +30,25 @@ struct TargetRest {
   int ancestor = -1;
 };
 
+// A rest matrix handed over (row-major, columns X, Y, Z) made exactly
+// orthonormal (Y kept, Z made square to it), or InputError(source, ...)
+// naming `bone` when it is not close to a rotation (a scaled, sheared or
+// mirrored armature).
+Quaternion rest_orientation(const std::array<double, 9>& matrix, const std::string& bone,
+                            const std::filesystem::path& source);
+
+// The rest frame of a bone of the dancer's channel map as Blender builds it:
+// Y from head to tail, Z turned toward z_axis (EditBone.align_roll), X = Y x Z.
+Quaternion dancer_bone_rest(const Bone& bone);
+
 class Retargeter {
  public:
+  // What one frame's turns need besides the map; reused from frame to frame.
+  struct Scratch {
+    std::vector<double> half_angles, sines, cosines;
+    std::vector<Quaternion> dancer_world;
+  };
+
   // `rests` lists map.target_bones() in that order. InputError(source, ...)
   // names the bone whose rest is not a rotation or whose ancestor is wrong.
   // `facing_degrees` is the way the target faces, counter-clockwise about the
@@ -49,29 +66,49 @@ class Retargeter {
   // frame to frame. Sizes are checked (std::invalid_argument).
   void retarget(std::span<const double> degrees, std::span<double> out) const;
 
+  // One frame (kChannelCount angles): every mapped bone's turn from its rest,
+  // D_k A_t of BONE_MAPS.md step 3, in the common space turned back by the
+  // facing (the space the rests were brought into). out: bone_count() values.
+  // The forward kinematics of cpp/grounding stands on this.
+  void world_turns(std::span<const double> frame_degrees, std::span<Quaternion> out,
+                   Scratch& scratch) const;
+
+  // Index of each bone's nearest mapped ancestor (as given), or -1.
+  int ancestor(std::size_t bone) const noexcept { return targets_[bone].ancestor; }
+
  private:
+  // A channel's contribution to one Euler angle of its dancer bone.
   struct Row {
     std::size_t channel = 0;
-    std::size_t axis = 0;
+    std::size_t slot = 0;  // the (dancer bone, axis) slot it adds to
     double sign = 1.0;
     double min_degrees = 0.0;
     double max_degrees = 0.0;
+  };
+  // One turning axis of a dancer bone, rotated into the world by the bone's
+  // rest: R E R^-1, for E the Euler rotation about X, Y, Z in the channel
+  // map's order, is the product of turns about the rest-rotated axes.
+  struct Slot {
+    std::size_t dancer_bone = 0;
+    std::array<double, 3> world_axis{};
   };
   struct Target {
     std::size_t dancer_bone = 0;
     int ancestor = -1;
     Quaternion rest{};       // target rest orientation
     Quaternion alignment{};  // turns the target's rest direction onto the dancer's
-    std::vector<Row> rows;
   };
+
+  // D_k of every dancer bone at one frame, into scratch.dancer_world.
+  void dancer_turns(const double* frame_degrees, Scratch& scratch) const;
 
   std::vector<Quaternion> dancer_rest_;
   std::vector<int> dancer_parent_;
-  std::array<std::size_t, 3> euler_order_{};  // axes in the order they apply
+  std::vector<Slot> slots_;              // dancer bone after dancer bone, each in the Euler order
+  std::vector<std::size_t> first_slot_;  // per dancer bone, then the end
+  std::vector<Row> rows_;  // every channel the map turns a target with, and those of free
+                           // dancer bones (no target), which still turn the bones below them
   std::vector<Target> targets_;
-  // Channels of dancer bones that no target takes: they still turn the bones
-  // below them (a rig without a neck keeps the head's direction).
-  std::vector<std::pair<std::size_t, Row>> free_rows_;
   std::vector<std::string> names_;
 };
 
