@@ -1,6 +1,6 @@
 # The core, one static library per concern. The arrows point one way:
 #   song -> audio, midi     dance -> neat, motion     figures -> audio     measure -> motion
-#   (all on common)
+#   grounding -> motion     (all on common)
 #   cli, bindings -> all
 # dancevo_core gathers them for the command-line tool and the Python module.
 function(dancevo_library name)
@@ -18,11 +18,12 @@ add_subdirectory(motion)
 add_subdirectory(dance)
 add_subdirectory(figures)
 add_subdirectory(measure)
+add_subdirectory(grounding)
 
 add_library(dancevo_core INTERFACE)
 target_link_libraries(dancevo_core INTERFACE
   dancevo_common dancevo_audio dancevo_midi dancevo_song dancevo_neat dancevo_motion dancevo_dance
-  dancevo_figures dancevo_measure)
+  dancevo_figures dancevo_measure dancevo_grounding)
 
 add_subdirectory(cli)
 if(DANCEVO_PYTHON)

@@ -1,0 +1,119 @@
+#include "grounding/contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dancevo::grounding {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Heights of a group's points at a pose (3 multiply-adds each: only the
+// bottom row of the carrier's turn matters), and their minimum.
+double group_heights(const Body::Group& group, const Body::Pose& pose, double* z) {
+  const auto& m = pose.matrices[group.carrier];
+  const double base = pose.heads[group.carrier][2], mx = m[6], my = m[7], mz = m[8];
+  const double* gx = group.x.data();
+  const double* gy = group.y.data();
+  const double* gz = group.z.data();
+  const std::size_t n = group.x.size();
+  double lowest = kInfinity;
+  for (std::size_t i = 0; i < n; ++i) {
+    z[i] = base + mx * gx[i] + my * gy[i] + mz * gz[i];
+    lowest = std::min(lowest, z[i]);
+  }
+  return lowest;
+}
+
+// The lowest the group's sphere reaches at a pose.
+double group_bound(const Body::Group& group, const Body::Pose& pose) {
+  const auto& m = pose.matrices[group.carrier];
+  const Vec3& c = group.centre;
+  return pose.heads[group.carrier][2] + m[6] * c[0] + m[7] * c[1] + m[8] * c[2] - group.radius;
+}
+
+// A point's horizontal place at a pose.
+std::array<double, 2> place(const Body::Group& group, const Body::Pose& pose, std::size_t i) {
+  const auto& m = pose.matrices[group.carrier];
+  const Vec3& head = pose.heads[group.carrier];
+  const double x = group.x[i], y = group.y[i], z = group.z[i];
+  return {head[0] + m[0] * x + m[1] * y + m[2] * z, head[1] + m[3] * x + m[4] * y + m[5] * z};
+}
+
+}  // namespace
+
+Contacts find_contacts(const Body& body, std::span<const double> degrees,
+                       const GroundingParameters& parameters) {
+  const std::size_t frames = degrees.size() / motion::kChannelCount;
+  Contacts contacts;
+  contacts.frames = frames;
+  contacts.lowest.resize(frames);
+  for (auto& part : contacts.part_lowest) part.resize(frames);
+  for (auto& shift : contacts.shift) shift.assign(2 * frames, 0.0);
+  const int root_parent = body.root_parent_carrier();
+  if (root_parent >= 0) contacts.root_parent_turn.resize(4 * frames);
+
+  const auto& groups = body.groups();
+  std::vector<std::vector<double>> heights(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) heights[g].resize(groups[g].x.size());
+  std::vector<bool> looked(groups.size());
+  Body::Pose now, before;
+  const double band = parameters.contact_band;
+  const double patch = parameters.patch_height;
+
+  for (std::size_t f = 0; f < frames; ++f) {
+    body.pose(degrees.data() + f * motion::kChannelCount, now);
+    std::array<double, 3> lowest{kInfinity, kInfinity, kInfinity};
+    double best = kInfinity;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const Body::Group& group = groups[g];
+      const auto part = static_cast<std::size_t>(group.part);
+      // The rest of the body matters only within the band above the lowest
+      // point: its groups whose sphere stays above that are not looked into.
+      looked[g] = group.part != Part::other || group_bound(group, now) < best + band;
+      if (!looked[g]) continue;
+      const double low = group_heights(group, now, heights[g].data());
+      lowest[part] = std::min(lowest[part], low);
+      best = std::min(best, low);
+    }
+    contacts.lowest[f] = best;
+    if (lowest[2] > best + band) lowest[2] = kInfinity;
+    for (std::size_t part = 0; part < 3; ++part) contacts.part_lowest[part][f] = lowest[part];
+    if (root_parent >= 0)
+      std::copy(now.turns[static_cast<std::size_t>(root_parent)].begin(),
+                now.turns[static_cast<std::size_t>(root_parent)].end(),
+                contacts.root_parent_turn.begin() + static_cast<std::ptrdiff_t>(4 * f));
+
+    if (f > 0) {
+      // The patch's move: its points' own moves, weighted 1 at the part's
+      // lowest point to 0 at patch_height above it (the same weights before
+      // and now, so a foot rolling on its sole has a still patch).
+      for (std::size_t part = 0; part < 3; ++part) {
+        if (!std::isfinite(lowest[part])) continue;
+        double weight = 0.0, dx = 0.0, dy = 0.0;
+        for (std::size_t g = 0; g < groups.size(); ++g) {
+          const Body::Group& group = groups[g];
+          if (static_cast<std::size_t>(group.part) != part || !looked[g]) continue;
+          for (std::size_t i = 0; i < group.x.size(); ++i) {
+            const double w = 1.0 - (heights[g][i] - lowest[part]) / patch;
+            if (w <= 0.0) continue;
+            const auto at = place(group, now, i);
+            const auto was = place(group, before, i);
+            dx += w * (at[0] - was[0]);
+            dy += w * (at[1] - was[1]);
+            weight += w;
+          }
+        }
+        if (weight > 0.0) {
+          contacts.shift[part][2 * f] = dx / weight;
+          contacts.shift[part][2 * f + 1] = dy / weight;
+        }
+      }
+    }
+    std::swap(now, before);
+  }
+  return contacts;
+}
+
+}  // namespace dancevo::grounding

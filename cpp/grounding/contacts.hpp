@@ -1,0 +1,38 @@
+#pragma once
+// What touches the floor at every frame of a dance (GROUNDING.md, "Contacts"):
+// the body posed frame by frame (before any root motion), its lowest point,
+// each foot's lowest point and how its contact patch moves from one frame to
+// the next. The expensive part of the grounding; the rest is sequences.
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "grounding/body.hpp"
+#include "grounding/parameters.hpp"
+
+namespace dancevo::grounding {
+
+struct Contacts {
+  std::size_t frames = 0;
+  // Per frame: the lowest height of the whole body, and of each part (left
+  // foot, right foot, the rest), +infinity for the rest when it is more than
+  // contact_band above the lowest (then it was not looked at closely).
+  std::vector<double> lowest;
+  std::array<std::vector<double>, 3> part_lowest;
+  // Per frame and part, x then y: how far the part's contact patch (its
+  // points within patch_height of its lowest, weighted toward the lowest)
+  // moved since the previous frame, in metres; 0 at frame 0 and for a part
+  // not in contact.
+  std::array<std::vector<double>, 3> shift;
+  // Per frame, the turn (w, x, y, z) of the bone the root's location axes
+  // hang from (Body::root_parent_carrier); empty when there is none.
+  std::vector<double> root_parent_turn;
+};
+
+// degrees: frames x 34 (the dancer's pose-bone angles, row-major).
+Contacts find_contacts(const Body& body, std::span<const double> degrees,
+                       const GroundingParameters& parameters);
+
+}  // namespace dancevo::grounding

@@ -1,0 +1,52 @@
+#pragma once
+// Measuring a body on the floor, frame by frame, from positions sampled
+// anywhere (Blender's evaluated mesh or bones, or the core's own posing): the
+// figures of issue 12's aims (GROUNDING.md, "Figures"). The check anyone can
+// run (tools/ground-check.sh) and the tests feed it; the grounding never reads it.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace dancevo::grounding {
+
+struct FloorFigures {
+  std::size_t frames = 0;
+  // Share of frames whose lowest point is within [floor - below, floor + above].
+  double on_floor = 0.0;
+  double median_height = 0.0;  // of the lowest point above the floor, metres
+  double deepest = 0.0;        // the lowest point's deepest reach below the floor (>= 0)
+  double highest = 0.0;        // the lowest point's highest height above the floor
+  // Horizontal speed (m/s) of the points within `above` of the floor on two
+  // successive frames: the median over every such point and frame pair, and
+  // how many there were.
+  double median_slide = 0.0;
+  std::size_t slide_samples = 0;
+  // The root: the largest move from one frame to the next (metres) and the
+  // largest change of its velocity from one frame to the next (m/s); 0 when
+  // no root was given.
+  double largest_root_step = 0.0;
+  double largest_speed_change = 0.0;
+};
+
+class FloorMeter {
+ public:
+  // InputError("<memory>", ...) unless fps > 0, below >= 0, above > 0, floor finite.
+  FloorMeter(double fps, double floor, double above, double below);
+
+  // One frame: points x 3 world positions (the same points every frame), and
+  // the root's world position (3 values) or nothing.
+  void add(std::span<const double> points, std::span<const double> root = {});
+
+  FloorFigures figures() const;
+
+ private:
+  double fps_, floor_, above_, below_;
+  std::size_t count_ = 0;
+  std::vector<double> lowest_;
+  std::vector<double> previous_;
+  std::vector<double> slides_;
+  std::vector<double> roots_;
+};
+
+}  // namespace dancevo::grounding

@@ -1,0 +1,67 @@
+#pragma once
+// Grounding: a root translation per frame that puts a dancing body on the
+// floor and keeps its supporting foot where it landed (GROUNDING.md has the
+// method and its formulas). One Grounder per rig (the dancers share one); it
+// grounds any number of dances of that rig.
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "grounding/body.hpp"
+#include "grounding/parameters.hpp"
+#include "grounding/rest_skeleton.hpp"
+#include "motion/bone_map.hpp"
+#include "motion/channel_map.hpp"
+
+namespace dancevo::grounding {
+
+struct RootPath {
+  std::size_t frames = 0;
+  // frames x 3: the root bone's pose-bone location (its own rest axes, the
+  // armature's units), what the keys hold.
+  std::vector<double> location;
+  // frames x 3: the same move in the world, metres.
+  std::vector<double> translation;
+  // Per frame: the part carrying the weight (0 left foot, 1 right foot, 2 the
+  // rest of the body).
+  std::vector<unsigned char> support;
+};
+
+class Grounder {
+ public:
+  // `map` says which bones the dance turns and which carry the root motion
+  // and the soles; `skeleton` is the rig at rest; `points` the body's surface
+  // (empty: the ends of the bones); `floor` its height (empty: the soles' rest
+  // height). InputError(source, ...) for anything Body refuses and for
+  // unusable parameters.
+  Grounder(const motion::ChannelMap& body, const motion::BoneMap& map, RestSkeleton skeleton,
+           std::vector<BodyPoint> points, std::optional<double> floor,
+           const std::filesystem::path& source, double facing_degrees = 0.0,
+           GroundingParameters parameters = {});
+
+  const Body& body() const noexcept { return body_; }
+  const GroundingParameters& parameters() const noexcept { return parameters_; }
+
+  // degrees: frames x 34, frame f at time f / fps. InputError("<memory>", ...)
+  // for a size that is not whole frames, an angle that is not finite or an fps
+  // that is not a positive number.
+  RootPath ground(std::span<const double> degrees, double fps) const;
+
+  // Only the locations, into caller memory of frames x 3 values.
+  void ground_into(std::span<const double> degrees, double fps, std::span<double> location) const;
+
+ private:
+  Body body_;
+  GroundingParameters parameters_;
+};
+
+// Several dances of the same rig (e.g. the five dancers), one location block
+// of dances x frames x 3 values, spread over the cores. Every dance is checked
+// before any work starts.
+void ground_all_into(const Grounder& grounder, std::span<const std::span<const double>> dances,
+                     double fps, std::span<double> locations);
+
+}  // namespace dancevo::grounding

@@ -1,0 +1,34 @@
+#include "grounding/parameters.hpp"
+
+#include <cmath>
+#include <utility>
+
+namespace dancevo::grounding {
+
+std::optional<std::string> find_grounding_problem(const GroundingParameters& p) {
+  const std::pair<const char*, double> positive[] = {
+      {"contact_band", p.contact_band},
+      {"patch_height", p.patch_height},
+      {"max_vertical_acceleration", p.max_vertical_acceleration},
+      {"max_horizontal_acceleration", p.max_horizontal_acceleration},
+      {"pull_seconds", p.pull_seconds},
+  };
+  for (const auto& [name, value] : positive)
+    if (!(std::isfinite(value) && value > 0.0))
+      return std::string(name) + " must be a finite number > 0";
+  const std::pair<const char*, double> not_negative[] = {
+      {"takeover_margin", p.takeover_margin},
+      {"handover_seconds", p.handover_seconds},
+      {"lane_radius", p.lane_radius},
+      {"max_pull_speed", p.max_pull_speed},
+      {"pull_acceleration", p.pull_acceleration},
+  };
+  for (const auto& [name, value] : not_negative)
+    if (!(std::isfinite(value) && value >= 0.0))
+      return std::string(name) + " must be a finite number >= 0";
+  if (p.takeover_margin >= p.contact_band)
+    return "takeover_margin must be smaller than contact_band";
+  return std::nullopt;
+}
+
+}  // namespace dancevo::grounding

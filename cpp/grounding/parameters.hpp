@@ -1,0 +1,42 @@
+#pragma once
+// The constants of the grounding (GROUNDING.md has the method and the reasons
+// for each value). Lengths in metres, times in seconds: the same physical
+// motion at every frame rate.
+#include <optional>
+#include <string>
+
+namespace dancevo::grounding {
+
+struct GroundingParameters {
+  // A foot (or another part of the body) is a candidate for carrying the
+  // weight while its lowest point is within this of the body's lowest point.
+  double contact_band = 0.02;
+  // The points of a foot within this of the foot's lowest point form its
+  // contact patch, weighted linearly from 1 at the lowest to 0 at this height.
+  double patch_height = 0.01;
+  // The other foot takes the weight once its lowest point is this much lower
+  // than the supporting foot's: the support does not flicker between two feet
+  // standing level.
+  double takeover_margin = 0.005;
+  // The weight moves from one foot to the other over this long.
+  double handover_seconds = 0.1;
+  // The root's acceleration never exceeds these (m/s^2); at 30 fps its
+  // velocity then changes by at most 0.3 (up and down) and 0.28 + 0.017
+  // (across the floor) m/s from one frame to the next, 0.45 m/s in all.
+  double max_vertical_acceleration = 9.0;
+  double max_horizontal_acceleration = 8.5;
+  // The pull home: none within `lane_radius` of the dancer's own spot; beyond
+  // it, back at (distance - lane_radius) / pull_seconds, at most
+  // max_pull_speed, changing by at most pull_acceleration.
+  double lane_radius = 0.15;
+  double pull_seconds = 4.0;
+  double max_pull_speed = 0.04;
+  double pull_acceleration = 0.5;
+
+  friend bool operator==(const GroundingParameters&, const GroundingParameters&) = default;
+};
+
+// Why the parameters are unusable ("contact_band must be > 0"), or nullopt.
+std::optional<std::string> find_grounding_problem(const GroundingParameters& parameters);
+
+}  // namespace dancevo::grounding

@@ -1,0 +1,5 @@
+# Tests of cpp/grounding/: suites Grounding*, on synthetic poses of the dancer's
+# rig and of rigs made from it, and on its body mesh (tests/data/grounding).
+dancevo_test(grounding_tests
+  LIBRARIES dancevo_grounding dancevo_motion nlohmann_json::nlohmann_json
+  SOURCES envelope_test.cpp grounder_test.cpp grounder_errors_test.cpp figures_test.cpp)

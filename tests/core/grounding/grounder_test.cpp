@@ -1,0 +1,276 @@
+// Grounding on synthetic poses of the dancer's own rig and of rigs made from it:
+// the support foot stays put, feet hand over without a jump, a crouch lowers
+// the hips, a Y-up centimetre rig grounds like the metre one, the path turns
+// with the facing and stays in its lane. Bad skeletons: grounder_errors_test.cpp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <vector>
+
+#include "grounding/grounder.hpp"
+#include "grounding_rigs.hpp"
+#include "motion/retarget_math.hpp"
+
+namespace dancevo::grounding {
+namespace {
+
+using namespace rigs;
+namespace rotation = motion::rotation;
+
+constexpr double kFps = 30.0;
+
+Grounder dancer_grounder() {
+  const RestSkeleton skeleton = dancer_skeleton(body());
+  return Grounder(body(), dancer_map(), skeleton, dancer_mesh(skeleton), 0.0, "dancer");
+}
+
+// The indices of the mesh points on `bone`.
+std::vector<std::size_t> points_on(const std::string& bone) {
+  const RestSkeleton skeleton = dancer_skeleton(body());
+  const auto mesh = dancer_mesh(skeleton);
+  std::vector<std::size_t> found;
+  for (std::size_t i = 0; i < mesh.size(); ++i)
+    if (skeleton.bones[mesh[i].bone].name == bone) found.push_back(i);
+  return found;
+}
+
+TEST(Grounding, OneLegLiftingLeavesTheOtherFootExactlyInPlace) {
+  const Grounder grounder = dancer_grounder();
+  // First a flat lift (knee twice the hip, the ankle keeping the sole level,
+  // so no point of the lifting foot dips), then the knee comes up high.
+  const auto degrees = dance(91, [](std::size_t f, const SetChannel& set) {
+    const double lift = swing(std::min<std::size_t>(f, 45), 90.0);
+    const double high = swing(f < 45 ? 0 : f - 45, 90.0);
+    set("thigh.L.pitch", 20.0 * lift + 50.0 * high);
+    set("shin.L.pitch", 40.0 * lift + 50.0 * high);
+    set("foot.L.pitch", 20.0 * lift - 20.0 * high);
+  });
+  const RootPath path = grounder.ground(degrees, kFps);
+  const auto world = grounded_points(grounder, degrees, path);
+  const std::size_t n = grounder.body().point_count();
+  const auto right = points_on("foot.R");
+  double lowest_right = 1.0;
+  for (const std::size_t i : right) lowest_right = std::min(lowest_right, world[3 * i + 2]);
+  EXPECT_NEAR(lowest_right, 0.0, 1e-12);  // on the floor from the start
+  for (std::size_t f = 0; f < path.frames; ++f) {
+    EXPECT_EQ(path.support[f], 1) << "frame " << f;
+    for (const std::size_t i : right)
+      for (std::size_t d = 0; d < 3; ++d)
+        ASSERT_NEAR(world[(f * n + i) * 3 + d], world[i * 3 + d], 1e-12) << "frame " << f;
+  }
+  // And the left foot really went up.
+  const auto left = points_on("foot.L");
+  double left_low = 1.0;
+  for (const std::size_t i : left) left_low = std::min(left_low, world[(90 * n + i) * 3 + 2]);
+  EXPECT_GT(left_low, 0.2);
+}
+
+TEST(Grounding, AlternatingLegsHandOverWithoutAJump) {
+  // Steps in place, turning the hips: each planted foot is swung round the
+  // hips, so the root must move to keep it where it landed.
+  const Grounder grounder = dancer_grounder();
+  const double step = 40.0;  // frames per step
+  const auto degrees = dance(400, [&](std::size_t f, const SetChannel& set) {
+    const double phase = 2.0 * std::numbers::pi * static_cast<double>(f) / (2.0 * step);
+    const double left = std::max(0.0, std::sin(phase)), right = std::max(0.0, -std::sin(phase));
+    set("thigh.L.pitch", 45.0 * left);
+    set("shin.L.pitch", 70.0 * left);
+    set("thigh.R.pitch", 45.0 * right);
+    set("shin.R.pitch", 70.0 * right);
+    set("hips.heading", 15.0 * std::sin(phase * 0.5));
+  });
+  const RootPath path = grounder.ground(degrees, kFps);
+  std::size_t handovers = 0;
+  for (std::size_t f = 1; f < path.frames; ++f)
+    handovers += path.support[f] != path.support[f - 1] && path.support[f] != 2;
+  EXPECT_GE(handovers, 8u);
+  const FloorFigures figures = figures_of(grounder, degrees, path, kFps);
+  EXPECT_LT(figures.largest_speed_change, 0.5);
+  EXPECT_LE(figures.median_slide, 0.05);
+  EXPECT_LE(figures.deepest, 0.01);
+  EXPECT_GE(figures.on_floor, 0.98);
+  // The hips turned the planted feet: the root moved across the floor.
+  double travelled = 0.0;
+  for (std::size_t f = 1; f < path.frames; ++f)
+    travelled += std::hypot(path.translation[3 * f] - path.translation[3 * f - 3],
+                            path.translation[3 * f + 1] - path.translation[3 * f - 2]);
+  EXPECT_GT(travelled, 0.1);
+}
+
+TEST(Grounding, ACrouchLowersTheHips) {
+  const Grounder grounder = dancer_grounder();
+  const auto degrees = dance(61, [](std::size_t f, const SetChannel& set) {
+    const double bend = swing(f, 120.0);
+    for (const char* side : {"L", "R"}) {
+      set(std::string("thigh.") + side + ".pitch", 60.0 * bend);
+      set(std::string("shin.") + side + ".pitch", 100.0 * bend);
+      set(std::string("foot.") + side + ".pitch", 20.0 * bend);
+    }
+    set("spine.pitch", 25.0 * bend);
+  });
+  const RootPath path = grounder.ground(degrees, kFps);
+  EXPECT_LT(path.translation[3 * 60 + 2], path.translation[2] - 0.2);
+  const FloorFigures figures = figures_of(grounder, degrees, path, kFps);
+  EXPECT_EQ(figures.on_floor, 1.0);
+  EXPECT_LT(figures.highest, 1e-9);  // a slow crouch: the lowest point stays exactly on the floor
+  EXPECT_LE(figures.deepest, 1e-9);
+}
+
+// The dancer's bones as a Mixamo FBX import stands: armature space Y-up in
+// centimetres, the object turned +90 degrees about X and scaled 0.01, and
+// every bone rolled its own way about itself.
+RestSkeleton centimetre_rig() {
+  RestSkeleton skeleton = dancer_skeleton(body());
+  const motion::Quaternion up = rotation::axis_angle(0, std::numbers::pi / 2.0);
+  for (std::size_t b = 0; b < skeleton.bones.size(); ++b) {
+    RestBone& bone = skeleton.bones[b];
+    // Into armature space and back out through the object: the world the add-on hands over.
+    for (Vec3* point : {&bone.head, &bone.tail}) {
+      Vec3 local = rotation::rotate(rotation::conjugate(up), *point);
+      for (double& c : local) c *= 100.0;
+      Vec3 world = rotation::rotate(up, local);
+      for (double& c : world) c *= 0.01;
+      *point = world;
+    }
+    const motion::Quaternion rest = rotation::from_matrix(bone.rotation);
+    const motion::Quaternion roll = rotation::axis_angle(1, 0.37 * static_cast<double>(b + 1));
+    bone.rotation = rotation::to_matrix(rotation::multiply(rest, roll));
+  }
+  skeleton.scale = 0.01;
+  return skeleton;
+}
+
+std::vector<double> wild_dance(std::size_t frames) {
+  return dance(frames, [](std::size_t f, const SetChannel& set) {
+    const double t = static_cast<double>(f) / kFps;
+    for (std::size_t c = 0; c < motion::kChannelCount; ++c) {
+      const auto& channel = body().channels[c];
+      set(channel.name, channel.middle_degrees() +
+                            0.9 * channel.half_range_degrees() *
+                                std::sin(t * (0.7 + 0.13 * static_cast<double>(c)) + 0.5 * c));
+    }
+  });
+}
+
+TEST(Grounding, ACentimetreYUpRiggedRigGroundsLikeTheMetreOne) {
+  const RestSkeleton metres = dancer_skeleton(body());
+  const RestSkeleton centimetres = centimetre_rig();
+  const Grounder upright(body(), dancer_map(), metres, {}, std::nullopt, "metres");
+  const Grounder imported(body(), dancer_map(), centimetres, {}, std::nullopt, "centimetres");
+  const auto degrees = wild_dance(300);
+  const RootPath a = upright.ground(degrees, kFps), b = imported.ground(degrees, kFps);
+  ASSERT_EQ(a.frames, b.frames);
+  double moved = 0.0;
+  const motion::Quaternion rest_a = rotation::from_matrix(metres.bones[0].rotation);
+  const motion::Quaternion rest_b = rotation::from_matrix(centimetres.bones[0].rotation);
+  for (std::size_t f = 0; f < a.frames; ++f) {
+    for (std::size_t d = 0; d < 3; ++d)
+      EXPECT_NEAR(b.translation[3 * f + d], a.translation[3 * f + d], 1e-9) << "frame " << f;
+    moved = std::max(moved, std::abs(a.translation[3 * f + 2] - a.translation[2]));
+    // Keys: the same move, in the rolled root's axes, in centimetres.
+    const Vec3 world =
+        rotation::rotate(rest_a, {a.location[3 * f], a.location[3 * f + 1], a.location[3 * f + 2]});
+    const Vec3 want = rotation::rotate(rotation::conjugate(rest_b), world);
+    for (std::size_t d = 0; d < 3; ++d) EXPECT_NEAR(b.location[3 * f + d], 100.0 * want[d], 1e-7);
+  }
+  EXPECT_GT(moved, 0.05);  // not a still dance that trivially agrees
+}
+
+TEST(Grounding, ThePathTurnsWithTheFacing) {
+  // The same rig turned to face +X (every rest and place turned 90 degrees
+  // about +Z), given that facing: the root path turns with it.
+  RestSkeleton turned = dancer_skeleton(body());
+  const motion::Quaternion quarter = rotation::axis_angle(2, std::numbers::pi / 2.0);
+  for (RestBone& bone : turned.bones) {
+    bone.head = rotation::rotate(quarter, bone.head);
+    bone.tail = rotation::rotate(quarter, bone.tail);
+    bone.rotation =
+        rotation::to_matrix(rotation::multiply(quarter, rotation::from_matrix(bone.rotation)));
+  }
+  const Grounder front(body(), dancer_map(), dancer_skeleton(body()), {}, std::nullopt, "front");
+  const Grounder side(body(), dancer_map(), turned, {}, std::nullopt, "side", 90.0);
+  const auto degrees = wild_dance(200);
+  const RootPath a = front.ground(degrees, kFps), b = side.ground(degrees, kFps);
+  for (std::size_t f = 0; f < a.frames; ++f) {
+    const Vec3 want = rotation::rotate(
+        quarter, {a.translation[3 * f], a.translation[3 * f + 1], a.translation[3 * f + 2]});
+    for (std::size_t d = 0; d < 3; ++d) EXPECT_NEAR(b.translation[3 * f + d], want[d], 1e-9);
+  }
+}
+
+TEST(Grounding, ARootBelowATurningBoneGetsKeysInItsParentsTurn) {
+  // The hips channels turn a "master" bone; the root-motion bone is an
+  // unmapped "pelvis" below it carrying the legs, so its location axes turn
+  // with the master: Blender moves it by W_master R_pelvis location.
+  RestSkeleton skeleton = dancer_skeleton(body());
+  RestBone pelvis = skeleton.bones[0];
+  pelvis.name = "pelvis";
+  pelvis.parent = 0;
+  skeleton.bones.push_back(pelvis);
+  const int pelvis_index = static_cast<int>(skeleton.bones.size() - 1);
+  for (RestBone& bone : skeleton.bones)
+    if (bone.name == "thigh.L" || bone.name == "thigh.R" || bone.name == "spine")
+      bone.parent = pelvis_index;
+  skeleton.bones[0].name = "master";
+  motion::BoneMap map = dancer_map();
+  for (auto& row : map.channels)
+    if (row.bone == "hips") row.bone = "master";
+  map.root_motion.bone = "pelvis";
+  const Grounder grounder(body(), map, skeleton, {}, std::nullopt, "master");
+  const auto degrees = wild_dance(120);
+  const RootPath path = grounder.ground(degrees, kFps);
+  const motion::Quaternion rest = rotation::from_matrix(pelvis.rotation);
+  Body::Pose pose;
+  for (std::size_t f = 0; f < path.frames; ++f) {
+    grounder.body().pose(degrees.data() + f * motion::kChannelCount, pose);
+    const auto master = pose.turns[0];  // the map's first target bone
+    const Vec3 moved = rotation::rotate(
+        master, rotation::rotate(rest, {path.location[3 * f], path.location[3 * f + 1],
+                                        path.location[3 * f + 2]}));
+    for (std::size_t d = 0; d < 3; ++d) EXPECT_NEAR(moved[d], path.translation[3 * f + d], 1e-12);
+  }
+}
+
+TEST(Grounding, DancersStayInTheirLanes) {
+  // A minute of feet stepping while the hips turn one way more than the
+  // other: planted feet would walk the dancer off; the pull brings it back.
+  const Grounder grounder = dancer_grounder();
+  const auto degrees = dance(1800, [](std::size_t f, const SetChannel& set) {
+    const double phase = 2.0 * std::numbers::pi * static_cast<double>(f) / 36.0;
+    set("thigh.L.pitch", 40.0 * std::max(0.0, std::sin(phase)));
+    set("thigh.R.pitch", 40.0 * std::max(0.0, -std::sin(phase)));
+    set("shin.L.pitch", 60.0 * std::max(0.0, std::sin(phase)));
+    set("shin.R.pitch", 60.0 * std::max(0.0, -std::sin(phase)));
+    set("hips.heading",
+        20.0 * std::sin(phase * 0.5 + 0.4) * (std::sin(phase * 0.5) > 0 ? 1.0 : 0.3));
+  });
+  const RootPath path = grounder.ground(degrees, kFps);
+  double farthest = 0.0;
+  for (std::size_t f = 0; f < path.frames; ++f)
+    farthest = std::max(farthest, std::hypot(path.translation[3 * f], path.translation[3 * f + 1]));
+  EXPECT_LT(farthest, 0.5);
+}
+
+TEST(Grounding, SeveralDancesAtOnceAreEachAsAlone) {
+  const Grounder grounder = dancer_grounder();
+  std::vector<std::vector<double>> dances;
+  for (std::size_t d = 0; d < 5; ++d) {
+    auto degrees = wild_dance(90);
+    for (double& angle : degrees) angle *= 0.5 + 0.1 * static_cast<double>(d);
+    dances.push_back(std::move(degrees));
+  }
+  std::vector<std::span<const double>> spans(dances.begin(), dances.end());
+  std::vector<double> locations(5 * 90 * 3);
+  ground_all_into(grounder, spans, kFps, locations);
+  for (std::size_t d = 0; d < 5; ++d) {
+    const RootPath alone = grounder.ground(dances[d], kFps);
+    for (std::size_t i = 0; i < alone.location.size(); ++i)
+      ASSERT_EQ(locations[d * 270 + i], alone.location[i]);
+  }
+}
+
+}  // namespace
+}  // namespace dancevo::grounding
