@@ -90,7 +90,7 @@ def draw_label(text: str, width: int, height: int) -> np.ndarray: ...   # white 
 def encode_png(rgba: np.ndarray) -> bytes: ...
 
 # Baking onto other rigs (cpp/motion/bone_map*, retarget*; cpp/bindings/retarget_bindings.cpp).
-# Bone maps are "dancevo-bone-map" v1 JSON texts (cpp/motion/BONE_MAPS.md).
+# Bone maps are "dancevo-bone-map" JSON texts, version 1 or 2 (cpp/motion/BONE_MAPS.md).
 def bone_map_preset_names() -> list[str]: ...
 def bone_map_preset_json(name: str) -> str: ...
 def check_bone_map(text: str, source: str = "<memory>") -> str: ...        # normalised JSON text
@@ -100,3 +100,28 @@ def retarget(bone_map_json: str, source: str, degrees: np.ndarray, rests: np.nda
     # (frames,34),(bones,3,3),(bones,) -> (frames,bones,4); facing: the target's forward, CCW about +Z from -Y
 def quaternions_to_mode(quaternions: np.ndarray, mode: str) -> np.ndarray: ...  # (frames,4) -> (frames,3|4)
 def simplify_keys(samples: np.ndarray, quaternion: bool, tolerance: float) -> np.ndarray: ...  # int64 frames
+
+# Grounding: root motion on the floor (cpp/grounding/GROUNDING.md; cpp/bindings/grounding_bindings.cpp).
+def bone_map_root_motion(text: str, source: str = "<memory>") -> dict: ...
+    # {"bone": str, "left_foot": [(bone, follows)], "right_foot": [...]}; follows "" = the bone itself
+
+class Grounder:
+    root_bone: str            # the bone whose location the root motion keys
+    floor: float              # metres, world
+    @staticmethod
+    def for_dancers(points: np.ndarray, point_bones: list[str], floor: float = 0.0) -> "Grounder": ...
+        # the body mesh at rest (n, 3) in the rig's space, each vertex's bone
+    @staticmethod
+    def for_rig(bone_map_json: str, source: str, names: list[str], parents: np.ndarray, heads: np.ndarray,
+                tails: np.ndarray, rests: np.ndarray, scale: float = 1.0,
+                facing_degrees: float = 0.0) -> "Grounder": ...
+        # every bone: parents (bones,) int, -1 a root; heads, tails (bones, 3), rests (bones, 3, 3) in the world
+    def ground(self, degrees: np.ndarray, fps: float) -> np.ndarray: ...
+        # (frames, 34) -> (frames, 3), or (dances, frames, 34) -> (dances, frames, 3): the root bone's location
+
+class FloorMeter:
+    def __init__(self, fps: float, floor: float, above: float, below: float) -> None: ...
+    def add(self, points: np.ndarray, root: Optional[np.ndarray] = None) -> None: ...  # (n, 3), (3,)
+    def figures(self) -> dict: ...
+        # frames, on_floor, median_height, deepest, highest, median_slide, slide_samples,
+        # largest_root_step, largest_speed_change

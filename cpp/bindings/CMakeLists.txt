@@ -7,5 +7,6 @@ pybind11_add_module(_core module.cpp errors.cpp hearing_bindings.cpp population_
 target_link_libraries(_core PRIVATE dancevo_core dancevo_warnings)
 target_sources(_core PRIVATE retarget_bindings.cpp)
 target_sources(_core PRIVATE figure_bindings.cpp)
+target_sources(_core PRIVATE grounding_bindings.cpp)
 target_compile_definitions(_core PRIVATE DANCEVO_VERSION="${PROJECT_VERSION}")
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)

@@ -16,4 +16,5 @@ PYBIND11_MODULE(_core, m) {
   dancevo::bindings::bind_dance(m);
   dancevo::bindings::bind_retarget(m);
   dancevo::bindings::bind_figures(m);
+  dancevo::bindings::bind_grounding(m);
 }

@@ -9,5 +9,6 @@ void bind_population(pybind11::module_& m);
 void bind_dance(pybind11::module_& m);
 void bind_retarget(pybind11::module_& m);
 void bind_figures(pybind11::module_& m);
+void bind_grounding(pybind11::module_& m);
 
 }  // namespace dancevo::bindings
