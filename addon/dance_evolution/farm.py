@@ -4,14 +4,16 @@ for pipelines and render farms. No UI, one line per error, an exit code a job sc
     blender -b SCENE.blend --addons dance_evolution --python-expr \
         "import sys, dance_evolution.farm as f; sys.exit(f.main())" -- \
         --dancer D.json --song S --armature NAME --map mixamo|FILE.json [--action NAME] [--frames A:B]
-        [--offset S] [--step K] [--simplify DEG] [--facing DEG|object] [--nla] [--blend OUT.blend] [--glb OUT.glb]
-        [--fbx OUT.fbx] [--contact-sheet OUT.png] [--preview OUT.mp4]
+        [--offset S] [--step K] [--simplify DEG] [--facing DEG|object] [--root-motion auto|on|off] [--nla]
+        [--blend OUT.blend] [--glb OUT.glb] [--fbx OUT.fbx] [--contact-sheet OUT.png] [--preview OUT.mp4]
 
 (tools/farm-bake.sh runs exactly that with the packaged add-on.) The dancer is danced to the song by the
 core at the scene's frame rate (baking.dance_from_file), baked onto NAME through the bone map as the
 Action (default "<dancer file name> Dance") over the song (or --frames A:B; frame 1 is song time 0),
 then the song becomes the scene's sound strip and frame range, and the outputs are written, each
-atomically (a temporary file beside it, renamed over it when complete).
+atomically (a temporary file beside it, renamed over it when complete). With --root-motion auto (the
+default) the bake puts the dance on the floor when the dancer was bred grounded (location keys on the
+map's root-motion bone); on and off force it.
 
 Exit codes: 0 done; 2 usage (unknown or missing option, no output asked for); 3 bad input (dancer file,
 song, armature, bone map, a bone the map names that the armature lacks, frames); 4 failure while writing
@@ -129,10 +131,22 @@ def _check_inputs(options, scene):
     except BadInput as error:
         problems.append(str(error))
         bone_map = None
+    grounded = False
+    if os.path.isfile(absolute(options.dancer)):
+        try:
+            grounded = {"on": True, "off": False}.get(options.root_motion) if options.root_motion != "auto" \
+                else baking.dancer_file_grounded(absolute(options.dancer))
+        except ValueError as error:
+            problems.append(str(error))
     if target is not None and bone_map is not None:
         label = options.map if options.map in baking.preset_names() else absolute(options.map)
+        missing = baking.missing_bones(target, bone_map)
+        if grounded:
+            from . import grounding
+            missing += [name for name in grounding.grounding_bones(bone_map)
+                        if name not in target.data.bones and name not in missing]
         problems += [f"{scene_file}: armature {target.name!r} has no bone {bone!r} (named by the bone map "
-                     f"{label})" for bone in baking.missing_bones(target, bone_map)]
+                     f"{label})" for bone in missing]
     if options.step < 1:
         problems.append(f"--step {options.step}: keep every K-th frame needs K >= 1")
     if not options.simplify >= 0.0:
@@ -147,7 +161,7 @@ def _check_inputs(options, scene):
             problems.append(f"{scene_file}: --contact-sheet/--preview picture the scene's five dancers: {error}")
     if problems:
         raise BadInput("\n".join(problems))
-    return target, bone_map
+    return target, bone_map, grounded
 
 
 def _save_blend(path):
@@ -188,7 +202,7 @@ def run(options):
     from . import baking, export
     from . import scene as dance_scene
     scene = bpy.context.scene
-    target, bone_map = _check_inputs(options, scene)
+    target, bone_map, grounded = _check_inputs(options, scene)
     paths = _output_paths(options)
     dancer, song = absolute(options.dancer), absolute(options.song)
     fps = dance_scene.scene_fps(scene)
@@ -201,7 +215,7 @@ def run(options):
         action = baking.bake(target, degrees, bone_map, fps=fps, action_name=name, frame_start=1,
                              frame_range=options.frames, song_offset_seconds=options.offset,
                              step=options.step, simplify_error_degrees=options.simplify,
-                             push_to_nla=options.nla, facing=options.facing)
+                             push_to_nla=options.nla, facing=options.facing, grounded=grounded)
         strip = dance_scene.set_song(scene, song, frames / fps)["strip"]
     except ValueError as error:
         raise BadInput(str(error)) from None
@@ -210,8 +224,10 @@ def run(options):
     # The baked keys' span: the whole song from frame 1, less what --offset skips, or --frames.
     start, end = options.frames or (round(action.frame_range[0]), round(action.frame_range[1]))
     scene.frame_start, scene.frame_end = start, end
+    from . import grounding
+    root = f", root motion on {grounding.grounding_bones(bone_map)[0]!r}" if grounded else ", in place"
     lines = [f"baked {dancer} onto {target.name!r} as action {action.name!r}, frames {start}..{end} "
-             f"at {fps:g} fps"]
+             f"at {fps:g} fps{root}"]
     with _exported_action(target, action):
         if "glb" in paths:
             lines.append(_write("glb", paths["glb"], lambda: export.export_glb([target], paths["glb"], start, end)))

@@ -1,8 +1,12 @@
 """bake(): a dance onto any armature as a named Action, through a bone map (BONE_MAPS.md).
 
 Order matters: everything is checked and every number is computed (the core retargets all frames in one
-call) before the first change to the scene, so a bad map, a missing bone or a bad option leaves the file
-exactly as it was.
+call, and grounds them in another) before the first change to the scene, so a bad map, a missing bone or
+a bad option leaves the file exactly as it was.
+
+With grounded=True the dance goes on the floor (cpp/grounding/GROUNDING.md): the bone map's root-motion
+bone also gets location keys, computed on the target's own skeleton, at the same frames as its rotation
+(every frame, or every k-th; with simplify, within ROOT_SIMPLIFY_METRES).
 """
 
 import json
@@ -11,11 +15,12 @@ import math
 import bpy
 import numpy as np
 
-from .. import compat, core, keys, state
+from .. import compat, core, grounding, keys, state
 from ..pure import key_arrays, timing
 from . import maps, rest
 
-BAKE_PROP = "dancevo_bake"  # on baked actions: JSON {map, fps, frames, keys}
+BAKE_PROP = "dancevo_bake"  # on baked actions: JSON {map, fps, frames, keys, root}
+ROOT_SIMPLIFY_METRES = 0.001  # how far simplified root-motion keys may stray from the grounded path
 
 
 def _check_target(target):
@@ -25,12 +30,26 @@ def _check_target(target):
         raise ValueError(f"{target.name}: linked from a library; make it local to bake onto it")
 
 
-def _check_bones(target, bone_map):
-    problems = [f"bone {name!r} is missing" for name in maps.missing_bones(target, bone_map)]
+def _check_bones(target, bone_map, grounded):
+    missing = maps.missing_bones(target, bone_map)
+    if grounded:
+        missing += [name for name in grounding.grounding_bones(bone_map)
+                    if name not in target.data.bones and name not in missing]
+    problems = [f"bone {name!r} is missing" for name in missing]
     problems += [f"pose bone property {name} is missing" for name in maps.missing_properties(target, bone_map)]
     if problems:
         raise ValueError(f"{target.name}: bone map {bone_map.get('name', '?')!r} does not fit this armature; "
                          "nothing was written:\n" + "\n".join(f"- {p}" for p in problems))
+
+
+def _root_keys(location, base, simplify_error_degrees, scale):
+    """Which of the `base` frames keep a root-motion key: all, or with simplify those that keep the path
+    within ROOT_SIMPLIFY_METRES (in the bone's units: metres divided by the armature's scale)."""
+    if not simplify_error_degrees:
+        return base
+    kept = core.require().simplify_keys(np.ascontiguousarray(location[base]), False,
+                                        ROOT_SIMPLIFY_METRES / scale)
+    return base[kept]
 
 
 def _key_subsets(bone_names, modes, values, count, step, simplify_error_degrees):
@@ -74,19 +93,23 @@ def _push_to_nla(target, action, start):
 
 
 def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_range=None,
-         song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False, facing=0.0):
+         song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False, facing=0.0,
+         grounded=False):
     """Key `degrees` (frames, 34; row f at song time f / fps) onto `target` through `bone_map`.
 
     facing: the way the target faces (facing_degrees(): degrees from -Y, or "OBJECT"); the dance turns
-    with it. Returns the Action (assigned to the target, or on a new NLA track with push_to_nla). An Action of
-    that name is reused: its keys are replaced. Raises ValueError, listing every missing bone, before
-    anything is written.
+    with it. grounded: put the dance on the floor (location keys on the map's root-motion bone). Returns
+    the Action (assigned to the target, or on a new NLA track with push_to_nla). An Action of that name is
+    reused: its keys are replaced. Raises ValueError, listing every missing bone, before anything is
+    written.
     """
     _check_target(target)
     if not isinstance(action_name, str) or not action_name.strip():
         raise ValueError(f"the action name must be a non-empty string, not {action_name!r}")
+    if not isinstance(grounded, bool):
+        raise ValueError(f"grounded must be True or False, not {grounded!r}")
     bone_map = maps.check_bone_map(bone_map)
-    _check_bones(target, bone_map)
+    _check_bones(target, bone_map, grounded)
     dance = key_arrays.validated_dance(degrees, len(state.channel_map()["channels"]))
     frames, poses = timing.frames_and_poses(dance, fps, frame_start, frame_range, song_offset_seconds)
     facing = facing_degrees(target, facing)
@@ -100,6 +123,13 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
     values = [_core.quaternions_to_mode(np.ascontiguousarray(quaternions[:, t]), mode)
               for t, mode in enumerate(modes)]
     subsets = _key_subsets(names, modes, values, len(frames), step, simplify_error_degrees)
+    root = None
+    if grounded:  # the grounding sees exactly the keyed pose: the same poses, rests and facing
+        grounder = grounding.rig_grounder(target, bone_map, facing)
+        location = grounder.ground(poses, fps)
+        root = (grounder.root_bone, location,
+                _root_keys(location, timing.stepped(len(frames), step), simplify_error_degrees,
+                           grounding.skeletons.armature_scale(target)))
     if push_to_nla and target.animation_data is not None and \
             any(track.name == action_name for track in target.animation_data.nla_tracks):
         raise ValueError(f"{target.name}: an NLA track named {action_name!r} already exists")
@@ -110,13 +140,18 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
     compat.clear_fcurves(action, target)
     for name, mode, bone_values, kept in zip(names, modes, values, subsets):
         keys.write(action, target, keys.rotation_channels(name, mode), frames[kept], bone_values[kept])
+    if root is not None:
+        bone, location, kept = root
+        keys.write(action, target, keys.location_channels(bone), frames[kept], location[kept])
     for item in bone_map.get("properties", []):
         target.pose.bones[item["bone"]][item["property"]] = item["value"]
         keys.write(action, target, [keys.property_channel(item["bone"], item["property"])], frames[:1],
                    [[item["value"]]], keys.CONSTANT)
     action[BAKE_PROP] = json.dumps({"map": bone_map["name"], "fps": float(fps),
                                     "frames": [int(frames[0]), int(frames[-1])],
-                                    "keys": int(sum(len(k) for k in subsets))})
+                                    "keys": int(sum(len(k) for k in subsets)) +
+                                    (3 * len(root[2]) if root else 0),
+                                    "root": root[0] if root else None})
     if push_to_nla:
         _push_to_nla(target, action, frames[0])
     keys.changed(action, target, {'OBJECT', 'DATA', 'TIME'})

@@ -4,7 +4,7 @@ import os
 
 import numpy as np
 
-from .. import core, rigs, state
+from .. import core, grounding, rigs, state
 from ..pure import files
 
 
@@ -41,3 +41,9 @@ def dance_from_file(dancer_path, song_path, fps):
     if song.kind != probe.kind:
         raise ValueError(f"{song_full}: the dancer in {full} hears {probe.kind} songs, this is {song.kind}")
     return np.asarray(state.choreographer().perform_dancer(text, song, fps), dtype=np.float64)
+
+
+def dancer_file_grounded(dancer_path):
+    """Whether a dancer file's dances go on the floor (grounding.grounding_wanted of the dancer's motion)."""
+    full, text = files.read_text(dancer_path, "dancer file")
+    return grounding.grounding_wanted(core.require().Population.from_dancers(0, [text], [full]))

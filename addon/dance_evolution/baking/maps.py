@@ -1,4 +1,4 @@
-"""Bone maps as dicts ("dancevo-bone-map" v1, cpp/motion/BONE_MAPS.md): presets, files, checks.
+"""Bone maps as dicts ("dancevo-bone-map" v1 or v2, cpp/motion/BONE_MAPS.md): presets, files, checks.
 
 The core checks every map (core.check_bone_map); a map that passes comes back normalised, rows in
 channel order, so the add-on never holds a map the core would refuse.

@@ -4,7 +4,10 @@
 FACING_DEGREES = {'-Y': 0.0, '+X': 90.0, '+Y': 180.0, '-X': -90.0}  # counter-clockwise about +Z from -Y
 
 
-def bake_options(settings, fps):
+def bake_options(settings, fps, bred_grounded=False):
+    """bake()'s keyword arguments; `bred_grounded`: whether the dancer's population dances on the floor,
+    which Root Motion "As Bred" follows."""
+    grounded = {'ON': True, 'OFF': False}.get(settings.root_motion, bool(bred_grounded))
     options = {
         "fps": fps,
         "action_name": settings.action_name.strip(),
@@ -15,5 +18,6 @@ def bake_options(settings, fps):
         "simplify_error_degrees": settings.simplify_error if settings.reduction == 'SIMPLIFY' else 0.0,
         "push_to_nla": settings.push_to_nla,
         "facing": "OBJECT" if settings.facing == 'OBJECT' else FACING_DEGREES[settings.facing],
+        "grounded": grounded,
     }
     return options

@@ -9,20 +9,24 @@ and positive (a mirrored or squashed armature has no rotation to match); the cor
 import numpy as np
 
 
+def rest_rotation(target, name):
+    """Bone `name`'s rest rotation in the world, (3, 3) float64, columns X, Y, Z made unit length."""
+    matrix = target.matrix_world.to_3x3() @ target.data.bones[name].matrix_local.to_3x3()
+    columns = np.array([list(row) for row in matrix], dtype=np.float64)
+    lengths = np.linalg.norm(columns, axis=0)
+    if np.any(lengths < 1e-9):
+        raise ValueError(f"{target.name}: bone {name!r} has a degenerate rest (zero scale?)")
+    return columns / lengths  # uniform object scale drops out; anything else stays and is refused
+
+
 def rests_and_ancestors(target, bone_names):
     """(rests (bones, 3, 3) float64, ancestors (bones,) int32) for `bone_names` of armature `target`."""
-    world = target.matrix_world.to_3x3()
     rests = np.empty((len(bone_names), 3, 3), dtype=np.float64)
     index = {name: i for i, name in enumerate(bone_names)}
     ancestors = np.full(len(bone_names), -1, dtype=np.int32)
     for i, name in enumerate(bone_names):
         bone = target.data.bones[name]
-        matrix = world @ bone.matrix_local.to_3x3()
-        columns = np.array([list(row) for row in matrix], dtype=np.float64)
-        lengths = np.linalg.norm(columns, axis=0)
-        if np.any(lengths < 1e-9):
-            raise ValueError(f"{target.name}: bone {name!r} has a degenerate rest (zero scale?)")
-        rests[i] = columns / lengths  # uniform object scale drops out; anything else stays and is refused
+        rests[i] = rest_rotation(target, name)
         parent = bone.parent
         while parent is not None and parent.name not in index:
             parent = parent.parent

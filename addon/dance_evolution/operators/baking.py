@@ -7,7 +7,7 @@ import os
 import bpy
 from bpy.props import EnumProperty, StringProperty
 
-from .. import baking
+from .. import baking, grounding, state
 from ..baking import map_rows, options
 from ..properties.bone_map import PRESET_ITEMS
 from . import common
@@ -38,7 +38,9 @@ def _bake_inputs(context):
     target = _target(context)
     bone_map = _custom_map(context)
     degrees = baking.dance_of_dancer(scene, bake_settings(context).dancer)
-    return target, bone_map, degrees, options.bake_options(bake_settings(context), scene_fps(scene))
+    bred_grounded = grounding.grounding_wanted(state.require(scene))
+    return target, bone_map, degrees, options.bake_options(bake_settings(context), scene_fps(scene),
+                                                           bred_grounded)
 
 
 class _NeedsTarget(common.NeedsPopulation):
@@ -172,6 +174,8 @@ class DANCEVO_OT_bone_map_check(common.Reported, bpy.types.Operator):
         target = _target(context)
         bone_map = _custom_map(context)
         missing = baking.missing_bones(target, bone_map)
+        missing += [f"{name} (root motion)" for name in grounding.grounding_bones(bone_map)
+                    if name not in target.data.bones and name not in missing]
         for name in missing:
             self.report({'WARNING'}, f"{target.name} has no bone '{name}'")
         if missing:

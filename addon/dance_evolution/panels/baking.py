@@ -101,6 +101,7 @@ class DANCEVO_PT_bake(DanceTabPanel, bpy.types.Panel):
         elif settings.reduction == 'SIMPLIFY':
             layout.prop(settings, "simplify_error", text="Error (degrees)")
         layout.prop(settings, "facing")
+        layout.prop(settings, "root_motion")
         layout.prop(settings, "push_to_nla")
         self.draw_buttons(context, layout, settings)
 
@@ -139,6 +140,9 @@ class DANCEVO_PT_bone_map(DanceTabPanel, bpy.types.Panel):
         layout.prop(settings, "map_name", text="Name")
         layout.prop(settings, "rest")
         layout.prop(settings, "keep_rest")
+        layout.prop(settings, "root_bone")
+        layout.prop(settings, "left_foot")
+        layout.prop(settings, "right_foot")
         if len(settings.rows) == 0:
             wrapped_labels(layout, context, "Empty: choose a preset next to Map above and press Fill, or "
                            "load a map file.", icon='INFO')

@@ -1,7 +1,8 @@
 """The Bake panel's data in the .blend: `bpy.types.Scene.dance_evolution_bake` (DanceEvolutionBake).
 
 It holds the custom bone map (34 rows: channel -> target bone, axis, sign, limits; the map's name, rest
-alignment, bones that keep their rest, pose-bone properties to set) and the bake options. The map is
+alignment, bones that keep their rest, pose-bone properties to set, the root-motion bone and the sole
+bones of each foot) and the bake options. The map is
 plain properties so that it is saved, undone and edited like anything else in Blender; baking/map_rows.py
 turns it into the "dancevo-bone-map" dict the core checks. Registered even without the compiled core, so
 a file's map is never dropped.
@@ -69,6 +70,12 @@ class DanceEvolutionBake(bpy.types.PropertyGroup):
     rows: CollectionProperty(type=DanceEvolutionBoneMapRow)
     row_index: IntProperty(name="Row", default=0, min=0)
     pose_properties: CollectionProperty(type=DanceEvolutionBoneMapProperty)
+    root_bone: StringProperty(name="Root Bone", description="The bone that carries the dance's root motion "
+                              "(location keys); empty: the bone of the hips channels")
+    left_foot: StringProperty(name="Left Sole", description="Bones (comma-separated) whose ends are the left "
+                              "foot's sole; 'bone > other' for a bone a constraint makes follow another; "
+                              "empty: the bone of foot.L's channel")
+    right_foot: StringProperty(name="Right Sole", description="The same for the right foot")
     map_path: StringProperty(name="Map File", subtype='FILE_PATH', description="Bone map JSON file")
 
     action_name: StringProperty(name="Action", default="Dance", description="Name of the baked Action")
@@ -97,6 +104,13 @@ class DanceEvolutionBake(bpy.types.PropertyGroup):
                                                  "Z (a character turned in the scene)")])
     push_to_nla: BoolProperty(name="Push to NLA", default=False,
                               description="Put the Action on a new NLA track instead of leaving it active")
+    root_motion: EnumProperty(
+        name="Root Motion", default='AS_BRED',
+        description="Location keys on the map's root bone that put the dance on the floor, feet planted",
+        items=[('AS_BRED', "As Bred", "As the dancer's population dances: on for populations made with "
+                                      "grounding, off for older ones"),
+               ('ON', "On", "Always put the dance on the floor"),
+               ('OFF', "Off (In Place)", "Rotations only: the root stays where it is (in-place animation)")])
 
 
 def register():

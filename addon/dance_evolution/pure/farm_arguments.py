@@ -2,7 +2,7 @@
 no scene, and the arguments after Blender's own "--".
 
 parse(argv) -> argparse.Namespace, or UsageError (exit code 2) saying what is wrong; --frames A:B
-becomes (A, B), --facing "object" becomes "OBJECT" (else degrees).
+becomes (A, B), --facing "object" becomes "OBJECT" (else degrees), --root-motion auto|on|off stays a word.
 """
 
 import argparse
@@ -10,6 +10,9 @@ import sys
 
 PROGRAM = "dancevo-farm"
 PREVIEW_SECONDS = 4.0  # a Workbench frame costs about 0.3 s: preview a stretch, not the song
+
+
+ROOT_MOTION = ("auto", "on", "off")
 
 
 class UsageError(Exception):
@@ -35,6 +38,9 @@ def parser():
     p.add_argument("--facing", type=_facing, default=0.0,
                    help="where the armature faces: degrees counter-clockwise about +Z from -Y (90 = +X), "
                         "or 'object' for its object's Z rotation (default 0: -Y, Blender's front view)")
+    p.add_argument("--root-motion", dest="root_motion", choices=ROOT_MOTION, default="auto",
+                   help="location keys on the map's root bone that put the dance on the floor: auto (as the "
+                        "dancer was bred), on, or off (in place)")
     p.add_argument("--nla", action="store_true", help="push the Action to the armature's NLA")
     p.add_argument("--blend", help="write the .blend with the Action here")
     p.add_argument("--glb", help="write a glTF binary of the armature and its skinned meshes")

@@ -5,8 +5,9 @@ Public API:
 - build_dancers(channel_map, collection, count=5, spacing=1.5) -> [armature objects]
 - find_dancers(count=5) -> [armature object or None]; is_dancer(obj); matches_map(rig, channel_map)
 - remove_dancer(rig)
-- keying.write_dances(rigs, degrees (rigs, frames, channels), channel_map) -> ["rebuilt"|"overwritten"]
-- keying.write_dance(rig, degrees (frames, channels), channel_map)
+- keying.write_dances(rigs, degrees (rigs, frames, channels), channel_map, locations=None, root_bone=None)
+  -> ["rebuilt"|"overwritten"]   (locations (rigs, frames, 3): the root bone's, from grounding/)
+- keying.write_dance(rig, degrees (frames, channels), channel_map, location=None, root_bone=None)
 - keying.read_keys(rig, channel_map=None, with_frames=False) -> degrees (frames, channels)
 """
 

@@ -6,6 +6,10 @@ scene frame 1 + f (frame 1 is time 0, see scene/song.py). Channel j drives
 `pose.bones[bone].rotation_euler[axis]` of the channel map's channel j, in radians, LINEAR
 interpolation (the dance is sampled at every frame).
 
+A grounded dance (grounding/) also keys the root bone's location, (frames, 3) in its rest axes: three
+more F-curves after the channels'; a dance without root motion has none and leaves that bone at its rest
+place.
+
 One Action per rig ("Dancer N Dance"), one F-curve per channel, grouped by bone. Two paths:
 - rebuild (first write, or a different frame count / channel layout): keys.write, new F-curves;
 - overwrite (a re-breed over the same song): the keys already exist, so keys.overwrite replaces only
@@ -58,10 +62,22 @@ def channel_keys(channel_map):
     return [keys.euler_channel(bone, axis) for bone, axis in channels.channel_targets(channel_map)]
 
 
-def write_dance(rig, degrees, channel_map):
-    """Key one rig with `degrees` (frames, channels). Returns REBUILT or OVERWRITTEN."""
+def _with_root_motion(targets, radians, location, root_bone):
+    """The channels and values, with the root bone's location curves after the rotations'."""
+    if location is None:
+        return targets, radians
+    location = np.asarray(location, dtype=np.float64)
+    if location.shape != (radians.shape[0], 3) or not np.all(np.isfinite(location)):
+        raise ValueError(f"root motion must be finite, of shape ({radians.shape[0]}, 3), not {location.shape}")
+    return targets + keys.location_channels(root_bone), np.concatenate([radians, location], axis=1)
+
+
+def write_dance(rig, degrees, channel_map, location=None, root_bone=None):
+    """Key one rig with `degrees` (frames, channels) and, when given, the root bone's `location` (frames,
+    3). Returns REBUILT or OVERWRITTEN."""
     targets = channel_keys(channel_map)
     radians = np.radians(validated_dance(degrees, len(targets)))
+    targets, radians = _with_root_motion(targets, radians, location, root_bone)
     frames = np.arange(1, radians.shape[0] + 1)
     action = _dance_action(rig)
     fcurves = keys.find(action, rig, targets, len(frames))
@@ -72,19 +88,26 @@ def write_dance(rig, degrees, channel_map):
         compat.clear_fcurves(action, rig)
         keys.write(action, rig, targets, frames, radians, keys.LINEAR)
         mode = REBUILT
+        if location is None:  # root motion gone with its curves: no bone stays where it last was
+            for pose_bone in rig.pose.bones:
+                pose_bone.location = (0.0, 0.0, 0.0)
     keys.changed(action, rig)
     return mode
 
 
-def write_dances(rigs, degrees, channel_map):
-    """Key several rigs: `degrees` has shape (len(rigs), frames, channels). Returns the modes."""
+def write_dances(rigs, degrees, channel_map, locations=None, root_bone=None):
+    """Key several rigs: `degrees` has shape (len(rigs), frames, channels), `locations` (len(rigs), frames,
+    3) or None. Returns the modes."""
     array = np.asarray(degrees, dtype=np.float64)
     if array.ndim != 3 or array.shape[0] != len(rigs):
         raise ValueError(f"dances must have shape ({len(rigs)}, frames, channels), not {array.shape}")
+    if locations is not None and (np.shape(locations)[:2] != array.shape[:2] or not root_bone):
+        raise ValueError(f"root motion must have shape ({len(rigs)}, {array.shape[1]}, 3) with its bone")
     for rig in rigs:  # check every rig before changing any
         if rig is None or rig.type != 'ARMATURE':
             raise ValueError(f"not a dancer rig: {rig!r}")
-    modes = [write_dance(rig, array[i], channel_map) for i, rig in enumerate(rigs)]
+    modes = [write_dance(rig, array[i], channel_map, None if locations is None else locations[i], root_bone)
+             for i, rig in enumerate(rigs)]
     return modes
 
 

@@ -1,6 +1,7 @@
 """Breeding and starting: the steps that change the population, in the order that keeps the scene
 whole when one fails (hear first, store last)."""
 
+from .. import grounding
 from .. import scene as dance_scene
 from . import live, performing, songs, storage
 from .hearing import heard_song
@@ -46,3 +47,4 @@ def forget():
     live.forget()
     performing.forget()
     songs.forget()
+    grounding.bodies.forget()

@@ -1,9 +1,10 @@
-"""Performing: the core's choreographer dances the current generation over the whole song, and the
-five rigs' keys are overwritten in place (rigs/keying.py). The performance buffer is reused."""
+"""Performing: the core's choreographer dances the current generation over the whole song, the core puts
+the dances on the floor when the population is grounded (grounding/), and the five rigs' keys are
+overwritten in place (rigs/keying.py). The performance buffer is reused."""
 
 import json
 
-from .. import core, rigs
+from .. import core, grounding, rigs
 from .. import scene as dance_scene
 from .hearing import heard_song
 from .live import require
@@ -48,7 +49,11 @@ def perform_and_key(scene, population=None, song=None):
     if buffer is None:
         _buffers.clear()  # one song at a time: do not hoard buffers of other lengths
         _buffers[shape] = degrees
-    rigs.write_dances(dancers(scene), degrees, channel_map())
+    dancer_rigs = dancers(scene)
+    root_bone, locations = None, None
+    if grounding.grounding_wanted(population):
+        root_bone, locations = grounding.dancers_root_motion(dancer_rigs, degrees, fps)
+    rigs.write_dances(dancer_rigs, degrees, channel_map(), locations, root_bone)
     frames = shape[1]
     if (scene.frame_start, scene.frame_end) != (1, frames):
         scene.frame_start, scene.frame_end = 1, frames
