@@ -62,26 +62,35 @@ std::vector<grounding::BodyPoint> body_points(const grounding::RestSkeleton& ske
   return result;
 }
 
-py::array_t<double> ground(const grounding::Grounder& grounder, Doubles degrees, double fps) {
+// (planted dance, locations): the same shape as `degrees` and its frames x 3.
+py::tuple ground(const grounding::Grounder& grounder, Doubles degrees, double fps) {
   if (degrees.ndim() == 2) {
     require_shape(degrees, {-1, 34}, "degrees");
+    py::array_t<double> planted({degrees.shape(0), py::ssize_t{34}});
     py::array_t<double> out({degrees.shape(0), py::ssize_t{3}});
     std::span<const double> in(degrees.data(), static_cast<std::size_t>(degrees.size()));
+    std::span<double> angles(planted.mutable_data(), static_cast<std::size_t>(planted.size()));
     std::span<double> location(out.mutable_data(), static_cast<std::size_t>(out.size()));
-    py::gil_scoped_release release;
-    grounder.ground_into(in, fps, location);
-    return out;
+    {
+      py::gil_scoped_release release;
+      grounder.ground_into(in, fps, angles, location);
+    }
+    return py::make_tuple(planted, out);
   }
   require_shape(degrees, {-1, -1, 34}, "degrees");
   const py::ssize_t dances = degrees.shape(0), frames = degrees.shape(1);
+  py::array_t<double> planted({dances, frames, py::ssize_t{34}});
   py::array_t<double> out({dances, frames, py::ssize_t{3}});
   std::vector<std::span<const double>> spans;
   for (py::ssize_t d = 0; d < dances; ++d)
     spans.emplace_back(degrees.data() + d * frames * 34, static_cast<std::size_t>(frames * 34));
+  std::span<double> angles(planted.mutable_data(), static_cast<std::size_t>(planted.size()));
   std::span<double> locations(out.mutable_data(), static_cast<std::size_t>(out.size()));
-  py::gil_scoped_release release;
-  grounding::ground_all_into(grounder, spans, fps, locations);
-  return out;
+  {
+    py::gil_scoped_release release;
+    grounding::ground_all_into(grounder, spans, fps, angles, locations);
+  }
+  return py::make_tuple(planted, out);
 }
 
 py::dict root_motion_of(const std::string& text, const std::string& source) {
@@ -115,7 +124,8 @@ py::dict figures_dict(const grounding::FloorFigures& f) {
 }  // namespace
 
 void bind_grounding(py::module_& m) {
-  py::class_<grounding::Grounder>(m, "Grounder", R"doc(Root motion that puts a rig's dances on the floor.
+  py::class_<grounding::Grounder>(m, "Grounder",
+                                  R"doc(Root motion that puts a rig's dances on the floor.
 
 Made once per rig (for_dancers, for_rig); ground() then takes any dance of it.
 The method: cpp/grounding/GROUNDING.md.)doc")
@@ -126,7 +136,8 @@ The method: cpp/grounding/GROUNDING.md.)doc")
             auto skeleton = grounding::dancer_skeleton(body);
             auto surface = body_points(skeleton, points, point_bones, "<the dancers' body>");
             return grounding::Grounder(
-                body, motion::parse_bone_map(motion::bone_map_preset_json("dancer"), "dancer", body),
+                body,
+                motion::parse_bone_map(motion::bone_map_preset_json("dancer"), "dancer", body),
                 std::move(skeleton), std::move(surface), floor, "<the dancers' body>");
           },
           py::arg("points"), py::arg("point_bones"), py::arg("floor") = 0.0,
@@ -179,10 +190,11 @@ are the ends of the map's sole bones; the floor is their rest height.)doc")
           "floor", [](const grounding::Grounder& g) { return g.body().floor(); },
           "The floor's height (metres, world).")
       .def("ground", &ground, py::arg("degrees"), py::arg("fps"),
-           R"doc(The root bone's pose location at every frame of one dance (frames, 34)
-or of several (dances, frames, 34), as float64 (frames, 3) or (dances, frames,
-3): its rest axes, the armature's units. GIL released; dances spread over the
-cores.)doc");
+           R"doc((planted, location) for one dance (frames, 34) or several (dances,
+frames, 34): the dance with its feet planted (the legs changed while a foot is
+on the floor), the same shape, and the root bone's pose location at every
+frame, float64 (frames, 3) or (dances, frames, 3), in its rest axes and the
+armature's units. GIL released; dances spread over the cores.)doc");
 
   py::class_<grounding::FloorMeter>(m, "FloorMeter",
                                     "The floor figures of a body, measured frame by frame.")
@@ -203,7 +215,8 @@ cores.)doc");
           py::arg("points"), py::arg("root") = py::none(),
           "One frame: points (n, 3) in the world, the root's position (3,) or None.")
       .def(
-          "figures", [](const grounding::FloorMeter& meter) { return figures_dict(meter.figures()); },
+          "figures",
+          [](const grounding::FloorMeter& meter) { return figures_dict(meter.figures()); },
           R"doc({frames, on_floor (share of frames whose lowest point is within the band),
 median_height, deepest, highest (metres), median_slide (m/s), slide_samples,
 largest_root_step (m), largest_speed_change (m/s)}.)doc");

@@ -9,6 +9,7 @@ dancevo_library(grounding
   contacts.cpp
   support.cpp
   envelope.cpp
+  planted_legs.cpp
   grounder.cpp
   ground_figures.cpp)
 find_package(Threads REQUIRED)  # ground_all_into spreads dances over the cores

@@ -47,38 +47,6 @@ std::size_t checked_frames(std::span<const double> degrees, double fps) {
   return degrees.size() / motion::kChannelCount;
 }
 
-// The horizontal path: the wanted moves with their changes bounded, plus the
-// pull home (GROUNDING.md, "Across the floor"). Per frame, x then y.
-std::vector<double> horizontal_path(const std::vector<double>& wanted, double fps,
-                                    const GroundingParameters& p) {
-  const std::size_t frames = wanted.size() / 2;
-  std::vector<double> moves(wanted.size());
-  limit_changes(wanted, 2, p.max_horizontal_acceleration / (fps * fps), moves);
-  std::vector<double> path(wanted.size(), 0.0);
-  const double fastest = p.max_pull_speed / fps;
-  const double pull_change = p.pull_acceleration / (fps * fps);
-  const double rate = 1.0 / (p.pull_seconds * fps);
-  double x = 0.0, y = 0.0, ux = 0.0, uy = 0.0;
-  for (std::size_t f = 1; f < frames; ++f) {
-    const double away = std::hypot(x, y);
-    double want_x = 0.0, want_y = 0.0;
-    if (away > p.lane_radius) {
-      const double speed = std::min(fastest, (away - p.lane_radius) * rate);
-      want_x = -x / away * speed;
-      want_y = -y / away * speed;
-    }
-    const double cx = want_x - ux, cy = want_y - uy, change = std::hypot(cx, cy);
-    const double keep = change > pull_change ? pull_change / change : 1.0;
-    ux += keep * cx;
-    uy += keep * cy;
-    x += moves[2 * f] + ux;
-    y += moves[2 * f + 1] + uy;
-    path[2 * f] = x;
-    path[2 * f + 1] = y;
-  }
-  return path;
-}
-
 }  // namespace
 
 Grounder::Grounder(const motion::ChannelMap& body, const motion::BoneMap& map,
@@ -86,10 +54,15 @@ Grounder::Grounder(const motion::ChannelMap& body, const motion::BoneMap& map,
                    std::optional<double> floor, const std::filesystem::path& source,
                    double facing_degrees, GroundingParameters parameters)
     : body_(body, map, std::move(skeleton), std::move(points), floor, source, facing_degrees),
-      parameters_(checked(parameters, source)) {}
+      parameters_(checked(parameters, source)),
+      planter_(body) {}
 
-RootPath Grounder::ground(std::span<const double> degrees, double fps) const {
-  const std::size_t frames = checked_frames(degrees, fps);
+RootPath Grounder::ground(std::span<const double> danced, double fps) const {
+  const std::size_t frames = checked_frames(danced, fps);
+  std::vector<double> planted;
+  if (parameters_.plant_feet) planted = planter_.plant(danced, fps, parameters_);
+  std::span<const double> degrees =
+      parameters_.plant_feet ? std::span<const double>(planted) : danced;
   const Contacts contacts = find_contacts(body_, degrees, parameters_);
   const Support support = find_support(contacts, fps, parameters_);
 
@@ -97,10 +70,15 @@ RootPath Grounder::ground(std::span<const double> degrees, double fps) const {
   std::vector<double> wanted_height(frames), height(frames);
   for (std::size_t f = 0; f < frames; ++f) wanted_height[f] = body_.floor() - contacts.lowest[f];
   bounded_bend_above(wanted_height, parameters_.max_vertical_acceleration / (fps * fps), height);
-  const std::vector<double> across = horizontal_path(support.wanted_move, fps, parameters_);
+  // With planted feet the hips stay above their spot (the held legs carry
+  // the steps); without, the root follows the supporting foot.
+  const std::vector<double> across = parameters_.plant_feet
+                                         ? std::vector<double>(2 * frames, 0.0)
+                                         : path_across(support.wanted_move, fps, parameters_);
 
   RootPath path;
   path.frames = frames;
+  path.degrees.assign(degrees.begin(), degrees.end());
   path.location.resize(3 * frames);
   path.translation.resize(3 * frames);
   path.support.assign(support.part.begin(), support.part.end());
@@ -126,19 +104,21 @@ RootPath Grounder::ground(std::span<const double> degrees, double fps) const {
   return path;
 }
 
-void Grounder::ground_into(std::span<const double> degrees, double fps,
+void Grounder::ground_into(std::span<const double> degrees, double fps, std::span<double> planted,
                            std::span<double> location) const {
   const std::size_t frames = checked_frames(degrees, fps);
-  if (location.size() != 3 * frames)
-    throw InputError(kMemory, "grounding: the location buffer holds " +
-                                  std::to_string(location.size()) + " values, expected " +
-                                  std::to_string(frames) + " frames x 3");
+  if (location.size() != 3 * frames || planted.size() != degrees.size())
+    throw InputError(kMemory, "grounding: the buffers hold " + std::to_string(planted.size()) +
+                                  " angles and " + std::to_string(location.size()) +
+                                  " locations, expected " + std::to_string(frames) +
+                                  " frames x 34 and x 3");
   const RootPath path = ground(degrees, fps);
   std::copy(path.location.begin(), path.location.end(), location.begin());
+  std::copy(path.degrees.begin(), path.degrees.end(), planted.begin());
 }
 
 void ground_all_into(const Grounder& grounder, std::span<const std::span<const double>> dances,
-                     double fps, std::span<double> locations) {
+                     double fps, std::span<double> planted, std::span<double> locations) {
   std::size_t frames = 0;
   for (std::size_t d = 0; d < dances.size(); ++d) {
     try {
@@ -150,18 +130,22 @@ void ground_all_into(const Grounder& grounder, std::span<const std::span<const d
       throw InputError(error.file(), "dance " + std::to_string(d) + ": " + error.problem());
     }
   }
-  if (locations.size() != dances.size() * frames * 3)
-    throw InputError(kMemory, "grounding: the location block holds " +
-                                  std::to_string(locations.size()) + " values, expected " +
-                                  std::to_string(dances.size()) + " dances x " +
-                                  std::to_string(frames) + " frames x 3");
+  if (locations.size() != dances.size() * frames * 3 ||
+      planted.size() != dances.size() * frames * motion::kChannelCount)
+    throw InputError(kMemory, "grounding: the blocks hold " + std::to_string(planted.size()) +
+                                  " angles and " + std::to_string(locations.size()) +
+                                  " locations, expected " + std::to_string(dances.size()) +
+                                  " dances x " + std::to_string(frames) + " frames x 34 and x 3");
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_lock;
   const auto work = [&]() noexcept {
     for (std::size_t d = next++; d < dances.size(); d = next++) {
       try {
-        grounder.ground_into(dances[d], fps, locations.subspan(d * frames * 3, frames * 3));
+        grounder.ground_into(
+            dances[d], fps,
+            planted.subspan(d * frames * motion::kChannelCount, frames * motion::kChannelCount),
+            locations.subspan(d * frames * 3, frames * 3));
       } catch (...) {
         const std::lock_guard lock(failure_lock);
         if (!failure) failure = std::current_exception();

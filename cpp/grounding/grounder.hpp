@@ -12,6 +12,7 @@
 
 #include "grounding/body.hpp"
 #include "grounding/parameters.hpp"
+#include "grounding/planted_legs.hpp"
 #include "grounding/rest_skeleton.hpp"
 #include "motion/bone_map.hpp"
 #include "motion/channel_map.hpp"
@@ -20,6 +21,9 @@ namespace dancevo::grounding {
 
 struct RootPath {
   std::size_t frames = 0;
+  // frames x 34: the dance with its feet planted (the legs changed while a
+  // foot is on the floor; the given dance when plant_feet is off).
+  std::vector<double> degrees;
   // frames x 3: the root bone's pose-bone location (its own rest axes, the
   // armature's units), what the keys hold.
   std::vector<double> location;
@@ -50,18 +54,22 @@ class Grounder {
   // that is not a positive number.
   RootPath ground(std::span<const double> degrees, double fps) const;
 
-  // Only the locations, into caller memory of frames x 3 values.
-  void ground_into(std::span<const double> degrees, double fps, std::span<double> location) const;
+  // The planted dance (frames x 34, may be `degrees` itself) and the
+  // locations (frames x 3), into caller memory.
+  void ground_into(std::span<const double> degrees, double fps, std::span<double> planted,
+                   std::span<double> location) const;
 
  private:
   Body body_;
   GroundingParameters parameters_;
+  LegPlanter planter_;
 };
 
-// Several dances of the same rig (e.g. the five dancers), one location block
-// of dances x frames x 3 values, spread over the cores. Every dance is checked
-// before any work starts.
+// Several dances of the same rig (e.g. the five dancers): planted dances into
+// `planted` (dances x frames x 34), locations into `locations` (dances x
+// frames x 3), spread over the cores. Every dance is checked before any work
+// starts.
 void ground_all_into(const Grounder& grounder, std::span<const std::span<const double>> dances,
-                     double fps, std::span<double> locations);
+                     double fps, std::span<double> planted, std::span<double> locations);
 
 }  // namespace dancevo::grounding

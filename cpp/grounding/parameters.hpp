@@ -25,13 +25,26 @@ struct GroundingParameters {
   // (across the floor) m/s from one frame to the next, 0.45 m/s in all.
   double max_vertical_acceleration = 9.0;
   double max_horizontal_acceleration = 8.5;
-  // The pull home: none within `lane_radius` of the dancer's own spot; beyond
-  // it, back at (distance - lane_radius) / pull_seconds, at most
+  // Without planted feet, the root follows the supporting foot across the
+  // floor, and is pulled home: not within `lane_radius` of the dancer's own
+  // spot; beyond it, back at (distance - lane_radius) / pull_seconds, at most
   // max_pull_speed, changing by at most pull_acceleration.
   double lane_radius = 0.15;
   double pull_seconds = 4.0;
   double max_pull_speed = 0.04;
   double pull_acceleration = 0.5;
+  // Planted feet: while a foot is on the floor (within contact_band of the
+  // lowest point, for at least shortest_stance_seconds), its leg holds it
+  // where it landed, the hips staying above their spot; the hold comes in
+  // over plant_in_seconds and lets go over plant_out_seconds after the foot
+  // leaves. Off: the dance's own legs, the root following the supporting foot.
+  bool plant_feet = true;
+  double shortest_stance_seconds = 0.1;
+  double plant_in_seconds = 0.05;
+  double plant_out_seconds = 0.12;
+  // The hips stay low enough that a held leg reaches its plant at this share
+  // of its full length (a little bend left at the knee).
+  double planted_reach = 0.995;
 
   friend bool operator==(const GroundingParameters&, const GroundingParameters&) = default;
 };

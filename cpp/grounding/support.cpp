@@ -1,5 +1,7 @@
 #include "grounding/support.hpp"
 
+#include "grounding/envelope.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -80,6 +82,36 @@ Support find_support(const Contacts& contacts, double fps, const GroundingParame
     }
   }
   return support;
+}
+
+std::vector<double> path_across(const std::vector<double>& wanted, double fps,
+                                const GroundingParameters& p) {
+  const std::size_t frames = wanted.size() / 2;
+  std::vector<double> moves(wanted.size());
+  limit_changes(wanted, 2, p.max_horizontal_acceleration / (fps * fps), moves);
+  std::vector<double> path(wanted.size(), 0.0);
+  const double fastest = p.max_pull_speed / fps;
+  const double pull_change = p.pull_acceleration / (fps * fps);
+  const double rate = 1.0 / (p.pull_seconds * fps);
+  double x = 0.0, y = 0.0, ux = 0.0, uy = 0.0;
+  for (std::size_t f = 1; f < frames; ++f) {
+    const double away = std::hypot(x, y);
+    double want_x = 0.0, want_y = 0.0;
+    if (away > p.lane_radius) {
+      const double speed = std::min(fastest, (away - p.lane_radius) * rate);
+      want_x = -x / away * speed;
+      want_y = -y / away * speed;
+    }
+    const double cx = want_x - ux, cy = want_y - uy, change = std::hypot(cx, cy);
+    const double keep = change > pull_change ? pull_change / change : 1.0;
+    ux += keep * cx;
+    uy += keep * cy;
+    x += moves[2 * f] + ux;
+    y += moves[2 * f + 1] + uy;
+    path[2 * f] = x;
+    path[2 * f + 1] = y;
+  }
+  return path;
 }
 
 }  // namespace dancevo::grounding

@@ -26,4 +26,11 @@ struct Support {
 // band. A change of support blends the patches' moves over handover_seconds.
 Support find_support(const Contacts& contacts, double fps, const GroundingParameters& parameters);
 
+// The root's path across the floor (per frame, x then y, metres from its own
+// spot): the wanted moves with their changes bounded by
+// max_horizontal_acceleration, plus the pull home (GROUNDING.md, "Across the
+// floor").
+std::vector<double> path_across(const std::vector<double>& wanted_move, double fps,
+                                const GroundingParameters& parameters);
+
 }  // namespace dancevo::grounding

@@ -67,14 +67,17 @@ inline double swing(std::size_t f, double period) {
 }
 
 // Every point of a grounded dance in the world, frame by frame (frames x points x 3).
+// The dance posed is the planted one, path.degrees; `degrees` only checks that
+// the path is this dance's.
 inline std::vector<double> grounded_points(const Grounder& grounder,
                                            const std::vector<double>& degrees,
                                            const RootPath& path) {
+  if (path.degrees.size() != degrees.size()) throw std::invalid_argument("not this dance's path");
   const std::size_t points = grounder.body().point_count();
   std::vector<double> out(path.frames * points * 3);
   Body::Pose pose;
   for (std::size_t f = 0; f < path.frames; ++f) {
-    grounder.body().pose(degrees.data() + f * motion::kChannelCount, pose);
+    grounder.body().pose(path.degrees.data() + f * motion::kChannelCount, pose);
     const Vec3 move{path.translation[3 * f], path.translation[3 * f + 1],
                     path.translation[3 * f + 2]};
     grounder.body().world_points(pose, move,

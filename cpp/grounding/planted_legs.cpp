@@ -1,0 +1,302 @@
+#include "grounding/planted_legs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "common/errors.hpp"
+#include "grounding/contacts.hpp"
+#include "grounding/envelope.hpp"
+#include "motion/bone_map_presets.hpp"
+#include "motion/retarget.hpp"
+#include "motion/retarget_math.hpp"
+
+namespace dancevo::grounding {
+
+namespace {
+
+namespace rotation = motion::rotation;
+using motion::Quaternion;
+
+constexpr double kDegrees = 180.0 / std::numbers::pi;
+const char* const kSource = "<channel map>";
+
+Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 plus(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double length(const Vec3& v) { return std::sqrt(dot(v, v)); }
+Vec3 scaled(const Vec3& v, double s) { return {v[0] * s, v[1] * s, v[2] * s}; }
+
+// The turn about unit axis `axis` by `radians`.
+Quaternion about(const Vec3& axis, double radians) {
+  const double s = std::sin(0.5 * radians);
+  return {std::cos(0.5 * radians), s * axis[0], s * axis[1], s * axis[2]};
+}
+
+// The signed angle about unit `axis` from a to b, both seen across the axis
+// (0 when either lies along it).
+double angle_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
+  const Vec3 pa = minus(a, scaled(axis, dot(a, axis))), pb = minus(b, scaled(axis, dot(b, axis)));
+  if (length(pa) < 1e-9 || length(pb) < 1e-9) return 0.0;
+  return std::atan2(dot(axis, cross(pa, pb)), dot(pa, pb));
+}
+
+// A bone's turn about its rest X by `radians` (its pitch), in world axes.
+Quaternion pitch_turn(const Quaternion& rest, double radians) {
+  return about(rotation::rotate(rest, {1.0, 0.0, 0.0}), radians);
+}
+
+std::size_t channel(const motion::ChannelMap& body, const std::string& name) {
+  const auto found = body.channel_index(name);
+  if (!found) throw InputError(kSource, "planted feet need the channel \"" + name + "\"");
+  return *found;
+}
+
+motion::BoneMap dancer_map(const motion::ChannelMap& body) {
+  return motion::parse_bone_map(motion::bone_map_preset_json("dancer"), "dancer", body);
+}
+
+// Stance runs of one foot: frames where it is within the band of the body's
+// lowest point, runs shorter than `shortest` dropped and gaps shorter than
+// `gap` closed (a foot lifting for an instant keeps its plant).
+std::vector<std::pair<std::size_t, std::size_t>> stances(const Contacts& c, std::size_t foot,
+                                                         double band, std::size_t shortest,
+                                                         std::size_t gap) {
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  for (std::size_t f = 0; f < c.frames;) {
+    if (c.part_lowest[foot][f] - c.lowest[f] > band) {
+      ++f;
+      continue;
+    }
+    std::size_t end = f;
+    while (end + 1 < c.frames && c.part_lowest[foot][end + 1] - c.lowest[end + 1] <= band) ++end;
+    if (!runs.empty() && f - runs.back().second <= gap)
+      runs.back().second = end;
+    else
+      runs.emplace_back(f, end);
+    f = end + 1;
+  }
+  std::erase_if(runs, [&](const auto& run) { return run.second - run.first + 1 < shortest; });
+  return runs;
+}
+
+}  // namespace
+
+LegPlanter::LegPlanter(const motion::ChannelMap& body)
+    : map_(body),
+      body_(body, dancer_map(body), dancer_skeleton(body), {}, std::nullopt, kSource, 0.0) {
+  const std::vector<std::string> carriers = dancer_map(body).target_bones();
+  const auto carrier = [&](const std::string& name) {
+    const auto found = std::find(carriers.begin(), carriers.end(), name);
+    if (found == carriers.end())
+      throw InputError(kSource, "planted feet need the bone \"" + name + "\"");
+    return static_cast<std::size_t>(found - carriers.begin());
+  };
+  const auto bone = [&](const std::string& name) -> const motion::Bone& {
+    return body.bones[*body.bone_index(name)];
+  };
+  for (std::size_t side = 0; side < 2; ++side) {
+    const std::string s = side == 0 ? ".L" : ".R";
+    Leg& leg = legs_[side];
+    leg.hips = carrier(std::string(motion::kDancerRootBone));
+    leg.thigh = carrier("thigh" + s);
+    leg.shin = carrier("shin" + s);
+    leg.foot = carrier("foot" + s);
+    leg.thigh_pitch = channel(body, "thigh" + s + ".pitch");
+    leg.thigh_heading = channel(body, "thigh" + s + ".heading");
+    leg.thigh_roll = channel(body, "thigh" + s + ".roll");
+    leg.shin_pitch = channel(body, "shin" + s + ".pitch");
+    leg.foot_pitch = channel(body, "foot" + s + ".pitch");
+    const motion::Bone &thigh = bone("thigh" + s), &shin = bone("shin" + s),
+                       &foot = bone("foot" + s);
+    leg.thigh_rest = motion::dancer_bone_rest(thigh);
+    leg.shin_rest = motion::dancer_bone_rest(shin);
+    leg.foot_rest = motion::dancer_bone_rest(foot);
+    leg.thigh_to_shin = minus(shin.head, thigh.head);
+    leg.shin_to_foot = minus(foot.head, shin.head);
+    leg.foot_along = minus(foot.tail, foot.head);
+    leg.thigh_length = length(leg.thigh_to_shin);
+    leg.shin_length = length(leg.shin_to_foot);
+  }
+}
+
+std::vector<LegPlanter::LegFrame> LegPlanter::leg_frames(std::span<const double> degrees) const {
+  std::vector<LegFrame> frames(degrees.size() / motion::kChannelCount);
+  Body::Pose pose;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    body_.pose(degrees.data() + f * motion::kChannelCount, pose);
+    LegFrame& frame = frames[f];
+    frame.hips = pose.turns[legs_[0].hips];
+    for (std::size_t side = 0; side < 2; ++side) {
+      frame.thigh[side] = pose.turns[legs_[side].thigh];
+      frame.foot[side] = pose.turns[legs_[side].foot];
+      frame.hip[side] = pose.heads[legs_[side].thigh];
+      frame.ankle[side] = pose.heads[legs_[side].foot];
+    }
+  }
+  return frames;
+}
+
+std::vector<double> LegPlanter::plant(std::span<const double> degrees, double fps,
+                                      const GroundingParameters& p) const {
+  const std::vector<LegFrame> danced = leg_frames(degrees);
+  // Twice: the second pass finds the stances on the first's planted dance,
+  // where the feet that are held no longer dance under the floor.
+  const std::vector<double> first = plant_once(degrees, danced, degrees, fps, p);
+  return plant_once(degrees, danced, first, fps, p);
+}
+
+std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
+                                           const std::vector<LegFrame>& danced,
+                                           std::span<const double> seen, double fps,
+                                           const GroundingParameters& p) const {
+  std::vector<double> out(degrees.begin(), degrees.end());
+  const Contacts contacts = find_contacts(body_, seen, p);
+  const std::size_t frames = contacts.frames;
+  if (frames == 0) return out;
+  const auto count = [&](double seconds) {
+    return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(seconds * fps)));
+  };
+  const std::size_t ease_in = count(p.plant_in_seconds), ease_out = count(p.plant_out_seconds);
+  // The hips stay above their spot across the floor (the held legs carry the
+  // steps); only their height moves.
+  const auto shifted = [](const Vec3& v, std::size_t, double up) {
+    return Vec3{v[0], v[1], v[2] + up};
+  };
+
+  // Every foot's plants (where it came down, its lowest end on the floor, its
+  // direction kept) and how firmly it is held at each frame.
+  struct Plant {
+    Vec3 ankle{}, pointing{};
+  };
+  std::array<std::vector<double>, 2> weight{std::vector<double>(frames, 0.0),
+                                            std::vector<double>(frames, 0.0)};
+  std::array<std::vector<Plant>, 2> plant_of{std::vector<Plant>(frames),
+                                             std::vector<Plant>(frames)};
+  for (std::size_t side = 0; side < 2; ++side) {
+    const Leg& leg = legs_[side];
+    const auto runs =
+        stances(contacts, side, p.contact_band, count(p.shortest_stance_seconds), ease_out);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const auto [first, last] = runs[r];
+      const Vec3 ankle = shifted(danced[first].ankle[side], first, 0.0);
+      const Vec3 toe = plus(ankle, rotation::rotate(danced[first].foot[side], leg.foot_along));
+      const Plant plant{{ankle[0], ankle[1], body_.floor() + ankle[2] - std::min(ankle[2], toe[2])},
+                        rotation::rotate(danced[first].foot[side],
+                                         scaled(leg.foot_along, 1.0 / length(leg.foot_along)))};
+      const std::size_t end = std::min(frames, last + 1 + ease_out);
+      const std::size_t stop = r + 1 < runs.size() ? std::min(end, runs[r + 1].first) : end;
+      for (std::size_t f = first; f < stop; ++f) {
+        // Held from the start when the dance starts on that foot; else eased in.
+        const double in =
+            first == 0
+                ? 1.0
+                : std::min(1.0, static_cast<double>(f - first + 1) / static_cast<double>(ease_in));
+        weight[side][f] =
+            f <= last ? in
+                      : 1.0 - static_cast<double>(f - last) / static_cast<double>(ease_out + 1);
+        plant_of[side][f] = plant;
+      }
+    }
+  }
+
+  // The hips' height: as danced (the lowest point on the floor) where the
+  // held legs reach their plants from there, lower where they would not,
+  // never so low that a foot not held goes into the floor; then its velocity
+  // kept from jumping (GROUNDING.md, "Planted feet").
+  std::vector<double> wanted(frames), height(frames);
+  for (std::size_t f = 0; f < frames; ++f) wanted[f] = body_.floor() - contacts.lowest[f];
+  bounded_bend_above(wanted, p.max_vertical_acceleration / (fps * fps), height);
+  std::vector<double> capped(frames);
+  for (std::size_t f = 0; f < frames; ++f) {
+    double highest = INFINITY, lowest = -INFINITY;
+    for (std::size_t side = 0; side < 2; ++side) {
+      const Leg& leg = legs_[side];
+      if (weight[side][f] >= 0.5) {
+        const Vec3 hip = shifted(danced[f].hip[side], f, 0.0);
+        const Vec3& ankle = plant_of[side][f].ankle;
+        const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
+        const double sideways = std::hypot(ankle[0] - hip[0], ankle[1] - hip[1]);
+        highest =
+            std::min(highest, ankle[2] - hip[2] +
+                                  std::sqrt(std::max(0.0, reach * reach - sideways * sideways)));
+      } else {
+        lowest = std::max(lowest, body_.floor() - contacts.part_lowest[side][f]);
+      }
+    }
+    capped[f] = std::max(lowest, std::min(height[f], highest));
+  }
+  bounded_bend_above(capped, p.max_vertical_acceleration / (fps * fps), height);
+
+  for (std::size_t side = 0; side < 2; ++side) {
+    const Leg& leg = legs_[side];
+    for (std::size_t f = 0; f < frames; ++f) {
+      if (weight[side][f] <= 0.0) continue;
+      const Vec3& planted = plant_of[side][f].ankle;
+      const Vec3& pointing = plant_of[side][f].pointing;
+      const double* row = degrees.data() + f * motion::kChannelCount;
+      const Vec3 hip = shifted(danced[f].hip[side], f, height[f]);
+      const Vec3 reach = minus(planted, hip);
+      const double distance = length(reach);
+      if (distance < 1e-6) continue;
+      const Vec3 toward = scaled(reach, 1.0 / distance);
+      // The knee from the distance (law of cosines), within its limits.
+      const double l1 = leg.thigh_length, l2 = leg.shin_length;
+      const auto& knee_channel = map_.channels[leg.shin_pitch];
+      const double cosine =
+          std::clamp((distance * distance - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
+      const double knee = std::clamp(std::acos(cosine) * kDegrees, knee_channel.min_degrees,
+                                     knee_channel.max_degrees);
+      // The danced leg with that knee, swung about the hip onto the plant,
+      // then twisted about the hip-to-plant line to keep the foot's direction.
+      const Quaternion& thigh = danced[f].thigh[side];
+      const Quaternion shin = rotation::multiply(thigh, pitch_turn(leg.shin_rest, knee / kDegrees));
+      const Vec3 ankle_now = plus(plus(hip, rotation::rotate(thigh, leg.thigh_to_shin)),
+                                  rotation::rotate(shin, leg.shin_to_foot));
+      const Vec3 from = minus(ankle_now, hip);
+      const Quaternion swing = rotation::between(scaled(from, 1.0 / length(from)), toward,
+                                                 rotation::rotate(thigh, {1.0, 0.0, 0.0}));
+      const double foot_danced = row[leg.foot_pitch] / kDegrees;
+      const Quaternion foot = rotation::multiply(shin, pitch_turn(leg.foot_rest, foot_danced));
+      const Vec3 swung_foot = rotation::rotate(
+          rotation::multiply(swing, foot), scaled(leg.foot_along, 1.0 / length(leg.foot_along)));
+      const Quaternion turn =
+          rotation::multiply(about(toward, angle_about(toward, swung_foot, pointing)), swing);
+      const Quaternion new_thigh = rotation::multiply(turn, thigh);
+      const Quaternion new_shin =
+          rotation::multiply(new_thigh, pitch_turn(leg.shin_rest, knee / kDegrees));
+      // The ankle brings the foot's direction back (about the foot's own pitch axis).
+      const Vec3 foot_axis =
+          rotation::rotate(new_shin, rotation::rotate(leg.foot_rest, {1.0, 0.0, 0.0}));
+      const Vec3 foot_rest_direction =
+          rotation::rotate(new_shin, scaled(leg.foot_along, 1.0 / length(leg.foot_along)));
+      const double foot_pitch = angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees;
+      // The thigh's angles: its turn relative to the hips, in its rest axes, as Euler YXZ.
+      const Quaternion local = rotation::multiply(
+          rotation::multiply(rotation::conjugate(leg.thigh_rest),
+                             rotation::multiply(rotation::conjugate(danced[f].hips), new_thigh)),
+          leg.thigh_rest);
+      std::array<std::size_t, 3> order{};
+      rotation::parse_order(map_.rotation_mode, order);
+      const Vec3 euler = rotation::euler_from_matrix(rotation::to_matrix(local), order);
+      const std::pair<std::size_t, double> solved[] = {{leg.thigh_pitch, euler[0] * kDegrees},
+                                                       {leg.thigh_heading, euler[1] * kDegrees},
+                                                       {leg.thigh_roll, euler[2] * kDegrees},
+                                                       {leg.shin_pitch, knee},
+                                                       {leg.foot_pitch, foot_pitch}};
+      double* target = out.data() + f * motion::kChannelCount;
+      for (const auto& [c, angle] : solved) {
+        const auto& limits = map_.channels[c];
+        const double clamped = std::clamp(angle, limits.min_degrees, limits.max_degrees);
+        target[c] = row[c] + weight[side][f] * (clamped - row[c]);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace dancevo::grounding

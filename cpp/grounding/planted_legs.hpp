@@ -1,0 +1,59 @@
+#pragma once
+// Planted feet (GROUNDING.md, "Planted feet"): while a foot is on the floor,
+// its leg's angles are changed so that the foot stays where it landed, the
+// hips above their own spot; off the floor the leg dances as danced. Done in
+// the dancer's own space (the channel map's legs), so the five dancers and
+// every rig a dance is baked onto get the same corrected dance.
+#include <array>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "grounding/body.hpp"
+#include "grounding/parameters.hpp"
+#include "motion/channel_map.hpp"
+
+namespace dancevo::grounding {
+
+class LegPlanter {
+ public:
+  // InputError("<channel map>", ...) when `body` lacks a leg of humanoid-34
+  // (thigh, shin and foot bones with their pitch channels, the thigh's heading
+  // and roll).
+  explicit LegPlanter(const motion::ChannelMap& body);
+
+  // degrees: frames x 34 at `fps`; returns the dance with the legs planted,
+  // for hips that stay above their spot across the floor (only their height
+  // moves).
+  std::vector<double> plant(std::span<const double> degrees, double fps,
+                            const GroundingParameters& parameters) const;
+
+ private:
+  // What the planting reads of the danced pose, posed once per frame.
+  struct LegFrame {
+    motion::Quaternion hips{};
+    std::array<motion::Quaternion, 2> thigh{}, foot{};
+    std::array<Vec3, 2> hip{}, ankle{};
+  };
+  std::vector<LegFrame> leg_frames(std::span<const double> degrees) const;
+
+  // One pass: the stances and the hips' height found on `seen`, the legs of
+  // `degrees` (posed in `frames`) planted by them.
+  std::vector<double> plant_once(std::span<const double> degrees,
+                                 const std::vector<LegFrame>& frames, std::span<const double> seen,
+                                 double fps, const GroundingParameters& parameters) const;
+
+  struct Leg {
+    std::size_t thigh = 0, shin = 0, foot = 0;  // carriers of body_ (the map's target bones)
+    std::size_t hips = 0;
+    std::size_t thigh_pitch = 0, thigh_heading = 0, thigh_roll = 0, shin_pitch = 0, foot_pitch = 0;
+    motion::Quaternion thigh_rest{}, shin_rest{}, foot_rest{};
+    Vec3 thigh_to_shin{}, shin_to_foot{}, foot_along{};  // rest offsets, metres
+    double thigh_length = 0.0, shin_length = 0.0;
+  };
+  const motion::ChannelMap& map_;
+  Body body_;  // the dancer's rig, its bone ends as the points
+  std::array<Leg, 2> legs_;
+};
+
+}  // namespace dancevo::grounding
