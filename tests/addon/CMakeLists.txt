@@ -44,6 +44,7 @@ dancevo_blender_test(blender_export test_export.py)
 dancevo_blender_test(blender_farm test_farm.py)
 dancevo_blender_test(blender_pictures test_pictures.py)
 dancevo_blender_test(blender_bad_inputs test_bad_inputs.py)
+dancevo_blender_test(blender_grounding test_grounding.py)
 
 # Tests that need a window (the panels, the modal breeding tool): Blender under
 # a virtual X server. Every tests/addon/test_window*.py is one such test.

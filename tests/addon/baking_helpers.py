@@ -37,6 +37,7 @@ MIXAMO_BONES = [  # name, parent, head, tail (world, Z up, facing -Y, T-pose), r
     ("LeftUpLeg", "Hips", (0.1, 0, 1.0), (0.1, 0, 0.55), 0.9),
     ("LeftLeg", "LeftUpLeg", (0.1, 0, 0.55), (0.1, 0.01, 0.1), -1.2),
     ("LeftFoot", "LeftLeg", (0.1, 0.01, 0.1), (0.1, -0.14, 0.02), 0.3),
+    ("LeftToeBase", "LeftFoot", (0.1, -0.14, 0.02), (0.1, -0.22, 0.02), 0.0),  # a sole bone of the preset
 ]
 DANCER_TO_MIXAMO = {"hips": "Hips", "spine": "Spine", "chest": "Spine2", "neck": "Neck", "head": "Head",
                     "upper_arm.L": "LeftArm", "forearm.L": "LeftForeArm", "hand.L": "LeftHand",

@@ -4,7 +4,8 @@ Order matters: everything is checked and every number is computed (the core reta
 call, and grounds them in another) before the first change to the scene, so a bad map, a missing bone or
 a bad option leaves the file exactly as it was.
 
-With grounded=True the dance goes on the floor (cpp/grounding/GROUNDING.md): the bone map's root-motion
+With grounded=True the dance goes on the floor (cpp/grounding/GROUNDING.md): its feet are planted (the
+legs' angles changed while a foot is on the floor) before it is retargeted, and the bone map's root-motion
 bone also gets location keys, computed on the target's own skeleton, at the same frames as its rotation
 (every frame, or every k-th; with simplify, within ROOT_SIMPLIFY_METRES).
 """
@@ -115,6 +116,11 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
     facing = facing_degrees(target, facing)
 
     _core = core.require()
+    root = None
+    if grounded:  # the feet planted and the root's path, on the target's own skeleton and facing
+        grounder = grounding.rig_grounder(target, bone_map, facing)
+        poses, location = grounder.ground(poses, fps)
+        root = (grounder.root_bone, location)
     names = maps.target_bones(bone_map)
     rests, ancestors = rest.rests_and_ancestors(target, names)
     quaternions = _core.retarget(json.dumps(bone_map), target.name, poses, rests, ancestors,
@@ -123,13 +129,9 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
     values = [_core.quaternions_to_mode(np.ascontiguousarray(quaternions[:, t]), mode)
               for t, mode in enumerate(modes)]
     subsets = _key_subsets(names, modes, values, len(frames), step, simplify_error_degrees)
-    root = None
-    if grounded:  # the grounding sees exactly the keyed pose: the same poses, rests and facing
-        grounder = grounding.rig_grounder(target, bone_map, facing)
-        location = grounder.ground(poses, fps)
-        root = (grounder.root_bone, location,
-                _root_keys(location, timing.stepped(len(frames), step), simplify_error_degrees,
-                           grounding.skeletons.armature_scale(target)))
+    if root is not None:
+        root = root + (_root_keys(root[1], timing.stepped(len(frames), step), simplify_error_degrees,
+                                  grounding.skeletons.armature_scale(target)),)
     if push_to_nla and target.animation_data is not None and \
             any(track.name == action_name for track in target.animation_data.nla_tracks):
         raise ValueError(f"{target.name}: an NLA track named {action_name!r} already exists")

@@ -41,12 +41,14 @@ def _grounder(rig):
 
 
 def dancers_root_motion(dancer_rigs, degrees, fps):
-    """(root bone name, locations (dancers, frames, 3)) that put `degrees` (dancers, frames, 34) on the
-    floor, the rigs' origin being the floor (rigs.dancer_location)."""
+    """(root bone name, planted (dancers, frames, 34), locations (dancers, frames, 3)) that put `degrees`
+    (dancers, frames, 34) on the floor, the rigs' origin being the floor (rigs.dancer_location): the
+    dances with their feet planted and the root bone's location keys."""
     if not dancer_rigs or any(not rigs.is_dancer(rig) for rig in dancer_rigs):
         raise ValueError("root motion for the dancers needs the dancer rigs")
     grounder = _grounder(dancer_rigs[0])
-    return grounder.root_bone, grounder.ground(np.ascontiguousarray(degrees, dtype=np.float64), fps)
+    planted, locations = grounder.ground(np.ascontiguousarray(degrees, dtype=np.float64), fps)
+    return grounder.root_bone, planted, locations
 
 
 def forget():

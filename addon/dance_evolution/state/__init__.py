@@ -16,7 +16,8 @@ Public API (dancers are 0..4 here, as in _core):
 - require(scene) -> _core.Population, or raises StateProblem
 - heard_song(scene, population=None, progress=None) -> _core.Song (raises songs.SongProblem)
 - perform_and_key(scene, population=None, song=None) -> degrees (5, frames, 34): re-key the five rigs from
-  the current generation. The array is the performance buffer, reused by the next call: copy it to keep.
+  the current generation (grounded populations: feet planted, root motion on the hips, grounding/). The
+  array may be the performance buffer, reused by the next call: copy it to keep.
 - breed(scene, change) -> change(population)'s result: hear, change, perform, key, store
 - start(scene, population, song, song_path) : make the scene for a new population and store it
 - store(scene, population); hearing_from_settings(settings); channel_map(); dancers(scene); forget()

@@ -36,7 +36,8 @@ def dancers(scene):
 
 
 def perform_and_key(scene, population=None, song=None):
-    """Perform the current generation over the whole song and overwrite the five rigs' keys."""
+    """Perform the current generation over the whole song and overwrite the five rigs' keys. Returns the
+    degrees keyed (the performance buffer, or for a grounded population the planted dances)."""
     if population is None:
         population = require(scene)
     if song is None:
@@ -51,8 +52,8 @@ def perform_and_key(scene, population=None, song=None):
         _buffers[shape] = degrees
     dancer_rigs = dancers(scene)
     root_bone, locations = None, None
-    if grounding.grounding_wanted(population):
-        root_bone, locations = grounding.dancers_root_motion(dancer_rigs, degrees, fps)
+    if grounding.grounding_wanted(population):  # the feet planted, the root on the floor
+        root_bone, degrees, locations = grounding.dancers_root_motion(dancer_rigs, degrees, fps)
     rigs.write_dances(dancer_rigs, degrees, channel_map(), locations, root_bone)
     frames = shape[1]
     if (scene.frame_start, scene.frame_end) != (1, frames):
