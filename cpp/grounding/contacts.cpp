@@ -44,7 +44,7 @@ std::array<double, 2> place(const Body::Group& group, const Body::Pose& pose, st
 }  // namespace
 
 Contacts find_contacts(const Body& body, std::span<const double> degrees,
-                       const GroundingParameters& parameters) {
+                       const GroundingParameters& parameters, bool shifts) {
   const std::size_t frames = degrees.size() / motion::kChannelCount;
   Contacts contacts;
   contacts.frames = frames;
@@ -85,7 +85,7 @@ Contacts find_contacts(const Body& body, std::span<const double> degrees,
                 now.turns[static_cast<std::size_t>(root_parent)].end(),
                 contacts.root_parent_turn.begin() + static_cast<std::ptrdiff_t>(4 * f));
 
-    if (f > 0) {
+    if (shifts && f > 0) {
       // The patch's move: its points' own moves, weighted 1 at the part's
       // lowest point to 0 at patch_height above it (the same weights before
       // and now, so a foot rolling on its sole has a still patch).

@@ -31,8 +31,10 @@ struct Contacts {
   std::vector<double> root_parent_turn;
 };
 
-// degrees: frames x 34 (the dancer's pose-bone angles, row-major).
+// degrees: frames x 34 (the dancer's pose-bone angles, row-major). Without
+// `shifts` the patches' moves are left at 0 (they cost most of the time, and
+// only a root that follows the supporting foot needs them).
 Contacts find_contacts(const Body& body, std::span<const double> degrees,
-                       const GroundingParameters& parameters);
+                       const GroundingParameters& parameters, bool shifts = true);
 
 }  // namespace dancevo::grounding

@@ -63,7 +63,7 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   if (parameters_.plant_feet) planted = planter_.plant(danced, fps, parameters_);
   std::span<const double> degrees =
       parameters_.plant_feet ? std::span<const double>(planted) : danced;
-  const Contacts contacts = find_contacts(body_, degrees, parameters_);
+  const Contacts contacts = find_contacts(body_, degrees, parameters_, !parameters_.plant_feet);
   const Support support = find_support(contacts, fps, parameters_);
 
   // Up and down: the lowest point on the floor, the velocity never jumping.

@@ -155,7 +155,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
                                            std::span<const double> seen, double fps,
                                            const GroundingParameters& p) const {
   std::vector<double> out(degrees.begin(), degrees.end());
-  const Contacts contacts = find_contacts(body_, seen, p);
+  const Contacts contacts = find_contacts(body_, seen, p, false);
   const std::size_t frames = contacts.frames;
   if (frames == 0) return out;
   const auto count = [&](double seconds) {

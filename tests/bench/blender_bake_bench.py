@@ -1,7 +1,7 @@
 """Baking speed in Blender: a whole-song dance onto another armature (issue 5, section 1).
 
     blender -b --factory-startup --python-exit-code 1 --python tests/bench/blender_bake_bench.py \
-        [-- --addon-dir build/addon --song SONG --fps 30 --runs 5]
+        [-- --addon-dir build/addon --song SONG --fps 30 --runs 5 --grounded]
 
 The song defaults to the 240 s WAV of blender_breed_bench (sox, chipdisko played twice, cached in /tmp).
 Dancer 1 of a new population (seed 2010) is baked with baking.bake() onto two targets: the Mixamo-named
@@ -11,7 +11,7 @@ frame keyed, every 2nd frame, and simplified to 1 degree. The action is deleted 
 run writes its F-curves from scratch. Prints the median of `runs` runs per row, the keys written
 (keyframe points, all F-curves) and keys/s, then the core's parts alone on the same 4 minutes: retarget()
 (all frames, all mapped bones), quaternions_to_mode() and simplify_keys() over every bone. Nothing
-extrapolated.
+extrapolated. With --grounded every bake also plants the feet and keys the root bone's location.
 """
 
 import argparse
@@ -36,6 +36,8 @@ def arguments():
     parser.add_argument("--song", default="/tmp/dancevo_bench_240s.wav")
     parser.add_argument("--fps", type=int, default=30)
     parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--grounded", action="store_true",
+                        help="bake with root motion (planted feet, location keys on the map's root bone)")
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
     return parser.parse_args(argv)
 
@@ -119,7 +121,8 @@ def main():
                   ("simplify 1 degree", {"simplify_error_degrees": 1.0})]
 
     print()
-    print(f"Blender {bpy.app.version_string}, {os.path.basename(options.song)} at {options.fps} fps: "
+    print(f"Blender {bpy.app.version_string}, {'grounded, ' if options.grounded else ''}"
+          f"{os.path.basename(options.song)} at {options.fps} fps: "
           f"dancer 1, {frames} frames ({frames / options.fps:.1f} s); medians of {options.runs} runs")
     print(f"{'target':<18} {'keys':<18} {'bones':>5} {'seconds':>9} {'keys written':>13} {'keys/s':>12}")
     core_rows = []
@@ -127,7 +130,7 @@ def main():
         bones = len(baking.maps.target_bones(bone_map))
         for reduction, extra in reductions:
             seconds, written = bench_bake(baking, compat, target, degrees, bone_map, options.fps,
-                                          options.runs, **extra)
+                                          options.runs, grounded=options.grounded, **extra)
             print(f"{target_name:<18} {reduction:<18} {bones:>5} {seconds:9.3f} {written:13,} "
                   f"{written / seconds:12,.0f}")
         drop_action(target)

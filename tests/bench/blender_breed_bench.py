@@ -1,7 +1,7 @@
 """Breeding speed in Blender: from the mutate click to all five rigs re-keyed (issue 4, section 5).
 
     blender -b --factory-startup --python-exit-code 1 --python tests/bench/blender_breed_bench.py \
-        [-- --addon-dir build/addon --song SONG --fps 30 --clicks 9 --baseline-frames 600]
+        [-- --addon-dir build/addon --song SONG --fps 30 --clicks 9 --baseline-frames 600 --grounded]
 
 The song defaults to a 240 s WAV made with sox from ../shared/media/supertux_chipdisko.ogg played twice
 (cached in /tmp). The packaged add-on (build/addon, or DANCEVO_ADDON_DIR) is registered as is. Prints the
@@ -9,6 +9,8 @@ median of `clicks` calls of bpy.ops.dancevo.mutate (operator call to return: son
 core's breeding and performance, the in-place overwrite of 5 x 34 F-curves, the population stored in
 the scene), the median of each part measured alone, and once the keyframe_insert baseline for
 `baseline-frames` frames of one rig (blender_keying_bench.bench_keyframe_insert). Nothing extrapolated.
+With --grounded the population dances on the floor (grounding/: the flag stood in for until the files
+carry it): each click also plants the five dances' feet and keys the hips' root motion.
 """
 
 import argparse
@@ -34,6 +36,7 @@ def arguments():
     parser.add_argument("--fps", type=int, default=30)
     parser.add_argument("--clicks", type=int, default=9)
     parser.add_argument("--baseline-frames", type=int, default=600)
+    parser.add_argument("--grounded", action="store_true", help="the population dances on the floor")
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
     return parser.parse_args(argv)
 
@@ -55,7 +58,7 @@ def main():
     options = arguments()
     sys.path.insert(0, os.path.abspath(options.addon_dir))
     import dance_evolution
-    from dance_evolution import core, rigs, state
+    from dance_evolution import core, grounding, rigs, state
     from dance_evolution.state import storage
     if core.problem:
         sys.exit(core.problem)
@@ -63,6 +66,8 @@ def main():
     import blender_keying_bench  # the baseline, measured the same way as there
 
     make_song(options.song)
+    if options.grounded:
+        grounding.grounding_wanted = lambda population: True
     bpy.ops.wm.read_factory_settings(use_empty=True)
     dance_evolution.register()
     scene = bpy.context.scene
@@ -81,18 +86,25 @@ def main():
         clicks.append(seconds)
     population = state.current(scene)
     keys = rigs.keying.read_keys(rigs.find_dancers()[0])
-    expected = state.choreographer().perform(population, song, options.fps)[0]
-    assert np.abs(keys - expected).max() < 1e-4  # the timed clicks really keyed
+    expected = state.choreographer().perform(population, song, options.fps)
+    if options.grounded:
+        expected = grounding.dancers_root_motion(rigs.find_dancers(), expected, options.fps)[1]
+    assert np.abs(keys - expected[0]).max() < 1e-4  # the timed clicks really keyed
 
     performer, dancers, body = state.choreographer(), rigs.find_dancers(), state.channel_map()
     buffer = performer.perform(population, song, options.fps)
-    parts = {"perform": [], "write": [], "store": [], "hear (cached)": [], "breed": []}
+    parts = {"perform": [], "ground": [], "write": [], "store": [], "hear (cached)": [], "breed": []}
     for click in range(options.clicks):
         parts["breed"].append(timed(lambda: state.breed(scene, lambda p: p.mutate(click % 5, 0.5)))[0])
         population = state.current(scene)
         parts["hear (cached)"].append(timed(lambda: state.heard_song(scene, population))[0])
         parts["perform"].append(timed(lambda: performer.perform(population, song, options.fps, out=buffer))[0])
-        seconds, modes = timed(lambda: rigs.write_dances(dancers, buffer, body))
+        root, keyed, locations = None, buffer, None
+        if options.grounded:
+            seconds, (root, keyed, locations) = timed(
+                lambda: grounding.dancers_root_motion(dancers, buffer, options.fps))
+            parts["ground"].append(seconds)
+        seconds, modes = timed(lambda: rigs.write_dances(dancers, keyed, body, locations, root))
         assert modes == [rigs.keying.OVERWRITTEN] * 5, modes
         parts["write"].append(seconds)
         parts["store"].append(timed(lambda: storage.write(scene, population))[0])
@@ -104,7 +116,8 @@ def main():
 
     rig_frames = 5 * frames
     print()
-    print(f"Blender {bpy.app.version_string}, {os.path.basename(options.song)} ({song.seconds:.1f} s) at "
+    print(f"Blender {bpy.app.version_string}, {'grounded, ' if options.grounded else ''}"
+          f"{os.path.basename(options.song)} ({song.seconds:.1f} s) at "
           f"{options.fps} fps: 5 rigs x 34 channels x {frames} frames = {rig_frames * 34:,} keys; "
           f"medians of {options.clicks} clicks; population JSON {len(scene.dance_evolution.population_json):,} "
           f"bytes after {population.generation_count} generations")
@@ -116,6 +129,8 @@ def main():
          None),
         ("  part: song from the cache", "", statistics.median(parts["hear (cached)"]), None),
         ("  part: core perform (out=buffer)", "5 rigs, whole song", statistics.median(parts["perform"]), None),
+    ] + ([("  part: core grounding (planted feet, root)", "5 rigs, whole song",
+           statistics.median(parts["ground"]), None)] if options.grounded else []) + [
         ("  part: write_dances (overwrite in place)", "5 rigs, whole song", statistics.median(parts["write"]),
          None),
         ("  part: store population JSON", "", statistics.median(parts["store"]), None),
