@@ -1,18 +1,19 @@
 // dancevo population new|mutate|crossover|show: breeding from scripts, one
 // population file in, one out. Dancers count 1 to 5, as the user sees them.
+// A thin adapter over cpp/breeding, which the Python module shares.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "breeding/new_population.hpp"
+#include "breeding/summary.hpp"
 #include "cli/commands.hpp"
 #include "cli/hearing_options.hpp"
-#include "common/errors.hpp"
-#include "neat/dancer_file.hpp"
-#include "neat/input_kinds.hpp"
-#include "neat/population_file.hpp"
-#include "song/hearing_json.hpp"
+#include "cli/motion_options.hpp"
+#include "formats/input_kinds.hpp"
+#include "formats/population_file.hpp"
 
 namespace dancevo::cli {
 
@@ -23,6 +24,7 @@ struct NewOptions {
   std::vector<std::filesystem::path> founders;
   std::string kind = "audio";
   HearingOptions hearing;
+  MotionOptions motion;
   std::filesystem::path output;
 };
 
@@ -37,40 +39,36 @@ struct ShowOptions {
   bool json = false;
 };
 
-void run_new(const NewOptions& o) {
-  if (o.founders.empty()) {
-    const auto kind = neat::input_kind_from_name(o.kind);
-    if (!kind)
-      throw std::invalid_argument("unknown --kind '" + o.kind + "' (choose audio or midi)");
-    const neat::GenomeShape shape{neat::standard_input_count(*kind)};
-    neat::PopulationFile file{.population = neat::Population::random(*kind, shape, o.seed)};
-    if (*kind == InputKind::audio) file.hearing = song::hearing_to_json(o.hearing.resolve());
-    neat::write_population_file(o.output, file);
-  } else {
-    std::vector<neat::Genome> genomes;
-    std::optional<neat::DancerFile> first;
-    for (const auto& path : o.founders) {
-      auto dancer = neat::read_dancer_file(path);
-      if (first && dancer.kind != first->kind)
-        throw InputError(path, std::string("hears ") +
-                                   std::string(neat::input_kind_name(dancer.kind)) + ", but " +
-                                   o.founders.front().string() + " hears " +
-                                   std::string(neat::input_kind_name(first->kind)));
-      genomes.push_back(dancer.genome);
-      if (!first) first = std::move(dancer);
-    }
-    const neat::GenomeShape shape{neat::standard_input_count(first->kind)};
-    neat::PopulationFile file{
-        .population = neat::Population::from_founders(first->kind, shape, genomes, o.seed)};
-    // The founders keep the hearing they were bred on.
-    file.hearing = first->hearing;
-    neat::write_population_file(o.output, file);
+InputKind kind_from(const std::string& name) {
+  const auto kind = formats::input_kind_from_name(name);
+  if (!kind) throw std::invalid_argument("unknown --kind '" + name + "' (choose audio or midi)");
+  return *kind;
+}
+
+formats::PopulationFile new_population(const NewOptions& o) {
+  if (!o.founders.empty()) {
+    // Founders keep dancing as they were bred to: their file says how.
+    if (o.motion.given())
+      throw std::invalid_argument(
+          "--motion and --grounding do not apply with --from: the dancers move as their files say");
+    return breeding::population_from_dancer_files(o.founders, o.seed);
   }
+  const InputKind kind = kind_from(o.kind);
+  // The hearing options only matter (and are only checked) for audio.
+  return breeding::new_population(
+      {.seed = o.seed,
+       .kind = kind,
+       .hearing = kind == InputKind::audio ? o.hearing.resolve() : audio::musical_preset(),
+       .motion = o.motion.resolve()});
+}
+
+void run_new(const NewOptions& o) {
+  formats::write_population_file(o.output, new_population(o));
   std::cout << o.output.string() << ": a new population, seed " << o.seed << "\n";
 }
 
 void run_breed(const BreedOptions& o, bool mutation) {
-  auto file = neat::read_population_file(o.input);
+  auto file = formats::read_population_file(o.input);
   const std::size_t slot = o.pick - 1;
   if (mutation) {
     if (o.power)
@@ -80,40 +78,44 @@ void run_breed(const BreedOptions& o, bool mutation) {
   } else {
     file.population.crossover(slot);
   }
-  neat::write_population_file(o.output, file);
+  formats::write_population_file(o.output, file);
   std::cout << o.output.string() << ": generation " << file.population.current_index() << " by "
             << (mutation ? "mutating" : "crossing over") << " dancer " << o.pick << "\n";
 }
 
-nlohmann::json describe(const neat::PopulationFile& file) {
+nlohmann::json describe(const formats::PopulationFile& file) {
   const auto& population = file.population;
   nlohmann::json dancers = nlohmann::json::array();
-  for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
-    const auto& dancer = population.dancer(slot);
+  const auto summary = breeding::summarize(population);
+  for (std::size_t slot = 0; slot < summary.size(); ++slot) {
     nlohmann::json parents = nlohmann::json::array();
-    for (const auto& p : dancer.parents)
+    for (const auto& p : summary[slot].parents)
       parents.push_back({{"generation", p.generation}, {"dancer", p.slot + 1}});
     dancers.push_back({{"dancer", slot + 1},
-                       {"nodes", dancer.genome.nodes.size()},
-                       {"connections", dancer.genome.connections.size()},
-                       {"enabled_connections", dancer.genome.enabled_connection_count()},
+                       {"nodes", summary[slot].nodes},
+                       {"connections", summary[slot].connections},
+                       {"enabled_connections", summary[slot].enabled_connections},
                        {"parents", parents}});
   }
-  return {{"kind", neat::input_kind_name(population.kind())},
+  return {{"kind", formats::input_kind_name(population.kind())},
+          {"motion", std::string(motion::motion_model_name(file.motion.model))},
+          {"grounded", file.motion.grounded},
           {"generation", population.current_index()},
           {"generations", population.generation_count()},
           {"dancers", dancers}};
 }
 
 void run_show(const ShowOptions& o) {
-  const auto summary = describe(neat::read_population_file(o.input));
+  const auto summary = describe(formats::read_population_file(o.input));
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
     return;
   }
-  std::printf("%s: %s population at generation %zu (%zu generations kept)\n",
+  std::printf("%s: %s population at generation %zu (%zu generations kept), motion %s%s\n",
               o.input.string().c_str(), summary["kind"].get<std::string>().c_str(),
-              summary["generation"].get<std::size_t>(), summary["generations"].get<std::size_t>());
+              summary["generation"].get<std::size_t>(), summary["generations"].get<std::size_t>(),
+              summary["motion"].get<std::string>().c_str(),
+              summary["grounded"].get<bool>() ? ", grounded" : "");
   std::printf("dancer  nodes  connections  enabled  parents\n");
   for (const auto& d : summary["dancers"]) {
     std::string parents;
@@ -147,12 +149,9 @@ void add_population_commands(CLI::App& app) {
   create->add_option("--kind", made->kind, "audio or midi (a random population)")
       ->capture_default_str();
   made->hearing.add_to(*create);
+  made->motion.add_to(*create, "default: musical");
   create->add_option("-o,--output", made->output, "The population file to write")->required();
-  create->callback([made] {
-    if (made->founders.size() > neat::kPopulationSize)
-      throw std::invalid_argument("at most 5 dancers can found a population");
-    run_new(*made);
-  });
+  create->callback([made] { run_new(*made); });
 
   for (const bool mutation : {true, false}) {
     auto options = std::make_shared<BreedOptions>();

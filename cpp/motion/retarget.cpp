@@ -216,7 +216,8 @@ void Retargeter::world_turns(std::span<const double> frame_degrees, std::span<Qu
 
 void Retargeter::retarget(std::span<const double> degrees, std::span<double> out) const {
   if (degrees.size() % kChannelCount != 0)
-    throw std::invalid_argument("retarget: degrees must be frames x 34");
+    throw std::invalid_argument("retarget: degrees must be frames x " +
+                                std::to_string(kChannelCount));
   const std::size_t frames = degrees.size() / kChannelCount;
   const std::size_t bones = targets_.size();
   if (out.size() != frames * bones * 4)

@@ -6,16 +6,16 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "../core/grounding/grounding_rigs.hpp"  // the dancer's body mesh at rest
+
 #include "dance/choreographer.hpp"
+#include "formats/input_kinds.hpp"
 #include "grounding/grounder.hpp"
 #include "motion/bone_map_presets.hpp"
 #include "motion/builtin_channel_maps.hpp"
-#include "neat/input_kinds.hpp"
 #include "neat/population.hpp"
 #include "song/song.hpp"
 
@@ -26,23 +26,6 @@ using namespace dancevo;
 constexpr double kFps = 30.0;
 constexpr std::size_t kFrames = 7201;  // 4 minutes
 
-std::vector<grounding::BodyPoint> dancer_mesh(const grounding::RestSkeleton& skeleton) {
-  std::ifstream in(std::string(DANCEVO_TEST_DATA) + "/grounding/dancer_body.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<grounding::BodyPoint> points;
-  while (std::getline(in, line)) {
-    std::stringstream fields(line);
-    std::string bone, x, y, z;
-    std::getline(fields, bone, ',');
-    std::getline(fields, x, ',');
-    std::getline(fields, y, ',');
-    std::getline(fields, z, ',');
-    points.push_back({*skeleton.index(bone), {std::stod(x), std::stod(y), std::stod(z)}});
-  }
-  return points;
-}
-
 // Five musical dances of 4 minutes (the song looped to length).
 const std::vector<std::vector<double>>& dances() {
   static const std::vector<std::vector<double>> five = [] {
@@ -50,7 +33,7 @@ const std::vector<std::vector<double>>& dances() {
         std::filesystem::path(DANCEVO_SHARED_MEDIA) / "supertux_chipdisko.ogg";
     const song::Heard heard = song::listen(song);
     auto population = neat::Population::random(
-        heard.inputs.kind, neat::GenomeShape{neat::standard_input_count(heard.inputs.kind)}, 1);
+        heard.inputs.kind, neat::GenomeShape{formats::standard_input_count(heard.inputs.kind)}, 1);
     dance::Choreographer choreographer(motion::humanoid_34());
     const motion::Motion musical = motion::default_motion();
     std::vector<std::vector<double>> result;
@@ -75,7 +58,7 @@ grounding::Grounder dancer_grounder(bool plant) {
   parameters.plant_feet = plant;
   return grounding::Grounder(
       body, motion::parse_bone_map(motion::bone_map_preset_json("dancer"), "dancer", body),
-      skeleton, dancer_mesh(skeleton), 0.0, "bench", 0.0, parameters);
+      skeleton, grounding::rigs::dancer_mesh(skeleton), 0.0, "bench", 0.0, parameters);
 }
 
 void BM_GroundOneDancer(benchmark::State& state) {

@@ -14,7 +14,8 @@
 #include "dance/choreographer.hpp"
 #include "measure/dance_figures.hpp"
 #include "motion/builtin_channel_maps.hpp"
-#include "neat/dancer_file.hpp"
+#include "formats/dancer_file.hpp"
+#include "formats/input_kinds.hpp"
 #include "neat/population.hpp"
 #include "song/song.hpp"
 
@@ -49,7 +50,7 @@ Heard hear(const std::vector<float>& samples) {
 }
 
 std::vector<neat::Genome> dancers(std::uint64_t seed) {
-  const auto population = neat::Population::random(InputKind::audio, {}, seed);
+  const auto population = neat::Population::random(InputKind::audio, formats::dancer_shape(InputKind::audio), seed);
   std::vector<neat::Genome> genomes;
   for (const auto& dancer : population.current().dancers) genomes.push_back(dancer.genome);
   return genomes;
@@ -170,7 +171,7 @@ TEST(MusicalDance, MovesMoreWhenTheSongIs20DbLouder) {
 // model) dances the frames recorded before the model existed, to the printed digits.
 void expect_golden(const std::filesystem::path& dancer_file, const std::filesystem::path& song,
                    double fps, const std::filesystem::path& golden) {
-  const auto dancer = neat::read_dancer_file(dancer_file);
+  const auto dancer = formats::read_dancer_file(dancer_file);
   const auto heard = song::listen(song);
   Choreographer choreographer(motion::humanoid_34());
   const auto performance = choreographer.perform(dancer.genome, heard.inputs, fps);

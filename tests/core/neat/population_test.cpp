@@ -1,5 +1,4 @@
 #include "neat/population.hpp"
-#include "neat/population_file.hpp"
 
 #include <map>
 #include <utility>
@@ -113,6 +112,14 @@ TEST(Population, RejectsBadPicksAndPowers) {
   EXPECT_EQ(population.generation_count(), 1u);
 }
 
+// NEAT knows no body: a shape must say both counts (a dancer's comes from
+// formats::dancer_shape), and one without them is refused.
+TEST(Population, RefusesAShapeWithoutCounts) {
+  EXPECT_THROW(Population::random(InputKind::audio, {}, 1), std::invalid_argument);
+  EXPECT_THROW(Population::random(InputKind::audio, {16, 0}, 1), std::invalid_argument);
+  EXPECT_NO_THROW(Population::random(InputKind::audio, {16, 1}, 1));
+}
+
 TEST(Population, InnovationNumbersMeanOneThingAcrossTheWholeTree) {
   Population population = grown(7, 40);
   population.go_to(10);
@@ -211,11 +218,11 @@ namespace dancevo::neat {
 namespace {
 
 TEST(PopulationLoad, PutsASavedDancerIntoOneSlotAndKeepsTheOthers) {
-  auto donor = Population::random(InputKind::audio, {}, 99);
+  auto donor = Population::random(InputKind::audio, kAudio, 99);
   for (std::size_t pick : {0u, 2u, 4u}) donor.mutate(pick, 0.9);  // grown: hidden nodes, new links
   const Genome saved = donor.dancer(2).genome;
 
-  auto population = Population::random(InputKind::audio, {}, 5);
+  auto population = Population::random(InputKind::audio, kAudio, 5);
   population.mutate(1);
   const Generation before = population.current();
   const std::size_t parent = population.current_index();
@@ -236,16 +243,14 @@ TEST(PopulationLoad, PutsASavedDancerIntoOneSlotAndKeepsTheOthers) {
   for (const auto& c : in_slot.connections) sum_in += c.weight;
   for (const auto& c : saved.connections) sum_saved += c.weight;
   EXPECT_DOUBLE_EQ(sum_in, sum_saved);
-  // It breeds with the others, and the population stays valid for its file.
+  // It breeds with the others, and the population stays valid (its file:
+  // PopulationFile.ALoadedDancerReadsBack in tests/core/formats).
   population.crossover(3);
   EXPECT_FALSE(find_population_problem(population.state()).has_value());
-  const std::string text = format_population(PopulationFile{.population = population});
-  EXPECT_NE(text.find("\"loaded\""), std::string::npos);
-  EXPECT_EQ(parse_population(text).population, population);
 }
 
 TEST(PopulationLoad, RefusesOtherCountsAndBadSlots) {
-  auto population = Population::random(InputKind::audio, {}, 5);
+  auto population = Population::random(InputKind::audio, kAudio, 5);
   const auto midi = Population::random(InputKind::midi, {4, 34}, 5);
   EXPECT_THROW(population.load(0, midi.dancer(0).genome), std::invalid_argument);
   EXPECT_THROW(population.load(5, population.dancer(0).genome), std::out_of_range);
