@@ -1,15 +1,10 @@
 #include "grounding/grounder.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <new>
-#include <system_error>
-#include <thread>
 
 #include "common/errors.hpp"
+#include "common/parallel.hpp"
 #include "grounding/contacts.hpp"
 #include "grounding/envelope.hpp"
 #include "grounding/support.hpp"
@@ -136,37 +131,12 @@ void ground_all_into(const Grounder& grounder, std::span<const std::span<const d
                                   " angles and " + std::to_string(locations.size()) +
                                   " locations, expected " + std::to_string(dances.size()) +
                                   " dances x " + std::to_string(frames) + " frames x 34 and x 3");
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_lock;
-  const auto work = [&]() noexcept {
-    for (std::size_t d = next++; d < dances.size(); d = next++) {
-      try {
-        grounder.ground_into(
-            dances[d], fps,
-            planted.subspan(d * frames * motion::kChannelCount, frames * motion::kChannelCount),
-            locations.subspan(d * frames * 3, frames * 3));
-      } catch (...) {
-        const std::lock_guard lock(failure_lock);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  {
-    const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t helpers =
-        std::min(cores, dances.size()) - std::min<std::size_t>(1, dances.size());
-    std::vector<std::jthread> threads;
-    try {
-      threads.reserve(helpers);
-      for (std::size_t i = 0; i < helpers; ++i) threads.emplace_back(work);
-    } catch (const std::system_error&) {
-      // Fewer helpers than hoped; the work queue still gets done.
-    } catch (const std::bad_alloc&) {
-    }
-    work();
-  }  // the jthreads join here
-  if (failure) std::rethrow_exception(failure);
+  for_each_in_parallel(dances.size(), [&](std::size_t d) {
+    grounder.ground_into(
+        dances[d], fps,
+        planted.subspan(d * frames * motion::kChannelCount, frames * motion::kChannelCount),
+        locations.subspan(d * frames * 3, frames * 3));
+  });
 }
 
 }  // namespace dancevo::grounding

@@ -1,16 +1,13 @@
 #include "motion/perform.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <new>
 #include <optional>
 #include <sstream>
-#include <system_error>
-#include <thread>
 
 #include "common/errors.hpp"
 #include "common/input_matrix.hpp"
+#include "common/parallel.hpp"
 #include "motion/motor.hpp"
 #include "motion/musical_drive.hpp"
 #include "motion/sine.hpp"
@@ -278,25 +275,10 @@ void render_one(const float* outputs, const Timing& timing, const Style& style, 
 void render_all(std::span<const std::span<const float>> outputs, const Timing& timing,
                 const ChannelMap& map, const Style& style, std::span<double* const> destinations) {
   std::vector<ChannelState> states(outputs.size(), ChannelState(map));
-  std::atomic<std::size_t> next{0};
-  const auto work = [&]() noexcept {
-    for (std::size_t d = next++; d < outputs.size(); d = next++) {
-      render_one(outputs[d].data(), timing, style, states[d], destinations[d]);
-    }
-  };
-  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t helpers =
-      std::min(cores, outputs.size()) - std::min<std::size_t>(1, outputs.size());
-  std::vector<std::jthread> threads;
-  try {
-    threads.reserve(helpers);
-    for (std::size_t i = 0; i < helpers; ++i) threads.emplace_back(work);
-  } catch (const std::system_error&) {
-    // Fewer helpers than hoped; the work queue still gets done.
-  } catch (const std::bad_alloc&) {
-  }
-  work();
-}  // the jthreads join here
+  for_each_in_parallel(outputs.size(), [&](std::size_t d) {
+    render_one(outputs[d].data(), timing, style, states[d], destinations[d]);
+  });
+}
 
 Timing checked_timing(std::span<const std::span<const float>> outputs, std::size_t steps,
                       double step_seconds, double fps, const ChannelMap& map) {
