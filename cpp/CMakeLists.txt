@@ -1,6 +1,7 @@
 # The core, one static library per concern. The arrows point one way:
 #   song -> audio, midi     formats -> neat, motion     dance -> neat, motion     measure -> motion
-#   figures -> audio, measure     breeding -> formats, song     (all on common)
+#   figures -> audio, measure     breeding -> formats, song     grounding -> motion
+#   (all on common)
 #   cli, bindings -> all
 # dancevo_core gathers them for the command-line tool and the Python module.
 function(dancevo_library name)
@@ -20,11 +21,12 @@ add_subdirectory(dance)
 add_subdirectory(breeding)
 add_subdirectory(figures)
 add_subdirectory(measure)
+add_subdirectory(grounding)
 
 add_library(dancevo_core INTERFACE)
 target_link_libraries(dancevo_core INTERFACE
   dancevo_common dancevo_audio dancevo_midi dancevo_song dancevo_neat dancevo_formats dancevo_motion
-  dancevo_dance dancevo_breeding dancevo_measure dancevo_figures)
+  dancevo_dance dancevo_breeding dancevo_measure dancevo_figures dancevo_grounding)
 
 add_subdirectory(cli)
 if(DANCEVO_PYTHON)

@@ -23,18 +23,24 @@ using nlohmann::json;
 
 constexpr std::string_view kAxisLetters = "XYZ";
 
-void read_header(const JsonReader& document, BoneMap& map) {
+// The version read (1 or 2): only version 2 has "root_motion".
+int read_header(const JsonReader& document, BoneMap& map) {
   if (!document.json().is_object()) document.fail("a bone map must be a JSON object");
-  document.only_fields(
-      {"format", "version", "name", "description", "rest", "keep_rest", "channels", "properties"});
-  if (document.field("format").string() != kBoneMapFormat)
-    document.fail("format must be \"" + std::string(kBoneMapFormat) + "\"");
   const json& version = document.field("version").json();
   if (!version.is_number_integer()) document.fail("version must be an integer");
-  if (version.get<long long>() != kBoneMapVersion)
-    document.fail("version " + std::to_string(version.get<long long>()) +
-                  " is not supported (this build reads version " + std::to_string(kBoneMapVersion) +
-                  ")");
+  const long long number = version.get<long long>();
+  if (number != 1 && number != kBoneMapVersion)
+    document.fail("version " + std::to_string(number) +
+                  " is not supported (this build reads versions 1 and " +
+                  std::to_string(kBoneMapVersion) + ")");
+  if (number == 1)
+    document.only_fields({"format", "version", "name", "description", "rest", "keep_rest",
+                          "channels", "properties"});
+  else
+    document.only_fields({"format", "version", "name", "description", "rest", "keep_rest",
+                          "channels", "properties", "root_motion"});
+  if (document.field("format").string() != kBoneMapFormat)
+    document.fail("format must be \"" + std::string(kBoneMapFormat) + "\"");
   map.name = document.field("name").non_empty_string();
   if (document.has_field("description")) map.description = document.field("description").string();
   if (document.has_field("rest")) {
@@ -46,6 +52,7 @@ void read_header(const JsonReader& document, BoneMap& map) {
     else
       document.fail("rest must be \"dancer\" or \"target\", not \"" + rest + "\"");
   }
+  return static_cast<int>(number);
 }
 
 BoneMapChannel read_row(const JsonReader& row, const ChannelMap& body, std::size_t& channel_index) {
@@ -150,6 +157,75 @@ std::vector<std::string> read_keep_rest(const JsonReader& document, const BoneMa
   return result;
 }
 
+// The target bone of a dancer bone's channels, or "" (all its rows null).
+std::string target_of(const BoneMap& map, const ChannelMap& body, std::string_view dancer_bone) {
+  for (std::size_t i = 0; i < map.channels.size(); ++i)
+    if (body.channels[i].bone == dancer_bone && !map.channels[i].bone.empty())
+      return map.channels[i].bone;
+  return {};
+}
+
+// BONE_MAPS.md, "Root motion": without "root_motion", the bone of the hips
+// channels moves, and the bones of foot.L's and foot.R's channels are the soles.
+RootMotionBones default_root_motion(const BoneMap& map, const ChannelMap& body) {
+  RootMotionBones root;
+  root.bone = target_of(map, body, kDancerRootBone);
+  for (const auto& [dancer_foot, sole] :
+       {std::pair{kDancerFeet[0], &root.left_foot}, std::pair{kDancerFeet[1], &root.right_foot}}) {
+    const std::string bone = target_of(map, body, dancer_foot);
+    if (!bone.empty()) sole->push_back({bone, ""});
+  }
+  return root;
+}
+
+std::vector<SoleBone> read_sole(const JsonReader& list, std::set<std::string>& seen) {
+  if (!list.json().is_array() || list.json().empty())
+    list.fail_rule("must be a non-empty array of bone names (the foot's sole bones)");
+  std::vector<SoleBone> sole;
+  for (std::size_t i = 0; i < list.array_size(); ++i) {
+    const JsonReader entry = list.element(i);
+    SoleBone bone;
+    if (entry.json().is_string()) {
+      bone.bone = entry.non_empty_string();
+    } else if (entry.json().is_object()) {
+      entry.only_fields({"bone", "follows"});
+      bone.bone = entry.field("bone").non_empty_string();
+      bone.follows = entry.field("follows").non_empty_string();
+    } else {
+      entry.fail_rule("must be a bone name or {\"bone\": ..., \"follows\": ...}");
+    }
+    if (!seen.insert(bone.bone).second)
+      entry.fail("\"" + bone.bone + "\" is listed twice in the soles");
+    sole.push_back(std::move(bone));
+  }
+  return sole;
+}
+
+RootMotionBones read_root_motion(const JsonReader& document, int version, const BoneMap& map,
+                                 const ChannelMap& body) {
+  if (version < 2 || !document.has_field("root_motion")) return default_root_motion(map, body);
+  const JsonReader root = document.field("root_motion");
+  root.object();
+  root.only_fields({"bone", "left_foot", "right_foot"});
+  RootMotionBones result;
+  result.bone = root.field("bone").non_empty_string();
+  std::set<std::string> seen;
+  result.left_foot = read_sole(root.field("left_foot"), seen);
+  result.right_foot = read_sole(root.field("right_foot"), seen);
+  if (seen.count(result.bone))
+    root.fail("\"" + result.bone +
+              "\" is the root-motion bone and a sole bone; the root carries the feet");
+  return result;
+}
+
+json sole_to_json(const std::vector<SoleBone>& sole) {
+  json list = json::array();
+  for (const auto& bone : sole)
+    list.push_back(bone.follows.empty() ? json(bone.bone)
+                                        : json{{"bone", bone.bone}, {"follows", bone.follows}});
+  return list;
+}
+
 }  // namespace
 
 bool BoneMap::aligns_to_dancer(std::string_view bone) const {
@@ -174,7 +250,7 @@ BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& 
   const json parsed = parse_json(json_text, source);
   const JsonReader document(parsed, source, "", JsonWording::sentences);
   BoneMap map;
-  read_header(document, map);
+  const int version = read_header(document, map);
   const JsonReader rows = document.field("channels");
   std::vector<std::optional<BoneMapChannel>> ordered(body.channels.size());
   for (std::size_t i = 0; i < rows.array_size(); ++i) {
@@ -194,6 +270,7 @@ BoneMap parse_bone_map(std::string_view json_text, const std::filesystem::path& 
   check_targets(document, map, body);
   map.properties = read_properties(document);
   map.keep_rest = read_keep_rest(document, map);
+  map.root_motion = read_root_motion(document, version, map, body);
   return map;
 }
 
@@ -227,6 +304,11 @@ std::string bone_map_to_json(const BoneMap& map) {
                    {"channels", rows}};
   if (!properties.empty()) document["properties"] = properties;
   if (!map.keep_rest.empty()) document["keep_rest"] = map.keep_rest;
+  const RootMotionBones& root = map.root_motion;
+  if (!root.bone.empty() && !root.left_foot.empty() && !root.right_foot.empty())
+    document["root_motion"] = {{"bone", root.bone},
+                               {"left_foot", sole_to_json(root.left_foot)},
+                               {"right_foot", sole_to_json(root.right_foot)}};
   return document.dump(2) + "\n";
 }
 

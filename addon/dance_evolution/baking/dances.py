@@ -4,7 +4,7 @@ import os
 
 import numpy as np
 
-from .. import core, rigs, state
+from .. import core, grounding, rigs, state
 from ..pure import files
 
 
@@ -40,3 +40,9 @@ def dance_from_file(dancer_path, song_path, fps):
     song = _core.listen(song_full, dancer.hearing)
     _core.check_dancer(text, full, song_kind=song.kind, song_name=song_full)
     return np.asarray(state.choreographer().perform_dancer(text, song, fps), dtype=np.float64)
+
+
+def dancer_file_grounded(dancer_path):
+    """Whether a dancer file's dances go on the floor (grounding.grounding_wanted of the dancer's motion)."""
+    full, text = files.read_text(dancer_path, "dancer file")
+    return grounding.grounding_wanted(core.require().Population.from_dancers(0, [text], [full]))

@@ -17,7 +17,9 @@ Public API (dancers are 0..4 here, as in _core):
 - heard_song(scene, population=None, progress=None) -> _core.Song (raises songs.SongProblem)
 - dances(scene, population=None, song=None) -> degrees (5, frames, 34): the current generation's dances,
   as the core performs them with the population's motion model (the performance buffer: copy it to keep)
-- perform_and_key(scene, population=None, song=None) -> degrees: the same, and re-key the five rigs.
+- perform_and_key(scene, population=None, song=None) -> degrees (5, frames, 34): the same, and re-key the
+  five rigs (grounded populations: feet planted, root motion on the hips, grounding/); the array may be
+  the performance buffer, reused by the next call: copy it to keep.
 - breed(scene, change) -> change(population)'s result: hear, change, perform, key, store
 - start(scene, population, song, song_path) : make the scene for a new population and store it
 - store(scene, population); hearing_from_settings(settings); channel_map(); dancers(scene); forget()
