@@ -92,6 +92,9 @@ std::vector<double> read_truth_times(const std::filesystem::path& csv, const std
       throw InputError(csv, "line " + std::to_string(number) + ": '" + time + "' is not a time");
     }
   }
+  // A truth without the rows asked for would score or fold over nothing and
+  // print figures of nothing: name the file instead.
+  if (times.empty()) throw InputError(csv, "has no \"" + kind + "\" rows");
   std::sort(times.begin(), times.end());
   std::vector<double> merged;
   for (double time : times)

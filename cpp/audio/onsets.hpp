@@ -34,7 +34,8 @@ OnsetScore score_onsets(const std::vector<double>& detected, const std::vector<d
 
 // The times of the rows of one `kind` in a truth CSV (time_s,tick,kind,value),
 // sorted, with hits closer than `merge_seconds` counted once: a kick and a
-// hi-hat struck together are one onset to the ear. Throws InputError.
+// hi-hat struck together are one onset to the ear. Throws InputError (also
+// when the file has no row of that kind).
 std::vector<double> read_truth_times(const std::filesystem::path& csv, const std::string& kind,
                                      double merge_seconds = 0.03);
 

@@ -61,12 +61,14 @@ DANCER_TO_RIGIFY_ORG = {"upper_arm.L": "ORG-upper_arm.L", "forearm.L": "ORG-fore
 
 
 class BakeScene:
-    """A population to dance from: one per test class (making it hears the demo song)."""
+    """A population to dance from: one per test class (making it hears the demo song). It dances with the
+    paper model, not grounded, so that the dancer rigs are keyed with the very angles a bake retargets;
+    grounded bakes (the planted dance, root motion) are test_grounding.py's."""
 
     @classmethod
     def setUpClass(cls):
         cls.scene = h.fresh_scene()
-        assert bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED) == {'FINISHED'}
+        assert bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED, motion='PAPER') == {'FINISHED'}
         cls.degrees = baking.dance_of_dancer(cls.scene, DANCER)
         cls.fps = scene_fps(cls.scene)
         cls.dancer = h.dancer_rigs()[DANCER - 1]

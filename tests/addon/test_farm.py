@@ -38,7 +38,9 @@ class Farm(unittest.TestCase):
     def setUpClass(cls):
         cls.folder = tempfile.mkdtemp(prefix="dancevo-farm-")
         h.fresh_scene()
-        assert bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED) == {'FINISHED'}
+        # A paper dancer, not grounded: these tests compare the bake with the dancer file's own angles;
+        # the farm's root motion (a grounded dancer, --root-motion) is test_grounding.py's.
+        assert bpy.ops.dancevo.new_population(song=h.SONG, seed=SEED, motion='PAPER') == {'FINISHED'}
         cls.dancer = os.path.join(cls.folder, "hero dancer.json")
         assert bpy.ops.dancevo.save_dancer(dancer=2, filepath=cls.dancer) == {'FINISHED'}
         cls.population_path = os.path.join(cls.folder, "population.blend")

@@ -4,16 +4,14 @@ keys on their root bones, exports that carry the translation (glTF-Validator, as
 --root-motion, and the check tools/ground-check.sh. Every figure is measured the way an animator sees it:
 Blender's own evaluated meshes and bones, frame by frame (grounding/check.py), not the core's numbers.
 
-Until the dancer and population files carry their motion (the lead's change for issue 11), no population
-the core makes is grounded, so the tests that need one stand the population's flag in with
-grounded_populations(). Issue 12's aims that the grounding does not reach yet are kept as expected
+New populations dance with the `musical` model, grounded (the flag the files carry); the test of dances
+as before starts a `paper` population, which is not. Issue 12's aims that the grounding does not reach yet are kept as expected
 failures (an unexpected success fails the run, so they must be turned into plain tests when met).
 
     blender -b --factory-startup --python-exit-code 1 \
         --python tests/addon/blender_test_runner.py -- tests/addon/test_grounding.py
 """
 
-import contextlib
 import csv
 import json
 import os
@@ -43,25 +41,14 @@ MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
 
 
-@contextlib.contextmanager
-def grounded_populations():
-    """Every population dances on the floor (a stand-in for the motion flag, see the module's text)."""
-    saved = grounding.grounding_wanted
-    grounding.grounding_wanted = lambda population: True
-    try:
-        yield
-    finally:
-        grounding.grounding_wanted = saved
-
-
 def grounded_scene(song, seed, mutations=4):
     """A fresh 30 fps scene with a grounded population on `song`, bred `mutations` times."""
     scene = h.fresh_scene()
     scene.render.fps, scene.render.fps_base = FPS, 1.0
-    with grounded_populations():
-        assert bpy.ops.dancevo.new_population(song=song, seed=seed) == {'FINISHED'}
-        for k in range(mutations):
-            assert bpy.ops.dancevo.mutate(dancer=1 + k % 5, power=0.5) == {'FINISHED'}
+    assert bpy.ops.dancevo.new_population(song=song, seed=seed, motion='MUSICAL') == {'FINISHED'}
+    assert grounding.grounding_wanted(h.state.require(scene))
+    for k in range(mutations):
+        assert bpy.ops.dancevo.mutate(dancer=1 + k % 5, power=0.5) == {'FINISHED'}
     return scene
 
 
@@ -143,8 +130,7 @@ class DancersOnTheFloor(unittest.TestCase):
 
     def test_a_breed_click_overwrites_the_grounded_keys_in_place(self):
         curves_before = [location_curves(rig, "hips")[2] for rig in self.rigs]
-        with grounded_populations():
-            self.assertEqual(bpy.ops.dancevo.mutate(dancer=2), {'FINISHED'})
+        self.assertEqual(bpy.ops.dancevo.mutate(dancer=2), {'FINISHED'})
         for rig, before in zip(self.rigs, curves_before):
             self.assertEqual(location_curves(rig, "hips")[2], before, "the same F-curve, its keys overwritten")
         self.scene.frame_set(1)
@@ -153,7 +139,7 @@ class DancersOnTheFloor(unittest.TestCase):
 class NotGroundedDancesAsBefore(unittest.TestCase):
     def test_a_population_without_the_flag_keys_no_root_motion_and_the_danced_angles(self):
         scene = h.fresh_scene()
-        self.assertEqual(bpy.ops.dancevo.new_population(song=h.SONG, seed=3), {'FINISHED'})
+        self.assertEqual(bpy.ops.dancevo.new_population(song=h.SONG, seed=3, motion='PAPER'), {'FINISHED'})
         population = h.state.require(scene)
         self.assertFalse(grounding.grounding_wanted(population))
         song = h.state.heard_song(scene, population)
@@ -261,14 +247,18 @@ class FarmAndCheck(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
-        cls.scene = grounded_scene(h.SONG, seed=6, mutations=0)
         cls.folder = tempfile.mkdtemp(prefix="dancevo-ground-farm-")
+        h.fresh_scene()
+        assert bpy.ops.dancevo.new_population(song=h.SONG, seed=6, motion='PAPER') == {'FINISHED'}
+        cls.paper_dancer = os.path.join(cls.folder, "paper.json")
+        assert bpy.ops.dancevo.save_dancer(dancer=1, filepath=cls.paper_dancer) == {'FINISHED'}
+        cls.scene = grounded_scene(h.SONG, seed=6, mutations=0)
         cls.dancer = os.path.join(cls.folder, "one.json")
         assert bpy.ops.dancevo.save_dancer(dancer=1, filepath=cls.dancer) == {'FINISHED'}
         cls.rig = b.build_mixamo_rig("Farm Guy")
 
-    def _farm(self, root_motion, action):
-        code = farm.main(["--dancer", self.dancer, "--song", h.SONG, "--armature", self.rig.name,
+    def _farm(self, root_motion, action, dancer=None):
+        code = farm.main(["--dancer", dancer or self.dancer, "--song", h.SONG, "--armature", self.rig.name,
                           "--map", "mixamo", "--action", action, "--frames", "1:90", "--root-motion", root_motion,
                           "--blend", os.path.join(self.folder, f"{action}.blend")])
         self.assertEqual(code, farm.OK)
@@ -279,12 +269,11 @@ class FarmAndCheck(unittest.TestCase):
         self.assertTrue(all(c is not None for c in location_curves(self.rig, "mixamorig:Hips", on)))
         off = self._farm("off", "Farm Off")
         self.assertEqual(location_curves(self.rig, "mixamorig:Hips", off), [None, None, None])
-        # auto: as the dancer was bred (no dancer file is grounded until the files carry their motion).
-        auto = self._farm("auto", "Farm Auto")
-        self.assertEqual(location_curves(self.rig, "mixamorig:Hips", auto), [None, None, None])
-        with grounded_populations():
-            auto = self._farm("auto", "Farm Auto Grounded")
+        # auto: as the dancer file says (a musical dancer is grounded, a paper one is not).
+        auto = self._farm("auto", "Farm Auto Grounded")
         self.assertTrue(all(c is not None for c in location_curves(self.rig, "mixamorig:Hips", auto)))
+        auto = self._farm("auto", "Farm Auto Paper", dancer=self.paper_dancer)
+        self.assertEqual(location_curves(self.rig, "mixamorig:Hips", auto), [None, None, None])
 
     def test_the_check_prints_the_figures_and_refuses_what_is_not_there(self):
         blend = os.path.join(self.folder, "check.blend")

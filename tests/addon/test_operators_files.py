@@ -326,6 +326,8 @@ class DancerFileTests(TemporaryFolder):
             self.assertEqual(h.genome(population, slot), before[slot], slot)
         with open(path) as handle:
             alone = _core.Choreographer().perform_dancer(handle.read(), _core.listen(h.SONG), h.scene_fps())
+        if h.grounding.grounding_wanted(population):  # the feet planted, as every grounded dancer's
+            alone = h.grounding.dancers_root_motion(h.dancer_rigs()[3:4], alone[None], h.scene_fps())[1][0]
         np.testing.assert_allclose(h.all_keys()[3], h.keying.stored_degrees(alone), atol=1e-9)
         self.assertEqual(bpy.ops.dancevo.generation_back(), {'FINISHED'})
         self.assertEqual(h.genome(state.current(self.scene), 3), before[3])

@@ -25,7 +25,7 @@ if not os.path.isdir(os.path.join(ADDON_DIR, "dance_evolution")):
 sys.path.insert(0, ADDON_DIR)
 
 import dance_evolution  # noqa: E402
-from dance_evolution import compat, core, rigs, state  # noqa: E402
+from dance_evolution import compat, core, grounding, rigs, state  # noqa: E402
 from dance_evolution.pure import channels  # noqa: E402
 from dance_evolution.rigs import keying  # noqa: E402
 
@@ -73,11 +73,14 @@ def weights(genome_json):
 
 
 def expected_keys(population, song, fps):
-    """What the keys must be: each dancer performed alone from its dancer file, as Blender stores it."""
+    """What the keys must be: each dancer performed alone from its dancer file, with its feet planted when
+    the population is grounded (the core's grounding of the dancers' body), as Blender stores it."""
     choreographer = _core.Choreographer()
-    dances = [choreographer.perform_dancer(population.dancer_json(slot, "probe"), song, fps)
-              for slot in range(5)]
-    return keying.stored_degrees(np.stack(dances))
+    dances = np.stack([choreographer.perform_dancer(population.dancer_json(slot, "probe"), song, fps)
+                       for slot in range(5)])
+    if grounding.grounding_wanted(population):
+        dances = grounding.dancers_root_motion(rigs.find_dancers(), dances, fps)[1]
+    return keying.stored_degrees(dances)
 
 
 def scene_fps(scene=None):

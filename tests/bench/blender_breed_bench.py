@@ -1,7 +1,7 @@
 """Breeding speed in Blender: from the mutate click to all five rigs re-keyed (issue 4, section 5).
 
     blender -b --factory-startup --python-exit-code 1 --python tests/bench/blender_breed_bench.py \
-        [-- --addon-dir build/addon --song SONG --fps 30 --clicks 9 --baseline-frames 600 --grounded]
+        [-- --addon-dir build/addon --song SONG --fps 30 --clicks 9 --baseline-frames 600 --motion PAPER]
 
 The song defaults to a 240 s WAV made with sox from ../shared/media/supertux_chipdisko.ogg played twice
 (cached in /tmp). The packaged add-on (build/addon, or DANCEVO_ADDON_DIR) is registered as is. Prints the
@@ -9,8 +9,8 @@ median of `clicks` calls of bpy.ops.dancevo.mutate (operator call to return: son
 core's breeding and performance, the in-place overwrite of 5 x 34 F-curves, the population stored in
 the scene), the median of each part measured alone, and once the keyframe_insert baseline for
 `baseline-frames` frames of one rig (blender_keying_bench.bench_keyframe_insert). Nothing extrapolated.
-With --grounded the population dances on the floor (grounding/: the flag stood in for until the files
-carry it): each click also plants the five dances' feet and keys the hips' root motion.
+--motion picks the population's motion model (MUSICAL, the default, dances grounded: each click also
+plants the five dances' feet and keys the hips' root motion; PAPER is the paper's model, not grounded).
 """
 
 import argparse
@@ -36,7 +36,8 @@ def arguments():
     parser.add_argument("--fps", type=int, default=30)
     parser.add_argument("--clicks", type=int, default=9)
     parser.add_argument("--baseline-frames", type=int, default=600)
-    parser.add_argument("--grounded", action="store_true", help="the population dances on the floor")
+    parser.add_argument("--motion", choices=("MUSICAL", "PAPER"), default="MUSICAL",
+                        help="the motion model of the population (MUSICAL dances grounded)")
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
     return parser.parse_args(argv)
 
@@ -66,18 +67,18 @@ def main():
     import blender_keying_bench  # the baseline, measured the same way as there
 
     make_song(options.song)
-    if options.grounded:
-        grounding.grounding_wanted = lambda population: True
     bpy.ops.wm.read_factory_settings(use_empty=True)
     dance_evolution.register()
     scene = bpy.context.scene
     scene.render.fps, scene.render.fps_base = options.fps, 1.0
 
-    first, result = timed(lambda: bpy.ops.dancevo.new_population(song=options.song, seed=2010))
+    first, result = timed(lambda: bpy.ops.dancevo.new_population(song=options.song, seed=2010,
+                                                                     motion=options.motion))
     assert result == {'FINISHED'}, result
     frames = scene.frame_end
     population = state.current(scene)
     song = state.heard_song(scene)
+    grounded = grounding.grounding_wanted(population)
 
     clicks = []
     for click in range(options.clicks):
@@ -87,7 +88,7 @@ def main():
     population = state.current(scene)
     keys = rigs.keying.read_keys(rigs.find_dancers()[0])
     expected = state.choreographer().perform(population, song, options.fps)
-    if options.grounded:
+    if grounded:
         expected = grounding.dancers_root_motion(rigs.find_dancers(), expected, options.fps)[1]
     assert np.abs(keys - expected[0]).max() < 1e-4  # the timed clicks really keyed
 
@@ -100,7 +101,7 @@ def main():
         parts["hear (cached)"].append(timed(lambda: state.heard_song(scene, population))[0])
         parts["perform"].append(timed(lambda: performer.perform(population, song, options.fps, out=buffer))[0])
         root, keyed, locations = None, buffer, None
-        if options.grounded:
+        if grounded:
             seconds, (root, keyed, locations) = timed(
                 lambda: grounding.dancers_root_motion(dancers, buffer, options.fps))
             parts["ground"].append(seconds)
@@ -116,7 +117,7 @@ def main():
 
     rig_frames = 5 * frames
     print()
-    print(f"Blender {bpy.app.version_string}, {'grounded, ' if options.grounded else ''}"
+    print(f"Blender {bpy.app.version_string}, {population.motion}{', grounded' if grounded else ''}, "
           f"{os.path.basename(options.song)} ({song.seconds:.1f} s) at "
           f"{options.fps} fps: 5 rigs x 34 channels x {frames} frames = {rig_frames * 34:,} keys; "
           f"medians of {options.clicks} clicks; population JSON {len(scene.dance_evolution.population_json):,} "
@@ -130,7 +131,7 @@ def main():
         ("  part: song from the cache", "", statistics.median(parts["hear (cached)"]), None),
         ("  part: core perform (out=buffer)", "5 rigs, whole song", statistics.median(parts["perform"]), None),
     ] + ([("  part: core grounding (planted feet, root)", "5 rigs, whole song",
-           statistics.median(parts["ground"]), None)] if options.grounded else []) + [
+           statistics.median(parts["ground"]), None)] if grounded else []) + [
         ("  part: write_dances (overwrite in place)", "5 rigs, whole song", statistics.median(parts["write"]),
          None),
         ("  part: store population JSON", "", statistics.median(parts["store"]), None),

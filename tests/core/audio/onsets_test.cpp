@@ -45,6 +45,12 @@ TEST(TruthCsv, ReadsOneKindMergingSimultaneousHits) {
                          "0.5,0,beat,1\n1.0,480,drum,38:80\n";
   EXPECT_EQ(read_truth_times(path, "drum"), (std::vector<double>{0.5, 1.0}));
   EXPECT_EQ(read_truth_times(path, "beat"), (std::vector<double>{0.5}));
+  try {
+    read_truth_times(path, "kick");
+    ADD_FAILURE() << "a truth without kick rows was read";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.problem(), "has no \"kick\" rows");
+  }
   std::ofstream(path) << "time_s,tick,kind,value\nsoon,0,drum,36:100\n";
   EXPECT_THROW(read_truth_times(path, "drum"), InputError);
   std::ofstream(path) << "a,b\n";
