@@ -1,13 +1,16 @@
-// Baking onto other rigs: bone maps (parse, presets, write back) and the
-// rest-relative retargeting of a whole dance in one call, GIL released.
+// Baking onto other rigs: bone maps (parse once into a BoneMap, presets, write
+// back), the rest-relative retargeting of a whole dance in one call, and every
+// bone's keys in another (bake_keys), GIL released.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "bindings/module_parts.hpp"
+#include "motion/bake_keys.hpp"
 #include "motion/bone_map.hpp"
 #include "motion/bone_map_presets.hpp"
 #include "motion/builtin_channel_maps.hpp"
@@ -31,10 +34,20 @@ std::string normalised_bone_map(const std::string& text, const std::string& sour
   return motion::bone_map_to_json(motion::parse_bone_map(text, source, motion::humanoid_34()));
 }
 
-py::array_t<double> retarget(const std::string& map_json, const std::string& source,
+// A bone map checked once, with the name of where it came from for errors.
+struct ParsedBoneMap {
+  motion::BoneMap map;
+  std::string source;
+};
+
+ParsedBoneMap parse_map(const std::string& text, const std::string& source) {
+  return {motion::parse_bone_map(text, source, motion::humanoid_34()), source};
+}
+
+py::array_t<double> retarget(const ParsedBoneMap& parsed, const std::string& source,
                              Doubles degrees, Doubles rests, Ints ancestors,
                              double facing_degrees) {
-  const auto map = motion::parse_bone_map(map_json, source, motion::humanoid_34());
+  const motion::BoneMap& map = parsed.map;
   const auto bones = static_cast<py::ssize_t>(map.target_bones().size());
   if (degrees.ndim() != 2 || degrees.shape(1) != static_cast<py::ssize_t>(motion::kChannelCount))
     throw py::value_error(source + ": degrees must have shape (frames, " +
@@ -108,9 +121,70 @@ py::array_t<long long> simplify(Doubles samples, bool quaternion, double toleran
   return out;
 }
 
+using Frames = py::array_t<long long, py::array::c_style | py::array::forcecast>;
+
+py::list bake_keys(Doubles quaternions, const std::vector<std::string>& modes, Frames allowed,
+                   double tolerance) {
+  if (quaternions.ndim() != 3 || quaternions.shape(2) != 4 ||
+      quaternions.shape(1) != static_cast<py::ssize_t>(modes.size()))
+    throw py::value_error("quaternions must have shape (frames, " + std::to_string(modes.size()) +
+                          ", 4): one mode per bone");
+  if (allowed.ndim() != 1) throw py::value_error("frames must be one-dimensional");
+  std::vector<std::size_t> frames(static_cast<std::size_t>(allowed.size()));
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const long long frame = allowed.data()[i];
+    if (frame < 0) throw py::value_error("frame indices must be >= 0");
+    frames[i] = static_cast<std::size_t>(frame);
+  }
+  std::span<const double> in(quaternions.data(), static_cast<std::size_t>(quaternions.size()));
+  std::vector<motion::BoneKeys> keys;
+  try {
+    py::gil_scoped_release release;
+    keys = motion::bake_keys(in, static_cast<std::size_t>(quaternions.shape(0)), modes, frames,
+                             tolerance);
+  } catch (const std::invalid_argument& error) {
+    throw py::value_error(error.what());
+  }
+  py::list out;
+  for (const auto& bone : keys) {
+    const auto count = static_cast<py::ssize_t>(bone.frames.size());
+    py::array_t<long long> kept(count);
+    for (py::ssize_t i = 0; i < count; ++i)
+      kept.mutable_data()[i] = static_cast<long long>(bone.frames[static_cast<std::size_t>(i)]);
+    py::array_t<double> values({count, static_cast<py::ssize_t>(bone.width)});
+    std::copy(bone.values.begin(), bone.values.end(), values.mutable_data());
+    out.append(py::make_tuple(kept, values));
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_retarget(py::module_& m) {
+  py::class_<ParsedBoneMap>(m, "BoneMap",
+                            R"doc(A bone map parsed and checked once (BONE_MAPS.md): what a bake
+hands to retarget() and asks about its bones, instead of JSON text parsed again
+each time.)doc")
+      .def(py::init(&parse_map), py::arg("text"), py::arg("source") = "<memory>",
+           "Parses a \"dancevo-bone-map\" document; InputError naming `source` and the place.")
+      .def_property_readonly("name", [](const ParsedBoneMap& p) { return p.map.name; })
+      .def_property_readonly("source", [](const ParsedBoneMap& p) { return p.source; })
+      .def_property_readonly(
+          "target_bones", [](const ParsedBoneMap& p) { return p.map.target_bones(); },
+          "The bones it drives, each once, in retarget()'s order.")
+      .def_property_readonly(
+          "json", [](const ParsedBoneMap& p) { return motion::bone_map_to_json(p.map); },
+          "The map as the core writes it (rows in channel order).");
+  m.def("bake_keys", &bake_keys, py::arg("quaternions"), py::arg("modes"), py::arg("frames"),
+        py::arg("tolerance") = 0.0,
+        R"doc(Every bone's keys of a bake in one call (GIL released, bones over the cores).
+
+quaternions: float64 (frames, bones, 4), retarget()'s result; modes: each bone's
+rotation_mode; frames: int64 frame indices that may be keyed, increasing;
+tolerance: radians, the bound on each bone's rotation between kept keys (0 keeps
+every one of `frames`; Euler bones are bounded on the rotation their angles
+make in the bone's order). Returns one (kept frame indices int64 (k,), values
+(k, 3|4) as quaternions_to_mode gives them) per bone.)doc");
   m.def(
       "bone_map_preset_names",
       [] {
@@ -128,20 +202,14 @@ void bind_retarget(py::module_& m) {
 
 Returns the map as the core writes it (every row in channel order), or raises
 InputError naming `source` and the place of the problem.)doc");
-  m.def(
-      "bone_map_target_bones",
-      [](const std::string& text, const std::string& source) {
-        return motion::parse_bone_map(text, source, motion::humanoid_34()).target_bones();
-      },
-      py::arg("text"), py::arg("source") = "<memory>",
-      "The target bones a map drives, each once, in the order retarget() wants their rests.");
-  m.def("retarget", &retarget, py::arg("bone_map_json"), py::arg("source"), py::arg("degrees"),
+  m.def("retarget", &retarget, py::arg("bone_map"), py::arg("source"), py::arg("degrees"),
         py::arg("rests"), py::arg("ancestors"), py::arg("facing_degrees") = 0.0,
         R"doc(The dancer's angles as local rotations of the target rig's bones.
 
+bone_map: a BoneMap; source: the target's name, for errors.
 degrees: float64 (frames, CHANNEL_COUNT), the dancer's pose-bone Euler angles (degrees).
 rests: float64 (bones, 3, 3), each target bone's rest rotation in world space
-(columns: the bone's X, Y, Z axes), bones in bone_map_target_bones order.
+(columns: the bone's X, Y, Z axes), bones in BoneMap.target_bones order.
 ancestors: int (bones,), index of each bone's nearest mapped ancestor, or -1.
 facing_degrees: the way the target faces, counter-clockwise about +Z from -Y
 (90: +X); the dance turns with it.

@@ -47,6 +47,7 @@ dancevo_library(motion
   retarget.cpp
   retarget_math.cpp
   retarget_simplify.cpp
+  bake_keys.cpp
   ${humanoid_34_cpp}
   ${bone_map_sources})
 find_package(Threads REQUIRED)  # perform_all spreads dancers over the cores

@@ -9,9 +9,10 @@ rig the baking tests build (tests/addon/baking_helpers.py: rotated 90 degrees ab
 Euler forearm) through the "mixamo" preset, and a dancer rig through the "dancer" preset; each with every
 frame keyed, every 2nd frame, and simplified to 1 degree. The action is deleted before each run, so every
 run writes its F-curves from scratch. Prints the median of `runs` runs per row, the keys written
-(keyframe points, all F-curves) and keys/s, then the core's parts alone on the same 4 minutes: retarget()
-(all frames, all mapped bones), quaternions_to_mode() and simplify_keys() over every bone. Nothing
-extrapolated. With --grounded every bake also plants the feet and keys the root bone's location.
+(keyframe points, all F-curves) and keys/s, then the core's parts alone on the same 4 minutes: parsing the
+bone map (once per bake), retarget() (all frames, all mapped bones), bake_keys() (every bone's keys in one
+call, as bake() makes them) and, for comparison, the two calls per bone bake() made before it
+(quaternions_to_mode() and simplify_keys()). Nothing extrapolated. With --grounded every bake also plants the feet and keys the root bone's location.
 """
 
 import argparse
@@ -76,20 +77,32 @@ def bench_core_parts(core, baking, target, degrees, bone_map, fps, runs):
     from dance_evolution.pure import key_arrays, timing
     _core = core.require()
     text = json.dumps(bone_map)
-    names = baking.maps.target_bones(bone_map)
+    parsed = baking.maps.parse(bone_map)
+    names = list(parsed.target_bones)
     _frames, poses = timing.frames_and_poses(key_arrays.validated_dance(degrees, degrees.shape[1]), fps)
     rests, ancestors = rest.rests_and_ancestors(target, names)
     modes = [target.pose.bones[name].rotation_mode for name in names]
-    parts = {"retarget": [], "quaternions_to_mode": [], "simplify_keys (1 degree)": []}
+    every = np.arange(poses.shape[0], dtype=np.int64)
+    parts = {"parse the bone map": [], "retarget": [], "bake_keys, every frame (one call)": [],
+             "bake_keys, within 1 degree (one call)": [],
+             "per bone, every frame (quaternions_to_mode)": [],
+             "per bone, within 1 degree (+ simplify_keys)": []}
     for _ in range(runs):
-        spent, quaternions = timed(lambda: _core.retarget(text, target.name, poses, rests, ancestors))
+        parts["parse the bone map"].append(timed(lambda: _core.BoneMap(text, "<bench>"))[0])
+        spent, quaternions = timed(lambda: _core.retarget(parsed, target.name, poses, rests, ancestors))
         parts["retarget"].append(spent)
+        parts["bake_keys, every frame (one call)"].append(
+            timed(lambda: _core.bake_keys(quaternions, modes, every, 0.0))[0])
+        parts["bake_keys, within 1 degree (one call)"].append(
+            timed(lambda: _core.bake_keys(quaternions, modes, every, math.radians(1.0)))[0])
+        # What bake() did before bake_keys: two calls per bone from Python.
         columns = [np.ascontiguousarray(quaternions[:, t]) for t in range(len(names))]
         spent, values = timed(lambda: [_core.quaternions_to_mode(c, m) for c, m in zip(columns, modes)])
-        parts["quaternions_to_mode"].append(spent)
-        spent, _kept = timed(lambda: [_core.simplify_keys(v, m == 'QUATERNION', math.radians(1.0))
-                                      for v, m in zip(values, modes)])
-        parts["simplify_keys (1 degree)"].append(spent)
+        parts["per bone, every frame (quaternions_to_mode)"].append(spent)
+        spent_simplify, _kept = timed(lambda: [_core.simplify_keys(v, m == 'QUATERNION', math.radians(1.0),
+                                                                   "" if m in ('QUATERNION', 'AXIS_ANGLE') else m)
+                                               for v, m in zip(values, modes)])
+        parts["per bone, within 1 degree (+ simplify_keys)"].append(spent + spent_simplify)
     return len(names), {name: statistics.median(s) for name, s in parts.items()}
 
 
@@ -137,10 +150,10 @@ def main():
         core_rows.append((target_name, *bench_core_parts(core, baking, target, degrees, bone_map,
                                                          options.fps, options.runs)))
     print()
-    print(f"{'core call alone':<28} {'target':<18} {'bones':>5} {'seconds':>9} {'bone-frames/s':>14}")
+    print(f"{'core call alone':<44} {'target':<18} {'bones':>5} {'seconds':>9} {'bone-frames/s':>14}")
     for target_name, bones, parts in core_rows:
         for part, seconds in parts.items():
-            print(f"{part:<28} {target_name:<18} {bones:>5} {seconds:9.4f} {bones * frames / seconds:14,.0f}")
+            print(f"{part:<44} {target_name:<18} {bones:>5} {seconds:9.4f} {bones * frames / seconds:14,.0f}")
     dance_evolution.unregister()
 
 

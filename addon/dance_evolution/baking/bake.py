@@ -31,8 +31,8 @@ def _check_target(target):
         raise ValueError(f"{target.name}: linked from a library; make it local to bake onto it")
 
 
-def _check_bones(target, bone_map, grounded):
-    missing = maps.missing_bones(target, bone_map)
+def _check_bones(target, bone_map, parsed, grounded):
+    missing = maps.missing_bones(target, bone_map, parsed)
     if grounded:
         missing += [name for name in grounding.grounding_bones(bone_map)
                     if name not in target.data.bones and name not in missing]
@@ -53,23 +53,14 @@ def _root_keys(location, base, simplify_error_degrees, scale):
     return base[kept]
 
 
-def _key_subsets(bone_names, modes, values, count, step, simplify_error_degrees):
-    """For each bone, which of the `count` frames to key."""
+def _bone_keys(quaternions, modes, count, step, simplify_error_degrees):
+    """Every bone's (kept frame indices, values in its rotation mode), in one call to the core: every
+    step-th of the `count` frames, or with simplify those that keep each bone's rotation within the bound
+    (an Euler bone's three angles interpolate one by one: the core bounds the rotation they make)."""
     error = timing.finite_number(simplify_error_degrees, "simplify_error_degrees")
     if error < 0:
         raise ValueError(f"the simplify error bound must be >= 0 degrees, not {error}")
-    base = timing.stepped(count, step)
-    if error == 0:
-        return [base] * len(bone_names)
-    _core = core.require()
-    subsets = []
-    for name, mode, bone_values in zip(bone_names, modes, values):
-        # The bound is on each bone's rotation, however its curves interpolate (an Euler mode's three
-        # angles one by one: the core measures the rotation they make, in the mode's order).
-        kept = _core.simplify_keys(np.ascontiguousarray(bone_values[base]), mode == 'QUATERNION',
-                                   math.radians(error), "" if mode == 'QUATERNION' else mode)
-        subsets.append(base[kept])
-    return subsets
+    return core.require().bake_keys(quaternions, modes, timing.stepped(count, step), math.radians(error))
 
 
 def facing_degrees(target, facing):
@@ -111,8 +102,9 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
         raise ValueError(f"the action name must be a non-empty string, not {action_name!r}")
     if not isinstance(grounded, bool):
         raise ValueError(f"grounded must be True or False, not {grounded!r}")
-    bone_map = maps.check_bone_map(bone_map)
-    _check_bones(target, bone_map, grounded)
+    parsed = maps.parse(bone_map)  # once: the checks, the retargeting and the keys all use it
+    bone_map = json.loads(parsed.json)
+    _check_bones(target, bone_map, parsed, grounded)
     dance = key_arrays.validated_dance(degrees, len(state.channel_map()["channels"]))
     frames, poses = timing.frames_and_poses(dance, fps, frame_start, frame_range, song_offset_seconds)
     facing = facing_degrees(target, facing)
@@ -123,14 +115,11 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
         grounder = grounding.rig_grounder(target, bone_map, facing)
         poses, location = grounder.ground(poses, fps)
         root = (grounder.root_bone, location)
-    names = maps.target_bones(bone_map)
+    names = list(parsed.target_bones)
     rests, ancestors = rest.rests_and_ancestors(target, names)
-    quaternions = _core.retarget(json.dumps(bone_map), target.name, poses, rests, ancestors,
-                                 facing_degrees=facing)
+    quaternions = _core.retarget(parsed, target.name, poses, rests, ancestors, facing_degrees=facing)
     modes = [target.pose.bones[name].rotation_mode for name in names]
-    values = [_core.quaternions_to_mode(np.ascontiguousarray(quaternions[:, t]), mode)
-              for t, mode in enumerate(modes)]
-    subsets = _key_subsets(names, modes, values, len(frames), step, simplify_error_degrees)
+    bone_keys = _bone_keys(quaternions, modes, len(frames), step, simplify_error_degrees)
     if root is not None:
         root = root + (_root_keys(root[1], timing.stepped(len(frames), step), simplify_error_degrees,
                                   grounding.skeletons.armature_scale(target)),)
@@ -142,8 +131,8 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
     action = _action_for(action_name)
     compat.assign_action(target, action)
     compat.clear_fcurves(action, target)
-    for name, mode, bone_values, kept in zip(names, modes, values, subsets):
-        keys.write(action, target, keys.rotation_channels(name, mode), frames[kept], bone_values[kept])
+    for name, mode, (kept, values) in zip(names, modes, bone_keys):
+        keys.write(action, target, keys.rotation_channels(name, mode), frames[kept], values)
     if root is not None:
         bone, location, kept = root
         keys.write(action, target, keys.location_channels(bone), frames[kept], location[kept])
@@ -153,7 +142,7 @@ def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_ra
                    [[item["value"]]], keys.CONSTANT)
     action[BAKE_PROP] = json.dumps({"map": bone_map["name"], "fps": float(fps),
                                     "frames": [int(frames[0]), int(frames[-1])],
-                                    "keys": int(sum(len(k) for k in subsets)) +
+                                    "keys": int(sum(len(kept) for kept, _values in bone_keys)) +
                                     (3 * len(root[2]) if root else 0),
                                     "root": root[0] if root else None})
     if push_to_nla:

@@ -15,15 +15,21 @@ def _core():
     return core.require()
 
 
-def check_bone_map(bone_map, source="<bone map>"):
-    """The map as the core normalises it (a new dict); ValueError naming `source` and the place."""
+def parse(bone_map, source="<bone map>"):
+    """The map parsed and checked once by the core (a _core.BoneMap, what bake() hands on); ValueError
+    naming `source` and the place."""
     if not isinstance(bone_map, dict):
         raise ValueError(f"{source}: a bone map must be a dict, not {type(bone_map).__name__}")
     try:
         text = json.dumps(bone_map)
     except (TypeError, ValueError) as error:
         raise ValueError(f"{source}: not JSON data ({error})") from error
-    return json.loads(_core().check_bone_map(text, source))
+    return _core().BoneMap(text, source)
+
+
+def check_bone_map(bone_map, source="<bone map>"):
+    """The map as the core normalises it (a new dict); ValueError naming `source` and the place."""
+    return json.loads(parse(bone_map, source).json)
 
 
 def preset_names():
@@ -51,17 +57,20 @@ def write_bone_map(path, bone_map):
 
 
 def target_bones(bone_map):
-    """The bones the map drives, each once, in the order the core's retarget() wants them."""
-    return list(_core().bone_map_target_bones(json.dumps(bone_map), "<bone map>"))
+    """The bones the map (a dict, or a parsed _core.BoneMap) drives, each once, in the order the core's
+    retarget() wants them."""
+    parsed = bone_map if isinstance(bone_map, _core().BoneMap) else parse(bone_map)
+    return list(parsed.target_bones)
 
 
-def missing_bones(target, bone_map):
-    """Every bone the map names (channels, properties) that `target`'s armature lacks, in map order."""
+def missing_bones(target, bone_map, parsed=None):
+    """Every bone the map names (channels, properties) that `target`'s armature lacks, in map order.
+    parsed: the map's _core.BoneMap when the caller has it (parsed once)."""
     if target is None or getattr(target, "type", None) != 'ARMATURE':
         raise ValueError(f"{getattr(target, 'name', target)!r} is not an armature object")
-    checked = check_bone_map(bone_map)
+    parsed = parsed if parsed is not None else parse(bone_map)
     have = target.data.bones
-    wanted = target_bones(checked) + [p["bone"] for p in checked.get("properties", [])]
+    wanted = list(parsed.target_bones) + [p["bone"] for p in json.loads(parsed.json).get("properties", [])]
     missing = []
     for name in wanted:
         if name not in have and name not in missing:
