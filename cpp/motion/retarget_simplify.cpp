@@ -12,19 +12,26 @@ namespace dancevo::motion {
 namespace {
 
 // The rotation of Euler angles (X, Y, Z) applied in `order` (Blender's modes).
-rotation::Mat3 euler_matrix(const double* angles, const std::array<std::size_t, 3>& order) {
+Quaternion euler_quaternion(const double* angles, const std::array<std::size_t, 3>& order) {
   Quaternion q{1.0, 0.0, 0.0, 0.0};
   for (const std::size_t axis : order)
     q = rotation::multiply(rotation::axis_angle(axis, angles[axis]), q);
-  return rotation::to_matrix(q);
+  return q;
 }
 
-// The angle of the rotation between two rotation matrices.
-double angle_between(const rotation::Mat3& a, const rotation::Mat3& b) {
-  double trace = 0.0;  // trace(a^T b)
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t k = 0; k < 3; ++k) trace += a[k * 3 + i] * b[k * 3 + i];
-  return std::acos(std::clamp(0.5 * (trace - 1.0), -1.0, 1.0));
+// The angle of the rotation between two unit quaternions (either sign).
+double angle_between(const Quaternion& a, const Quaternion& b) {
+  const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  return 2.0 * std::acos(std::min(1.0, std::abs(dot)));
+}
+
+// The rotation between the Euler angles interpolated from frame a to frame b
+// and the true rotation at s (`truth`, the sample's own rotation).
+double euler_error(const double* va, const double* vb, double t, const Quaternion& truth,
+                   const std::array<std::size_t, 3>& order) {
+  double lerp[3];
+  for (std::size_t c = 0; c < 3; ++c) lerp[c] = va[c] + t * (vb[c] - va[c]);
+  return angle_between(euler_quaternion(lerp, order), truth);
 }
 
 }  // namespace
@@ -36,11 +43,8 @@ double key_error(std::span<const double> samples, std::size_t width, KeyMeasure 
   const double* va = samples.data() + a * width;
   const double* vb = samples.data() + b * width;
   const double* vs = samples.data() + s * width;
-  if (error == KeyError::euler_angle) {
-    double lerp[3];
-    for (std::size_t c = 0; c < 3; ++c) lerp[c] = va[c] + t * (vb[c] - va[c]);
-    return angle_between(euler_matrix(lerp, measure.order), euler_matrix(vs, measure.order));
-  }
+  if (error == KeyError::euler_angle)
+    return euler_error(va, vb, t, euler_quaternion(vs, measure.order), measure.order);
   if (error == KeyError::component) {
     double worst = 0.0;
     for (std::size_t c = 0; c < width; ++c)
@@ -75,6 +79,18 @@ std::vector<std::size_t> simplify_keys(std::span<const double> samples, std::siz
     for (std::size_t f = 0; f < frames; ++f) all[f] = f;
     return all;
   }
+  // Euler samples: each frame's true rotation once, not once per span it falls in.
+  std::vector<Quaternion> truth;
+  if (measure.error == KeyError::euler_angle) {
+    truth.reserve(frames);
+    for (std::size_t f = 0; f < frames; ++f)
+      truth.push_back(euler_quaternion(samples.data() + f * 3, measure.order));
+  }
+  const auto error_at = [&](std::size_t a, std::size_t b, std::size_t s) {
+    if (truth.empty()) return key_error(samples, width, measure, a, b, s);
+    const double t = static_cast<double>(s - a) / static_cast<double>(b - a);
+    return euler_error(samples.data() + a * 3, samples.data() + b * 3, t, truth[s], measure.order);
+  };
   std::vector<bool> keep(frames, false);
   keep.front() = keep.back() = true;
   // Split each span at its worst frame until every dropped frame is within the
@@ -86,7 +102,7 @@ std::vector<std::size_t> simplify_keys(std::span<const double> samples, std::siz
     double worst = -1.0;
     std::size_t at = a;
     for (std::size_t s = a + 1; s < b; ++s) {
-      const double e = key_error(samples, width, measure, a, b, s);
+      const double e = error_at(a, b, s);
       if (e > worst) worst = e, at = s;
     }
     if (at == a || worst <= tolerance) continue;
