@@ -19,6 +19,7 @@ packages=(
   xvfb xauth xdotool   # a virtual display and mouse clicks for the add-on's window tests
   ffmpeg               # `ffprobe`, an outside reader of the preview MP4 (tests/addon/test_pictures.py)
   assimp-utils         # `assimp`, an outside reader of the exported FBX (tests/addon/test_export.py)
+  fluidsynth fluid-soundfont-gm  # a MIDI song's sound strip, rendered to audio (scene/midi_sound.py)
   "$@"
 )
 # node and npm run the Khronos glTF-Validator; a NodeSource nodejs brings its own npm.

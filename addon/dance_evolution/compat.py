@@ -117,6 +117,30 @@ def clear_fcurves(action, obj):
         groups.remove(group)
 
 
+def make_samples(fcurve, first_frame, count):
+    """Turn an empty F-curve into `count` samples at the whole frames first_frame.. (values 0).
+
+    FCurve.convert_to_samples(start, end) samples the curve's keys at start .. end - 1 (the end is left
+    out, measured the same in 3.4.1, 4.3.2 and 5.2.2) and needs a key to sample: one is added, and the
+    conversion drops it."""
+    fcurve.keyframe_points.add(1)
+    fcurve.convert_to_samples(first_frame, first_frame + count)
+    if len(fcurve.sampled_points) != count:
+        raise RuntimeError(f"Blender {bpy.app.version_string} made {len(fcurve.sampled_points)} samples of "
+                           f"{fcurve.data_path}[{fcurve.array_index}], not {count}: see compat.make_samples")
+
+
+def samples_to_keys(fcurve, first_frame, count):
+    """The F-curve's samples at first_frame .. first_frame + count - 1 as LINEAR keys, values unchanged
+    (FCurve.convert_to_keyframes: the end is left out, as for convert_to_samples, in 3.4.1 to 5.2.2)."""
+    fcurve.convert_to_keyframes(first_frame, first_frame + count)
+
+
+def keys_to_samples(fcurve, first_frame, count):
+    """The F-curve's keys at whole frames as samples again (the inverse of samples_to_keys)."""
+    fcurve.convert_to_samples(first_frame, first_frame + count)
+
+
 def fcurve_group_name(fcurve):
     """The name of the group an F-curve belongs to ('' if none)."""
     return fcurve.group.name if fcurve.group is not None else ""

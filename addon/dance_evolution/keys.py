@@ -20,6 +20,13 @@ A channel is what one F-curve animates, Channel(data_path, index, group):
   re-breed case: nothing is allocated, measured 0.05 s against 0.54 s for a rebuild);
 - read(action, target, channels): (frames (n,), values (n, channels)) float64, as stored;
 - new_action(name), changed(action, target, refresh).
+
+Samples instead of keys (the five dancers): write_samples / find_samples / overwrite_samples make and
+refill F-curves of sampled points (FCurve.sampled_points, one float32 value at every whole frame),
+which Blender plays like keys on every version but stores in 16 bytes a frame instead of a key's 72:
+the .blend of a 290 s song at 24 fps holds 19 MB of dance instead of 85 (issue 14, item 6). The values
+are exactly the keys' (float32 at whole frames, linear in between, as LINEAR keys); the Graph Editor
+shows them as samples (its Channel menu turns them into keys for editing). read() reads either kind.
 """
 
 from typing import NamedTuple
@@ -124,9 +131,74 @@ def overwrite(fcurves, frames, values):
         fcurve.keyframe_points.foreach_set("co", pairs.ravel())
 
 
+def write_samples(action, target, channels, first_frame, values):
+    """New F-curves of samples on `action` for `target`, one per channel: values (n, len(channels)) at
+    the whole frames first_frame .. first_frame + n - 1. Returns the F-curves."""
+    values = np.asarray(values)
+    frames = np.arange(first_frame, first_frame + values.shape[0])
+    co = key_arrays.coordinates(frames, values)
+    if co.shape[0] != len(channels):
+        raise ValueError(f"{len(channels)} channels but values for {co.shape[0]}")
+    fcurves = []
+    for channel, pairs in zip(channels, co):
+        fcurve = compat.new_fcurve(action, target, channel.data_path, channel.index, channel.group)
+        compat.make_samples(fcurve, int(first_frame), len(frames))
+        fcurve.sampled_points.foreach_set("co", pairs.ravel())
+        fcurves.append(fcurve)
+    return fcurves
+
+
+def find_samples(action, target, channels, first_frame, count):
+    """The sampled F-curves for `channels` in their order if the action holds exactly those, each with
+    `count` samples from `first_frame`; else None (then they must be written anew)."""
+    fcurves = find(action, target, channels, 0)
+    if fcurves is None:
+        return None
+    for fcurve in fcurves:
+        points = fcurve.sampled_points
+        if len(points) != count or round(points[0].co[0]) != first_frame:
+            return None
+    return fcurves
+
+
+def overwrite_samples(fcurves, first_frame, values):
+    """Replace the samples of `fcurves` (as find_samples() returned them), in place."""
+    values = np.asarray(values)
+    frames = np.arange(first_frame, first_frame + values.shape[0])
+    for fcurve, pairs in zip(fcurves, key_arrays.coordinates(frames, values)):
+        fcurve.sampled_points.foreach_set("co", pairs.ravel())
+
+
+def samples_as_keys(action, target):
+    """Turn the action's sampled F-curves for `target` into LINEAR keys at the same frames (the same
+    values: exporters read keys, not samples). Returns what as_samples_again() needs to undo it."""
+    converted = []
+    for fcurve in compat.fcurve_collection(action, target) or []:
+        points = fcurve.sampled_points
+        if len(fcurve.keyframe_points) or not len(points):
+            continue
+        first, count = round(points[0].co[0]), len(points)
+        compat.samples_to_keys(fcurve, first, count)
+        converted.append((fcurve, first, count))
+    return converted
+
+
+def as_samples_again(converted):
+    """Undo samples_as_keys: each F-curve holds its samples again, exactly as before."""
+    for fcurve, first, count in converted:
+        compat.keys_to_samples(fcurve, first, count)
+
+
+def _points(fcurve):
+    """The curve's keys, or its samples when it has no keys."""
+    if len(fcurve.keyframe_points) == 0 and len(fcurve.sampled_points):
+        return fcurve.sampled_points
+    return fcurve.keyframe_points
+
+
 def read(action, target, channels):
-    """(frames (n,), values (n, channels)) float64 of the action's curves for `channels`; ValueError
-    naming `target` if one is missing or the curves hold different key counts."""
+    """(frames (n,), values (n, channels)) float64 of the action's curves for `channels` (their keys, or
+    their samples); ValueError naming `target` if one is missing or the curves hold different counts."""
     fcurves = compat.fcurve_collection(action, target)
     by_target = {(fc.data_path, fc.array_index): fc for fc in (fcurves or [])}
     columns, times = [], None
@@ -134,8 +206,9 @@ def read(action, target, channels):
         fcurve = by_target.get((channel.data_path, channel.index))
         if fcurve is None:
             raise ValueError(f"{target.name}: no F-curve for {channel.data_path}[{channel.index}]")
-        co = np.empty(2 * len(fcurve.keyframe_points), dtype=np.float32)
-        fcurve.keyframe_points.foreach_get("co", co)
+        points = _points(fcurve)
+        co = np.empty(2 * len(points), dtype=np.float32)
+        points.foreach_get("co", co)
         co = co.reshape(-1, 2)
         if times is None:
             times = co[:, 0].astype(np.float64)

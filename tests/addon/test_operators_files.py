@@ -161,6 +161,42 @@ class WithoutTheAddonTests(TemporaryFolder):
                                            msg=f"{name} {bone}[{axis}] at frame {frame}")
 
 
+class BlendSizeTests(TemporaryFolder):
+    # Issue 14, item 6: one generation of a 290 s song was an 88 MB .blend (a key of 72 bytes for each
+    # of 5 x 34 x 6,960 joint frames). The dancers hold samples now (16 bytes a frame) and share one body.
+    LIMIT = 20 * 1024 * 1024
+
+    def test_one_generation_of_a_290_s_song_fits_in_20_mib_and_plays_without_the_addon(self):
+        song = h.long_song(290, ".mp3", self)
+        bpy.ops.wm.read_factory_settings(use_empty=False)  # the default startup scene, as an animator has
+        h.ensure_registered()
+        state.forget()
+        self.assertEqual(bpy.ops.dancevo.new_population(song=song, seed=SEED), {'FINISHED'})
+        scene = bpy.context.scene
+        self.assertEqual((scene.render.fps, scene.frame_end), (24, 6960))
+        blend = self.path("long.blend")
+        bpy.ops.wm.save_as_mainfile(filepath=blend)
+        size = os.path.getsize(blend)
+        print(f"one generation of a 290 s song at 24 fps: {size:,} bytes ({size / 2 ** 20:.2f} MiB)")
+        self.assertLessEqual(size, self.LIMIT)
+        expected = h.keying.stored_degrees(_core.Choreographer().perform(state.current(scene),
+                                                                         _core.listen(song), 24.0))
+        frames = [1, 3481, 6960]
+        out, still = self.path("poses.json"), self.path("still.png")
+        result = h.run_blender(NO_ADDON_PLAYBACK.format(frames=frames, out=out, still=still), blend=blend)
+        self.assertEqual(result.returncode, 0, result.stdout[-3000:] + result.stderr[-3000:])
+        with open(out) as handle:
+            report = json.load(handle)
+        self.assertFalse(report["addon_loaded"])
+        channels = h.channels.channel_targets(state.channel_map())
+        for frame in frames:
+            for number in range(1, 6):
+                pose = {row[0]: row[1:] for row in report["poses"][str(frame)][f"Dancer {number}"]}
+                got = [np.degrees(pose[bone][axis]) for bone, axis in channels]
+                np.testing.assert_allclose(got, expected[number - 1, frame - 1], atol=1e-4,
+                                           err_msg=f"Dancer {number} at frame {frame}")
+
+
 class DancerFileTests(TemporaryFolder):
     def setUp(self):
         super().setUp()

@@ -6,8 +6,10 @@ where the compiled core sits beside the Python code, exactly as an installed add
 
 import json
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 
 import bpy
 import numpy as np
@@ -18,6 +20,10 @@ BLENDER = os.environ.get("DANCEVO_BLENDER") or bpy.app.binary_path or "blender"
 SONG = os.path.join(ROOT, "samples", "demo_dnb.wav")
 MIDI_SONG = os.path.join(ROOT, "samples", "demo_dnb.mid")
 CORRUPT_SONG = os.path.join(ROOT, "tests", "data", "codec", "random.mp3")
+SHARED_MEDIA = os.path.join(ROOT, "..", "shared", "media")
+SONG_CACHE = os.path.join(tempfile.gettempdir(), "dancevo-test-songs")
+ENCODERS = {".mp3": ["-c:a", "libmp3lame", "-b:a", "192k"], ".ogg": ["-c:a", "libvorbis", "-q:a", "4"],
+            ".flac": ["-c:a", "flac", "-ac", "1"], ".wav": ["-ac", "1"]}
 
 if not os.path.isdir(os.path.join(ADDON_DIR, "dance_evolution")):
     raise RuntimeError(f"{ADDON_DIR}: no packaged add-on (build the addon_package target, or set "
@@ -132,3 +138,26 @@ def run_blender(script, *arguments, blend=None, factory=True, env=None, timeout=
     environment = dict(os.environ)
     environment.update(env or {})
     return subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=environment)
+
+
+def long_song(seconds, extension, test=None):
+    """A song of `seconds` made from ../shared/media/supertux_chipdisko.ogg (158 s) played over and
+    over, encoded by ffmpeg as `extension` (.mp3 at 192 kb/s, .ogg, .flac, .wav) and kept in the
+    temporary folder for the next test. With `test` (a TestCase), skips it when the shared media or
+    ffmpeg are missing."""
+    source = os.path.join(SHARED_MEDIA, "supertux_chipdisko.ogg")
+    missing = [] if os.path.isfile(source) else [source]
+    if shutil.which("ffmpeg") is None:
+        missing.append("ffmpeg")
+    if missing:
+        if test is not None:
+            test.skipTest(f"needs {' and '.join(missing)}")
+        raise FileNotFoundError(", ".join(missing))
+    os.makedirs(SONG_CACHE, exist_ok=True)
+    path = os.path.join(SONG_CACHE, f"chipdisko_{seconds:g}s{extension}")
+    if not os.path.isfile(path):
+        partial = path + ".part" + extension
+        subprocess.run(["ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-stream_loop", "-1", "-i", source,
+                        "-t", str(seconds), *ENCODERS[extension], partial], check=True, timeout=600)
+        os.replace(partial, path)
+    return path

@@ -146,9 +146,17 @@ class RigTests(unittest.TestCase):
         self.assertEqual(len(bpy.data.objects), before)
 
     def test_different_dancer_colours(self):
-        colours = {tuple(round(c, 3) for c in bpy.data.objects[f"Dancer {i} Body"].data.materials[0].diffuse_color)
-                   for i in range(1, 6)}
+        bodies = [bpy.data.objects[f"Dancer {i} Body"] for i in range(1, 6)]
+        colours = {tuple(round(c, 3) for c in body.material_slots[0].material.diffuse_color) for body in bodies}
         self.assertEqual(len(colours), 5)
+
+    def test_the_five_bodies_share_one_mesh(self):
+        # Issue 14, item 6: one body mesh in the .blend, not five; each body keeps its own clothes.
+        bodies = [bpy.data.objects[f"Dancer {i} Body"] for i in range(1, 6)]
+        self.assertEqual(len({body.data.name for body in bodies}), 1)
+        self.assertEqual({body.material_slots[0].link for body in bodies}, {'OBJECT'})
+        self.assertEqual([[g.name for g in body.vertex_groups] for body in bodies],
+                         [[b.name for b in rig.data.bones] for rig in rigs.find_dancers()])
 
 
 class SceneTests(unittest.TestCase):
@@ -300,7 +308,7 @@ class KeyTests(unittest.TestCase):
             self.assertLess(np.abs(back - keying.stored_degrees(dances[i])).max(), 1e-6)
             self.assertLess(np.abs(back - dances[i]).max(), 1e-5)
 
-    def test_fcurves_are_linear_grouped_radians_in_one_action_per_rig(self):
+    def test_fcurves_are_sampled_grouped_radians_in_one_action_per_rig(self):
         dances = random_dances(2, 30)
         keying.write_dances(self.dancers, dances, CHANNEL_MAP)
         for i, rig in enumerate(self.dancers, start=1):
@@ -312,8 +320,28 @@ class KeyTests(unittest.TestCase):
                 self.assertEqual(fcurve.data_path, f'pose.bones["{channel["bone"]}"].rotation_euler')
                 self.assertEqual(fcurve.array_index, "XYZ".index(channel["euler"]))
                 self.assertEqual(compat.fcurve_group_name(fcurve), channel["bone"])
-                self.assertEqual({k.interpolation for k in fcurve.keyframe_points}, {'LINEAR'})
-            self.assertAlmostEqual(fcurves[12].keyframe_points[4].co[1], math.radians(dances[i - 1, 4, 12]), 6)
+                # Issue 14, item 6: a sample a frame (16 bytes in the .blend), no keys (72 bytes each).
+                self.assertEqual(len(fcurve.keyframe_points), 0)
+                self.assertEqual([p.co[0] for p in fcurve.sampled_points], list(range(1, 31)))
+            self.assertAlmostEqual(fcurves[12].sampled_points[4].co[1], math.radians(dances[i - 1, 4, 12]), 6)
+            # Between two frames the curve is the straight line between their samples, as LINEAR keys.
+            middle = fcurves[12].evaluate(5.5)
+            self.assertAlmostEqual(middle, 0.5 * (fcurves[12].sampled_points[4].co[1] +
+                                                  fcurves[12].sampled_points[5].co[1]), 6)
+
+    def test_a_rig_keyed_by_an_older_version_is_resampled_on_the_next_write(self):
+        # Files made before issue 14 hold keys: they still play, and the next breed writes samples.
+        rig = self.dancers[0]
+        dances = random_dances(12, 40)
+        keying.write_dances(self.dancers, dances, CHANNEL_MAP)
+        action = rig.animation_data.action
+        compat.clear_fcurves(action, rig)
+        keys.write(action, rig, keying.channel_keys(CHANNEL_MAP), np.arange(1, 41), np.radians(dances[0]))
+        np.testing.assert_allclose(keying.read_keys(rig), dances[0], atol=1e-4)
+        self.assertEqual(keying.write_dances(self.dancers, dances, CHANNEL_MAP)[0], keying.REBUILT)
+        fcurve = next(iter(compat.fcurve_collection(action, rig)))
+        self.assertEqual((len(fcurve.keyframe_points), len(fcurve.sampled_points)), (0, 40))
+        np.testing.assert_allclose(keying.read_keys(rig), dances[0], atol=1e-4)
 
     def test_location_channels_key_root_translation_and_bones_in_bulk(self):
         # keys.py writes any channel, not only rotations: the object's own location (root translation)

@@ -12,11 +12,15 @@ the bodies deforming, 1.0 ms without). Neither exporter reads the deformed mesh 
 modifiers", FBX without "use mesh modifiers" export the rest mesh and its skin), so the Armature
 modifiers are paused (show_viewport off) while exporting, except on meshes a constraint follows (then
 bones could depend on the deformed mesh), and switched back afterwards.
+
+The dancers' sampled F-curves (keys.write_samples) become keys while exporting and samples again after.
 """
 
 import contextlib
 
 import bpy
+
+from .. import keys
 
 
 def _animation_state(obj):
@@ -83,6 +87,17 @@ def _pause_deformation(scene):
     return paused
 
 
+def _keys_for_exporters(objects):
+    """The dancers hold samples, not keys (rigs/keying.py); Blender's glTF exporter reads keys
+    (keyframe_points) even when it samples the scene: give the exported actions keys for the export."""
+    converted = []
+    for obj in objects:
+        anim = obj.animation_data
+        if anim is not None and anim.action is not None:
+            converted += keys.samples_as_keys(anim.action, obj)
+    return converted
+
+
 @contextlib.contextmanager
 def exporting(objects, frame_start, frame_end, context=None):
     """Select exactly `objects` with the scene's frame range frame_start..frame_end, then restore."""
@@ -94,8 +109,9 @@ def exporting(objects, frame_start, frame_end, context=None):
     selected = [obj for obj in view_layer.objects if obj.select_get()]
     frames = (scene.frame_start, scene.frame_end, scene.frame_current, scene.frame_subframe)
     animations = {obj: _animation_state(obj) for obj in objects}
-    paused = []
+    paused, converted = [], []
     try:
+        converted = _keys_for_exporters(objects)
         paused = _pause_deformation(scene)
         if mode != 'OBJECT':
             bpy.ops.object.mode_set(mode='OBJECT')
@@ -107,6 +123,7 @@ def exporting(objects, frame_start, frame_end, context=None):
         _set_range(scene, frame_start, frame_end)
         yield
     finally:
+        keys.as_samples_again(converted)
         for modifier in paused:
             modifier.show_viewport = True
         for obj, saved in animations.items():

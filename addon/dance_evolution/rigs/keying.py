@@ -6,12 +6,15 @@ scene frame 1 + f (frame 1 is time 0, see scene/song.py). Channel j drives
 `pose.bones[bone].rotation_euler[axis]` of the channel map's channel j, in radians, LINEAR
 interpolation (the dance is sampled at every frame).
 
-One Action per rig ("Dancer N Dance"), one F-curve per channel, grouped by bone. Two paths:
-- rebuild (first write, or a different frame count / channel layout): keys.write, new F-curves;
-- overwrite (a re-breed over the same song): the keys already exist, so keys.overwrite replaces only
-  their values, about ten times faster because Blender allocates nothing.
+One Action per rig ("Dancer N Dance"), one F-curve per channel, grouped by bone, holding a sample at
+every frame (keys.write_samples: a fifth of the memory and .blend size of keys, played the same way by
+any Blender, with or without the add-on). Two paths:
+- rebuild (first write, or a different frame count / channel layout, or a rig keyed by an older version
+  of the add-on): keys.write_samples, new F-curves;
+- overwrite (a re-breed over the same song): the samples already exist, so keys.overwrite_samples
+  replaces only their values, and Blender allocates nothing.
 
-Blender stores key values as 32-bit floats: `stored_degrees` gives the exact value kept.
+Blender stores the values as 32-bit floats: `stored_degrees` gives the exact value kept.
 """
 
 import json
@@ -25,6 +28,7 @@ from ..pure.key_arrays import stored_degrees, validated_dance
 from .dancer import CHANNELS_PROP
 
 DANCE_PROP = "dancevo_dance"  # marks actions written here
+FIRST_FRAME = 1  # row 0 of a dance, song time 0 (scene/song.py)
 
 REBUILT = "rebuilt"
 OVERWRITTEN = "overwritten"
@@ -62,15 +66,14 @@ def write_dance(rig, degrees, channel_map):
     """Key one rig with `degrees` (frames, channels). Returns REBUILT or OVERWRITTEN."""
     targets = channel_keys(channel_map)
     radians = np.radians(validated_dance(degrees, len(targets)))
-    frames = np.arange(1, radians.shape[0] + 1)
     action = _dance_action(rig)
-    fcurves = keys.find(action, rig, targets, len(frames))
+    fcurves = keys.find_samples(action, rig, targets, FIRST_FRAME, radians.shape[0])
     if fcurves is not None:
-        keys.overwrite(fcurves, frames, radians)
+        keys.overwrite_samples(fcurves, FIRST_FRAME, radians)
         mode = OVERWRITTEN
     else:
         compat.clear_fcurves(action, rig)
-        keys.write(action, rig, targets, frames, radians, keys.LINEAR)
+        keys.write_samples(action, rig, targets, FIRST_FRAME, radians)
         mode = REBUILT
     keys.changed(action, rig)
     return mode
