@@ -151,8 +151,8 @@ bpy.ops.wm.read_factory_settings(use_empty=True)
 kind, path, frames, out, shift = {kind!r}, {path!r}, {frames!r}, {out!r}, {shift!r}
 bpy.context.scene.render.fps, bpy.context.scene.render.fps_base = {fps!r}  # importers rescale to it
 try:
-    if kind == "fbx":
-        result = bpy.ops.import_scene.fbx(filepath=path, anim_offset=0.0)
+    if kind == "fbx":  # the importer's defaults, as an animator imports (time t at frame t * fps + 1)
+        result = bpy.ops.import_scene.fbx(filepath=path)
     else:
         result = bpy.ops.import_scene.gltf(filepath=path)
 except Exception as error:  # the message may be cut short by Blender: say which numpy it met
@@ -177,8 +177,10 @@ for frame in frames:
     for rig in rigs:
         matrices = export_helpers.blender_skin_matrices(rig, y_up=False)
         poses.setdefault(rig.name, {{}})[str(frame)] = {{k: v.tolist() for k, v in matrices.items()}}
+ranges = {{r.name: list(r.animation_data.action.frame_range) for r in rigs
+          if r.animation_data is not None and r.animation_data.action is not None}}
 json.dump({{"result": sorted(result), "blender": bpy.app.version_string, "rigs": [r.name for r in rigs],
-           "poses": poses}}, open(out, "w"))
+           "poses": poses, "frame_ranges": ranges}}, open(out, "w"))
 """
 
 

@@ -68,7 +68,8 @@ def reimport(kind, path, frames, folder, fps, in_chroot=False):
     exported `frames`; fps: (render.fps, fps_base). With in_chroot, Debian sid's Blender 5.2
     (tools/blender-chroot.sh: the project at /src, `folder` at /out). Blender's glTF importer puts time t
     at frame t * fps, and the .glb has song time 0 (exported frame 1) at t = 0: so exported frame f is
-    imported frame f - 1. FBX keeps frame numbers (imported with anim_offset=0)."""
+    imported frame f - 1. The FBX importer (its defaults) puts time t at frame t * fps + 1, and the FBX
+    has song time 0 at t = 0 too: exported frame f is imported frame f."""
     shift = -1 if kind == "glb" else 0
     out = os.path.join(folder, f"reimport-{os.path.basename(path)}.json")
     if in_chroot:

@@ -134,11 +134,28 @@ class ExportedDancers(unittest.TestCase):
             for bone in rig.data.bones:
                 self.assertEqual(len(channels[bone.name]["rotationkeys"]), self.frames, bone.name)
 
+    def test_the_dancers_hold_their_samples_again_after_the_export(self):
+        # The exporters get keys while they run (export/context.py); the .blend keeps its samples.
+        for rig in self.rigs:
+            for fcurve in h.compat.fcurve_collection(rig.animation_data.action, rig):
+                self.assertEqual((len(fcurve.keyframe_points), len(fcurve.sampled_points)), (0, self.frames))
+
+    def test_each_fbx_keys_song_time_0_at_time_0_like_the_glb(self):
+        from dance_evolution.pure import fbx_times
+        for path in self.paths[1:]:
+            curves = fbx_times.key_times(path)
+            self.assertGreater(len(curves), 0, path)
+            for times in curves:
+                self.assertAlmostEqual(times[0], 0.0, places=9, msg=path)
+                self.assertAlmostEqual(times[-1], (self.frames - 1) / self.fps, places=6, msg=path)
+
     def test_each_fbx_reimported_in_a_fresh_blender_gives_the_same_pose(self):
         for rig, path in zip(self.rigs, self.paths[1:]):
             result = t.reimport("fbx", path, self.samples, self.work, self.rate)
             self.assertNotIn("error", result)
             self.assertIn(rig.name, result["rigs"])
+            # Issue 14, item 12: the FBX was a frame late (frames 2 to N + 1 for a source of 1 to N).
+            self.assertEqual(result["frame_ranges"][rig.name], [self.scene.frame_start, self.scene.frame_end], path)
             for frame in self.samples:
                 worst, missing = e.largest_difference(self.expected[rig.name][frame],
                                                       result["poses"][rig.name][str(frame)])

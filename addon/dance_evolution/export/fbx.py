@@ -7,10 +7,13 @@ One file per rig: FBX of several rigs whose bones share names collapses their ch
 - only the active action (not every action of the .blend, not NLA strips);
 - no leaf bones (engines would see extra "_end" bones that no channel drives);
 - armature and meshes only (no camera, light, the number plate is not selected anyway).
-Times: frame f at f / fps, the take spanning the range (engines play a take from its start).
+Times: song seconds, the range's first frame at 0 as in the .glb (pure/fbx_times.retime rewrites the
+exporter's f / fps; fps = render.fps / fps_base), the take spanning the range.
 """
 
 import bpy
+
+from ..pure import fbx_times
 
 
 def exporter_options(path):
@@ -40,10 +43,14 @@ def check_available():
         raise ValueError("Blender's FBX exporter (add-on io_scene_fbx) is not enabled")
 
 
-def run_exporter(path, _frame_start):
+def run_exporter(path, frame_start):
+    """Call the exporter on the current selection, then put the times in song seconds (frame_start at
+    time 0); a failure becomes ValueError naming `path`."""
     try:
         result = bpy.ops.export_scene.fbx(**exporter_options(path))
     except RuntimeError as error:
         raise ValueError(f"{path}: the FBX exporter failed: {error}") from error
     if 'FINISHED' not in result:
         raise ValueError(f"{path}: the FBX exporter did not finish ({', '.join(sorted(result))})")
+    render = bpy.context.scene.render
+    fbx_times.retime(path, render.fps / render.fps_base, frame_start)
