@@ -120,6 +120,30 @@ class BreedingTests(unittest.TestCase):
         self.twin.mutate(4, 0.2)
         self.check_keys_match_twin()
 
+    def test_the_redo_panel_shows_the_power_used_and_the_next_click_takes_the_slider_again(self):
+        # Issue 14, item 9: Adjust Last Operation showed power 0.50 after a mutate with the slider at 1.00.
+        h.settings().mutation_power = 1.0
+        # 'EXEC_DEFAULT', True: with an undo step, as a click in the panel or the breeding tool calls it,
+        # which is what registers it for the redo panel.
+        self.assertEqual(bpy.ops.dancevo.mutate('EXEC_DEFAULT', True, dancer=2), {'FINISHED'})
+        last = bpy.context.window_manager.operators[-1]
+        self.assertEqual(last.bl_idname, "DANCEVO_OT_mutate")
+        self.assertAlmostEqual(last.properties.power, 1.0, places=6)
+        self.twin.mutate(1, 1.0)
+        self.check_keys_match_twin()
+        h.settings().mutation_power = 0.25  # not remembered from the last call: the slider again
+        self.assertEqual(bpy.ops.dancevo.mutate('EXEC_DEFAULT', True, dancer=4), {'FINISHED'})
+        self.assertAlmostEqual(bpy.context.window_manager.operators[-1].properties.power, 0.25, places=6)
+        self.twin.mutate(3, 0.25)
+        self.check_keys_match_twin()
+
+    def test_the_redo_panel_shows_the_seed_used(self):
+        h.settings().seed = 42
+        self.assertEqual(bpy.ops.dancevo.new_population('EXEC_DEFAULT', True, song=h.SONG), {'FINISHED'})
+        self.assertEqual(bpy.context.window_manager.operators[-1].properties.seed, 42)
+        self.assertEqual(h.genome(state.current(self.scene), 0),
+                         h.genome(_core.Population.new_random(42, hearing=_core.hearing_preset("musical")), 0))
+
     def test_crossover_children_carry_genes_of_both_parents(self):
         before = [h.genome(state.current(self.scene), slot) for slot in range(5)]
         self.assertEqual(bpy.ops.dancevo.crossover(dancer=2), {'FINISHED'})

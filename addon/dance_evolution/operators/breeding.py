@@ -16,13 +16,12 @@ class DANCEVO_OT_mutate(common.NeedsPopulation, bpy.types.Operator):
     dancer: common.dancer_property("The dancer to keep and mutate (1 to 5)")
     power: FloatProperty(name="Power", description="How far the mutants move from it (0 to 1); not set: "
                                                     "the Mutation Power slider",
-                         default=0.5, min=0.0, max=1.0, subtype='FACTOR')
+                         default=0.5, min=0.0, max=1.0, subtype='FACTOR', options={'SKIP_SAVE'})
 
     def _execute(self, context):
-        if self.properties.is_property_set("power"):
-            power = self.power
-        else:
-            power = common.settings(context).mutation_power
+        # The power used is written back, so that the redo panel shows it and a redo breeds with it
+        # (SKIP_SAVE: the next click takes the slider again, not this call's value).
+        power = common.resolved(self, "power", common.settings(context).mutation_power)
         # Blender keeps float properties as float32 (0.3 becomes 0.30000001192...); six decimals give
         # back the value typed or scripted, so mutate(power=0.3) breeds what the core's mutate(k, 0.3) does.
         power = round(power, 6)

@@ -53,6 +53,15 @@ def run(operator, action):
     return {'CANCELLED'}
 
 
+def resolved(operator, name, fallback):
+    """The operator's property `name` if the caller set it, else `fallback` (a scene setting), which is
+    then written into the property: the redo panel (Adjust Last Operation) shows the value really used,
+    and a redo uses it. Such properties are SKIP_SAVE, so the next call falls back to the scene again."""
+    if not operator.properties.is_property_set(name):
+        setattr(operator, name, fallback)
+    return getattr(operator, name)
+
+
 def read_text(path):
     """(absolute path, text) of a dancer file (a Blender path: "//" is the .blend's folder); a file
     that cannot be read becomes a ValueError naming it."""

@@ -34,7 +34,7 @@ class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
     song: StringProperty(name="Song", description="The song to dance to: audio (WAV, FLAC, OGG, MP3) or "
                                                    "MIDI; empty: the scene's song", subtype='FILE_PATH')
     seed: IntProperty(name="Seed", description="Seed of the random population; not set: the scene's seed",
-                      default=1, min=0)
+                      default=1, min=0, options={'SKIP_SAVE'})
     filepath: StringProperty(subtype='FILE_PATH', options={'HIDDEN', 'SKIP_SAVE'})
     filter_glob: StringProperty(default=SONG_GLOB, options={'HIDDEN'})
 
@@ -48,7 +48,7 @@ class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
         scene = context.scene
         options = common.settings(context)
         song_path = self.song or self.filepath or options.song_path
-        seed = self.seed if self.properties.is_property_set("seed") else options.seed
+        seed = common.resolved(self, "seed", options.seed)
         hearing = state.hearing_from_settings(options)
         song = _hear(context, song_path, hearing)
         population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing)
@@ -72,7 +72,7 @@ class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator
     filepaths: CollectionProperty(name="File Paths", description="Dancer files by full path (for scripts)",
                                   type=bpy.types.OperatorFileListElement)
     seed: IntProperty(name="Seed", description="Seed for the mutants; not set: the scene's seed",
-                      default=1, min=0)
+                      default=1, min=0, options={'SKIP_SAVE'})
     song: StringProperty(name="Song", description="The song to dance to; empty: the scene's song",
                          subtype='FILE_PATH')
     filter_glob: StringProperty(default=common.DANCE_FILE_GLOB, options={'HIDDEN'})
@@ -93,7 +93,7 @@ class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator
         if not 1 <= len(paths) <= 5:
             raise ValueError(f"choose 1 to 5 dancer files, not {len(paths)}")
         read = [common.read_text(path) for path in paths]
-        seed = self.seed if self.properties.is_property_set("seed") else options.seed
+        seed = common.resolved(self, "seed", options.seed)
         population = _core.Population.from_dancers(seed, [text for _, text in read],
                                                    [name for name, _ in read])
         song_path = self.song or options.song_path
