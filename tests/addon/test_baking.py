@@ -284,3 +284,86 @@ class DancerAndFilesTests(BakeScene, unittest.TestCase):
             bpy.ops.dancevo.bake()
         self.assertIn("'mixamorig:Pelvis' is missing", str(caught.exception))
         self.assertEqual(snapshot(), before)
+
+
+class TwoTargetTests(BakeScene, unittest.TestCase):
+    """Issue 14, item 1: two rigs baked with the default Action name shared one Action "Dance", so the
+    second bake changed the first rig's dance without a word."""
+
+    def setUp(self):
+        for obj in [o for o in bpy.data.objects if o.name.startswith("Twin")]:
+            bpy.data.objects.remove(obj)
+        for action in [a for a in bpy.data.actions if a.name.startswith("Twin")]:
+            bpy.data.actions.remove(action)
+        self.first, self.second = build_mixamo_rig("Twin One"), build_mixamo_rig("Twin Two")
+        self.map = baking.load_preset("mixamo")
+        self.other = baking.dance_of_dancer(self.scene, 4)
+
+    def keyed(self, rig):
+        return {(fc.data_path, fc.array_index): key_frames(fc).tolist() + [k.co[1] for k in fc.keyframe_points]
+                for fc in fcurves(rig, rig.animation_data.action).values()}
+
+    def test_each_target_gets_its_own_action_by_default(self):
+        first = baking.bake(self.first, self.degrees, self.map, fps=self.fps)
+        before = self.keyed(self.first)
+        second = baking.bake(self.second, self.other, self.map, fps=self.fps)
+        self.assertEqual((first.name, second.name), ("Twin One Dance", "Twin Two Dance"))
+        self.assertEqual(self.first.animation_data.action, first)
+        self.assertEqual(self.keyed(self.first), before)  # the first rig still plays its own dance
+        self.assertNotEqual(self.keyed(self.second), before)
+
+    def test_an_action_another_object_plays_is_refused_unless_confirmed(self):
+        first = baking.bake(self.first, self.degrees, self.map, fps=self.fps)
+        state = snapshot()
+        with self.assertRaises(ValueError) as caught:
+            baking.bake(self.second, self.other, self.map, fps=self.fps, action_name=first.name)
+        self.assertIn("Twin One", str(caught.exception))
+        self.assertIn("Nothing was written", str(caught.exception))
+        self.assertEqual(snapshot(), state)
+        plan = baking.Plan(self.second, first.name)
+        self.assertTrue(plan.needs_confirmation)
+        self.assertEqual(plan.others, [self.first])
+        self.assertIn("Twin One", plan.replaced())
+        shared = baking.bake(self.second, self.other, self.map, fps=self.fps, action_name=first.name,
+                             replace_shared=True)  # what the Bake operator's dialog confirms
+        self.assertEqual(shared, first)
+        self.assertEqual(self.first.animation_data.action, shared)
+
+    def test_the_default_name_steps_aside_for_an_action_of_another_object(self):
+        taken = keys.new_action("Twin Two Dance")
+        baking.bake(self.first, self.degrees, self.map, fps=self.fps, action_name="Twin Two Dance")
+        self.assertEqual(self.first.animation_data.action, taken)
+        second = baking.bake(self.second, self.other, self.map, fps=self.fps)
+        self.assertEqual(second.name, "Twin Two Dance 2")
+        self.assertEqual(self.first.animation_data.action, taken)
+
+    def test_a_re_bake_replaces_the_target_s_own_bake_without_asking_but_a_named_one_asks(self):
+        baking.bake(self.first, self.degrees, self.map, fps=self.fps)
+        self.assertFalse(baking.Plan(self.first, None).needs_confirmation)
+        self.assertTrue(baking.Plan(self.first, "Twin One Dance").needs_confirmation)
+        self.assertFalse(baking.Plan(self.first, "Twin Brand New").needs_confirmation)
+
+    def test_the_bake_operator_from_the_panel_keeps_the_other_rig_s_dance(self):
+        settings = self.scene.dance_evolution_bake
+        settings.preset = 'mixamo'
+        settings.target = self.first
+        settings.property_unset("action_name")  # the panel's default, as an animator leaves it
+        self.assertEqual(bpy.ops.dancevo.bone_map_fill(preset='mixamo'), {'FINISHED'})
+        settings.dancer = 1
+        self.assertEqual(bpy.ops.dancevo.bake(), {'FINISHED'})
+        before = self.keyed(self.first)
+        settings.target, settings.dancer = self.second, 2
+        self.assertEqual(bpy.ops.dancevo.bake(), {'FINISHED'})
+        self.assertEqual(self.keyed(self.first), before)  # before issue 14: dancer 2's keys
+        self.assertEqual(self.second.animation_data.action.name, "Twin Two Dance")
+        # Naming the first rig's Action on purpose: from a script (no dialog) it is refused...
+        settings.action_name = "Twin One Dance"
+        state = snapshot()
+        with self.assertRaises(RuntimeError) as caught:
+            bpy.ops.dancevo.bake()
+        self.assertIn("also animates Twin One", str(caught.exception))
+        self.assertEqual(snapshot(), state)
+        # ...and replaced once confirmed (the dialog's OK runs it with replace=True).
+        self.assertEqual(bpy.ops.dancevo.bake(replace=True), {'FINISHED'})
+        self.assertEqual(self.second.animation_data.action.name, "Twin One Dance")
+        settings.property_unset("action_name")

@@ -60,6 +60,71 @@ def facing_degrees(target, facing):
     return timing.finite_number(facing, "facing")
 
 
+def animated_by(action):
+    """The objects `action` animates: as their active action or in a strip of their NLA tracks."""
+    if action is None:
+        return []
+    found = []
+    for obj in bpy.data.objects:
+        anim = obj.animation_data
+        if anim is None:
+            continue
+        strips = (strip for track in anim.nla_tracks for strip in track.strips)
+        if anim.action == action or any(strip.action == action for strip in strips):
+            found.append(obj)
+    return found
+
+
+def default_action_name(target):
+    """The Action a bake onto `target` goes into when none is named: the target's own, "<target> Dance"
+    ("<target> Dance 2", ... when another object's animation already holds that name)."""
+    base = f"{target.name} Dance"
+    name, number = base, 1
+    while any(obj != target for obj in animated_by(bpy.data.actions.get(name))):
+        number += 1
+        name = f"{base} {number}"
+    return name
+
+
+class Plan:
+    """What a bake into `name` on `target` replaces: the existing Action (or None: a new one), the other
+    objects it animates (a bake would change their dance too) and whether it is this target's own
+    earlier bake, which a bake with the default name replaces without asking."""
+
+    def __init__(self, target, action_name):
+        self.named = action_name is not None
+        self.name = action_name if self.named else default_action_name(target)
+        self.action = bpy.data.actions.get(self.name)
+        users = animated_by(self.action)
+        self.others = [obj for obj in users if obj != target]
+        self.own_bake = (self.action is not None and BAKE_PROP in self.action and not self.others
+                         and users in ([], [target]))
+
+    @property
+    def needs_confirmation(self):
+        """True when the bake would replace keys the user may want: those of an Action another object
+        plays, of one named on purpose, or of one that is not this target's earlier bake."""
+        if self.action is None or not _has_curves(self.action):
+            return False
+        return bool(self.others) or self.named or not self.own_bake
+
+    def replaced(self):
+        """What would be replaced, in words ('' when nothing is)."""
+        if self.action is None:
+            return ""
+        what = f"the keys of Action '{self.name}'"
+        if self.others:
+            what += f", which {', '.join(o.name for o in self.others)} also play(s)"
+        return what
+
+
+def _has_curves(action):
+    if not compat.HAS_LAYERED_ACTIONS:
+        return len(action.fcurves) > 0
+    return any(len(bag.fcurves) for layer in action.layers for strip in layer.strips
+               for bag in getattr(strip, "channelbags", []))
+
+
 def _action_for(name):
     action = bpy.data.actions.get(name)
     return action if action is not None else keys.new_action(name)
@@ -73,18 +138,27 @@ def _push_to_nla(target, action, start):
     anim.action = None
 
 
-def bake(target, degrees, bone_map, *, fps, action_name, frame_start=1, frame_range=None,
-         song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False, facing=0.0):
+def bake(target, degrees, bone_map, *, fps, action_name=None, frame_start=1, frame_range=None,
+         song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False, facing=0.0,
+         replace_shared=False):
     """Key `degrees` (frames, 34; row f at song time f / fps) onto `target` through `bone_map`.
 
     facing: the way the target faces (facing_degrees(): degrees from -Y, or "OBJECT"); the dance turns
-    with it. Returns the Action (assigned to the target, or on a new NLA track with push_to_nla). An Action of
-    that name is reused: its keys are replaced. Raises ValueError, listing every missing bone, before
-    anything is written.
+    with it. Returns the Action (assigned to the target, or on a new NLA track with push_to_nla).
+    action_name None: the target's own Action (default_action_name). An existing Action of the name is
+    reused, its keys replaced; one that another object plays is refused (a bake must never change another
+    object's animation) unless replace_shared, which the Bake operator passes once the user has
+    confirmed. Raises ValueError, listing every missing bone, before anything is written.
     """
     _check_target(target)
-    if not isinstance(action_name, str) or not action_name.strip():
+    if action_name is not None and (not isinstance(action_name, str) or not action_name.strip()):
         raise ValueError(f"the action name must be a non-empty string, not {action_name!r}")
+    plan = Plan(target, action_name)
+    action_name = plan.name
+    if plan.others and not replace_shared:
+        raise ValueError(f"{target.name}: the Action '{action_name}' also animates "
+                         f"{', '.join(o.name for o in plan.others)}; baking into it would change their dance. "
+                         "Nothing was written: choose another action name (or none, for the target's own)")
     bone_map = maps.check_bone_map(bone_map)
     _check_bones(target, bone_map)
     dance = key_arrays.validated_dance(degrees, len(state.channel_map()["channels"]))

@@ -7,7 +7,7 @@ FACING_DEGREES = {'-Y': 0.0, '+X': 90.0, '+Y': 180.0, '-X': -90.0}  # counter-cl
 def bake_options(settings, fps):
     options = {
         "fps": fps,
-        "action_name": settings.action_name.strip(),
+        "action_name": settings.action_name.strip() or None,  # empty: the target's own Action
         "frame_start": settings.frame_start,
         "frame_range": (settings.frame_start, settings.frame_end) if settings.use_frame_range else None,
         "song_offset_seconds": settings.song_offset,

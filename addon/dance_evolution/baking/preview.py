@@ -11,7 +11,7 @@ import json
 import bpy
 
 from .. import compat
-from .bake import bake
+from .bake import animated_by, bake, default_action_name
 
 PREVIEW_PROP = "dancevo_bake_preview"  # on the target: JSON {action, previous, properties}
 PREVIEW_SUFFIX = " (preview)"
@@ -28,7 +28,21 @@ def preview_of(target):
         return None
 
 
-def start_preview(target, degrees, bone_map, *, action_name, **options):
+def _preview_name(target, action_name, record):
+    """"<action name> (preview)": the Action the bake would go into, marked; never one another object
+    plays (a preview must not change another object's animation either)."""
+    base = f"{action_name or default_action_name(target)}{PREVIEW_SUFFIX}"
+    name, number = base, 1
+    while True:
+        action = bpy.data.actions.get(name)
+        if action is None or action.name == record.get("action") or \
+                all(obj == target for obj in animated_by(action)):
+            return name
+        number += 1
+        name = f"{base[:-1]} {number})"
+
+
+def start_preview(target, degrees, bone_map, *, action_name=None, **options):
     """Bake onto a temporary action (same options as bake(), no NLA push). Returns that action.
 
     A second preview replaces the first but keeps what the first replaced, so that cancelling always
@@ -45,7 +59,8 @@ def start_preview(target, degrees, bone_map, *, action_name, **options):
             if pose_bone is not None and item.get("property") in pose_bone.keys():
                 saved[json.dumps([item["bone"], item["property"]])] = pose_bone[item["property"]]
         record = {"action": "", "previous": previous, "properties": saved}
-    action = bake(target, degrees, bone_map, action_name=f"{action_name}{PREVIEW_SUFFIX}", **options)
+    options.pop("replace_shared", None)
+    action = bake(target, degrees, bone_map, action_name=_preview_name(target, action_name, record), **options)
     _remove_unused(record.get("action", ""), keep=action)
     record["action"] = action.name
     target[PREVIEW_PROP] = json.dumps(record)

@@ -5,7 +5,7 @@ load and save the custom bone map. All the work is in baking/; these only read t
 import os
 
 import bpy
-from bpy.props import EnumProperty, StringProperty
+from bpy.props import BoolProperty, EnumProperty, StringProperty
 
 from .. import baking
 from ..baking import map_rows, options
@@ -57,18 +57,48 @@ class _NeedsTarget(common.NeedsPopulation):
 
 
 class DANCEVO_OT_bake(_NeedsTarget, bpy.types.Operator):
-    """Bake the chosen dancer's dance onto the target armature as a named Action, through the bone map"""
+    """Bake the chosen dancer's dance onto the target armature as a named Action, through the bone map
+    (the target's own Action unless one is named; an existing one is replaced only after you confirm)"""
     bl_idname = "dancevo.bake"
     bl_label = "Bake Dance"
     bl_options = {'REGISTER', 'UNDO'}
 
+    replace: BoolProperty(name="Replace", description="Replace the keys of an existing Action, even one "
+                                                      "another object plays (asked before)",
+                          default=False, options={'HIDDEN', 'SKIP_SAVE'})
+
+    def _plan(self, context):
+        return baking.Plan(_target(context), options.bake_options(bake_settings(context), 1.0)["action_name"])
+
+    def invoke(self, context, _event):
+        try:
+            plan = self._plan(context)
+        except ValueError as error:
+            self.report({'ERROR'}, str(error))
+            return {'CANCELLED'}
+        if not plan.needs_confirmation:
+            return self.execute(context)
+        self.replace = True  # what the dialog's OK runs
+        return context.window_manager.invoke_props_dialog(self, width=420)
+
+    def draw(self, context):
+        """The confirmation: which Action is replaced and which other objects would change with it."""
+        plan = self._plan(context)
+        layout = self.layout
+        layout.label(text=f"Replace {plan.replaced()}?", icon='ERROR')
+        for obj in plan.others:
+            layout.label(text=f"{obj.name} would dance dancer {bake_settings(context).dancer} too.")
+        layout.label(text="Cancel, then type a new Action name (or clear it for the target's own).")
+
     def _execute(self, context):
         target, bone_map, degrees, kwargs = _bake_inputs(context)
-        action = baking.bake(target, degrees, bone_map, **kwargs)  # a failure leaves any preview as it is
-        baking.discard_preview(target)
+        plan = baking.Plan(target, kwargs["action_name"])
+        action = baking.bake(target, degrees, bone_map, replace_shared=self.replace, **kwargs)
+        baking.discard_preview(target)  # only after a bake: a failure leaves any preview as it is
         where = "on an NLA track" if kwargs["push_to_nla"] else "as its active action"
+        replaced = f" (replaced {plan.replaced()})" if plan.action is not None else " (a new Action)"
         self.report({'INFO'}, f"Baked dancer {bake_settings(context).dancer} onto {target.name} {where}: "
-                              f"Action '{action.name}'")
+                              f"Action '{action.name}'{replaced}")
         return {'FINISHED'}
 
 

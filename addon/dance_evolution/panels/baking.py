@@ -32,6 +32,18 @@ def _blocker(context, settings):
     return ""
 
 
+def action_line(plan):
+    """Where the bake goes, in the animator's words (issue 14, item 1: two rigs shared "Dance")."""
+    if plan.action is None:
+        return f"Into a new Action '{plan.name}'."
+    if plan.others:
+        return (f"'{plan.name}' also animates {', '.join(o.name for o in plan.others)}: Bake asks before "
+                "replacing it.")
+    if plan.own_bake and not plan.named:
+        return f"Into '{plan.name}', replacing this target's earlier bake."
+    return f"Replaces the keys of '{plan.name}' (Bake asks first)."
+
+
 class DANCEVO_UL_bone_map(bpy.types.UIList):
     """One line per channel: the channel and the target bone it turns (searched in the target armature,
     red if missing there). Axis, sign and limits of the chosen line are drawn below the list."""
@@ -86,6 +98,9 @@ class DANCEVO_PT_bake(DanceTabPanel, bpy.types.Panel):
         layout.separator()
         layout.prop(settings, "dancer")
         layout.prop(settings, "action_name")
+        if settings.target is not None and settings.target.type == 'ARMATURE':
+            wrapped_labels(layout, context, action_line(baking.Plan(settings.target,
+                                                                    settings.action_name.strip() or None)))
         column = layout.column(align=True)
         column.prop(settings, "frame_start", text="Frame Start")
         row = column.row(align=True, heading="End")

@@ -71,7 +71,10 @@ class DanceEvolutionBake(bpy.types.PropertyGroup):
     pose_properties: CollectionProperty(type=DanceEvolutionBoneMapProperty)
     map_path: StringProperty(name="Map File", subtype='FILE_PATH', description="Bone map JSON file")
 
-    action_name: StringProperty(name="Action", default="Dance", description="Name of the baked Action")
+    action_name: StringProperty(name="Action", default="",
+                                description="Name of the baked Action; empty: the target's own, "
+                                            "\"<target> Dance\" (an existing Action is replaced only "
+                                            "after you confirm)")
     use_frame_range: BoolProperty(name="Frame Range", default=False,
                                   description="Key only these scene frames (else the whole dance)")
     frame_start: IntProperty(name="Start", default=1, description="The scene frame where the bake starts")
