@@ -9,6 +9,9 @@ dancers performed alone from their dancer files), never from the add-on's own co
 """
 
 import json
+import os
+import shutil
+import tempfile
 import unittest
 
 import bpy
@@ -218,6 +221,77 @@ class BreedingTests(unittest.TestCase):
                      "load_dancer"):
             self.assertFalse(getattr(bpy.ops.dancevo, name).poll(), name)
         self.assertTrue(bpy.ops.dancevo.new_population.poll())
+
+
+class KeptPopulationTests(unittest.TestCase):
+    """Issue 14, item 2: Random Dancers discarded every generation of the current population."""
+
+    def setUp(self):
+        self.scene = h.fresh_scene()
+        new_population()
+        for number in (1, 2, 3, 4, 5, 1, 2):  # eight generations, as in the issue
+            bpy.ops.dancevo.mutate(dancer=number)
+        self.bred = h.settings().population_json
+        self.keys = h.all_keys()
+
+    def library(self):
+        return bpy.context.scene.dance_evolution_library
+
+    def test_a_new_population_keeps_the_bred_one_it_replaces(self):
+        self.assertEqual(h.settings().generation_count, 8)
+        self.assertEqual(new_population(seed=SEED + 1), {'FINISHED'})
+        kept = self.library().populations
+        self.assertEqual(len(kept), 1)
+        self.assertEqual(kept[0].population_json, self.bred)
+        self.assertEqual((kept[0].generation, kept[0].generation_count), (7, 8))
+        self.assertEqual(kept[0].song_path, h.SONG)
+        self.assertIn("demo_dnb.wav · 8 generations", kept[0].name)
+        self.assertEqual(h.settings().generation_count, 1)  # the new one is current
+
+    def test_returning_to_it_brings_back_every_generation_and_keeps_the_bred_replacement(self):
+        new_population(seed=SEED + 1)
+        bpy.ops.dancevo.mutate(dancer=3)  # the new one gets bred too
+        second = h.settings().population_json
+        self.assertEqual(bpy.ops.dancevo.return_to_population(index=0), {'FINISHED'})
+        self.assertEqual(h.settings().population_json, self.bred)
+        self.assertEqual((h.settings().generation, h.settings().generation_count), (7, 8))
+        np.testing.assert_array_equal(h.all_keys(), self.keys)
+        self.assertEqual([k.population_json for k in self.library().populations], [second])
+        self.assertEqual(bpy.ops.dancevo.mutate(dancer=2), {'FINISHED'})  # breeding goes on from it
+        self.assertEqual(h.settings().generation_count, 9)
+
+    def test_an_unbred_first_generation_is_not_kept(self):
+        new_population(seed=SEED + 1)
+        new_population(seed=SEED + 2)  # replaces a first generation nobody bred from
+        self.assertEqual(len(self.library().populations), 1)
+
+    def test_undo_takes_the_new_population_and_its_keeping_back(self):
+        bpy.ops.ed.undo_push(message="before")
+        new_population(seed=SEED + 1)
+        bpy.ops.ed.undo_push(message="new population")
+        bpy.ops.ed.undo()
+        self.assertEqual(h.settings().population_json, self.bred)
+        self.assertEqual(len(bpy.context.scene.dance_evolution_library.populations), 0)
+
+    def test_a_kept_population_whose_song_is_gone_reports_and_changes_nothing(self):
+        with tempfile.TemporaryDirectory() as folder:
+            song = os.path.join(folder, "moved.wav")
+            shutil.copy(h.SONG, song)
+            new_population(song=song)
+            bpy.ops.dancevo.mutate(dancer=1)
+            new_population()  # keeps the population of moved.wav
+        before = h.snapshot()
+        kept_before = [k.population_json for k in self.library().populations]
+        report = h.call_failing(self, bpy.ops.dancevo.return_to_population, index=1)
+        self.assertIn("moved.wav", report)
+        self.assertEqual(h.snapshot(), before)
+        self.assertEqual([k.population_json for k in self.library().populations], kept_before)
+
+    def test_delete_forgets_one(self):
+        new_population(seed=SEED + 1)
+        self.assertEqual(bpy.ops.dancevo.delete_kept_population(index=0), {'FINISHED'})
+        self.assertEqual(len(self.library().populations), 0)
+        self.assertFalse(bpy.ops.dancevo.return_to_population.poll())
 
 
 class BadSongTests(unittest.TestCase):

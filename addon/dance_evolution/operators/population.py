@@ -25,8 +25,14 @@ def _hear(context, path, hearing):
         end()
 
 
+def kept_note(kept):
+    """What the report adds when the replaced population was kept (issue 14, item 2)."""
+    return f"; the previous one is kept as '{kept}' (New Population > Kept Populations)" if kept else ""
+
+
 class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
-    """Hear the song and start five random dancers on it (replaces the scene's population)"""
+    """Hear the song and start five random dancers on it (the population they replace, if bred, is kept:
+    New Population > Kept Populations)"""
     bl_idname = "dancevo.new_population"
     bl_label = "New Population"
     bl_options = {'REGISTER', 'UNDO'}
@@ -52,10 +58,10 @@ class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
         hearing = state.hearing_from_settings(options)
         song = _hear(context, song_path, hearing)
         population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing)
-        state.start(scene, population, song, song_path)
+        kept = state.start(scene, population, song, song_path)
         options.seed = seed
         self.report({'INFO'}, f"New population (seed {seed}) dancing to {os.path.basename(song_path)} "
-                              f"({song.kind}, {song.seconds:.1f} s)")
+                              f"({song.kind}, {song.seconds:.1f} s)" + kept_note(kept))
         return {'FINISHED'}
 
 
@@ -101,9 +107,9 @@ class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator
         if song.kind != population.kind:
             raise ValueError(f"{read[0][0]}: these dancers hear {population.kind} songs, but "
                              f"{songs.absolute(song_path)} is {songs.kind_phrase(song.kind)}")
-        state.start(context.scene, population, song, song_path)
+        kept = state.start(context.scene, population, song, song_path)
         options.seed = seed
         if population.kind == "audio":
             state.show_hearing(options, population.hearing)
-        self.report({'INFO'}, f"New population from {len(paths)} dancer file(s)")
+        self.report({'INFO'}, f"New population from {len(paths)} dancer file(s)" + kept_note(kept))
         return {'FINISHED'}

@@ -18,10 +18,13 @@ Public API (dancers are 0..4 here, as in _core):
 - perform_and_key(scene, population=None, song=None) -> degrees (5, frames, 34): re-key the five rigs from
   the current generation. The array is the performance buffer, reused by the next call: copy it to keep.
 - breed(scene, change) -> change(population)'s result: hear, change, perform, key, store
-- start(scene, population, song, song_path) : make the scene for a new population and store it
+- start(scene, population, song, song_path, keep_previous=True) -> the kept one's label or None: make the
+  scene for a new population and store it, keeping the replaced one (if bred) in the library
+- library.return_to(scene, index), library.forget(scene, index): the kept populations (library.py)
 - store(scene, population); hearing_from_settings(settings); channel_map(); dancers(scene); forget()
 """
 
+from . import library
 from .breeding import breed, forget, start
 from .hearing import heard_song, hearing_from_settings, show_hearing
 from .live import StateProblem, current, problem, require, store
@@ -29,7 +32,7 @@ from .performing import channel_map, choreographer, dancers, perform_and_key
 from .songs import SongProblem
 
 __all__ = [
-    "SongProblem", "StateProblem", "breed", "channel_map", "choreographer", "current", "dancers", "forget",
+    "SongProblem", "StateProblem", "breed", "library", "channel_map", "choreographer", "current", "dancers", "forget",
     "heard_song", "hearing_from_settings", "perform_and_key", "problem", "require", "show_hearing",
     "start", "store",
 ]

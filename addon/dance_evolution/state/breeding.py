@@ -26,11 +26,15 @@ def breed(scene, change):
     return result
 
 
-def start(scene, population, song, song_path):
+def start(scene, population, song, song_path, keep_previous=True):
     """Make the scene for a new population (song strip, frame range, dancers), key it and store it.
 
-    set_song leaves the scene as it was if Blender cannot read the sound, so it runs first.
+    set_song leaves the scene as it was if Blender cannot read the sound, so it runs first. With
+    keep_previous, the population it replaces is kept in the scene's library when it has bred
+    generations (state/library.py); returns the kept one's label, or None.
     """
+    from . import library  # it starts populations through this module
+    previous = library.current_record(scene) if keep_previous else None
     songs.set_song_settings(population, song_path, song)
     dance_scene.set_song(scene, songs.absolute(song_path), song.seconds)
     dance_scene.setup_scene(scene, performing.channel_map())
@@ -39,6 +43,7 @@ def start(scene, population, song, song_path):
     settings.song_path = song_path
     settings.song_description = song.description
     live.store(scene, population)
+    return library.keep(scene, previous) if previous is not None else None
 
 
 def forget():
