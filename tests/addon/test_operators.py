@@ -223,6 +223,43 @@ class BreedingTests(unittest.TestCase):
         self.assertTrue(bpy.ops.dancevo.new_population.poll())
 
 
+class SongPanelTests(unittest.TestCase):
+    """Issue 14, item 3: after picking another song the Song panel still showed the previous file's
+    format and length, and nothing said that the dancers still danced to the old song."""
+
+    def setUp(self):
+        self.scene = h.fresh_scene()
+        new_population()
+        from dance_evolution.panels import song as song_panel
+        self.panel = song_panel.DANCEVO_PT_song
+
+    def text(self):
+        return " ".join(h.panel_text(self.panel))
+
+    def test_the_heard_song_is_named_with_its_description(self):
+        text = self.text()
+        self.assertIn("Dancing to demo_dnb.wav", text)
+        self.assertIn(h.settings().song_description, text)
+        self.assertNotIn("Not heard yet", text)
+
+    def test_another_picked_song_is_not_passed_off_as_the_dancers_song(self):
+        h.settings().song_path = h.MIDI_SONG
+        text = self.text()
+        self.assertIn("Not heard yet: demo_dnb.mid", text)
+        self.assertIn("still dance to demo_dnb.wav", text)
+        self.assertIn("Dancing to demo_dnb.wav", text)  # the description says whose it is
+        h.settings().song_path = "/nonexistent/other.ogg"
+        self.assertIn("other.ogg (no such file)", self.text())
+
+    def test_a_new_population_hears_the_picked_song_and_the_line_follows(self):
+        h.settings().song_path = h.MIDI_SONG
+        self.assertEqual(bpy.ops.dancevo.new_population(), {'FINISHED'})
+        text = self.text()
+        self.assertNotIn("Not heard yet", text)
+        self.assertIn("Dancing to demo_dnb.mid", text)
+        self.assertIn("MIDI", text)
+
+
 class KeptPopulationTests(unittest.TestCase):
     """Issue 14, item 2: Random Dancers discarded every generation of the current population."""
 

@@ -161,3 +161,46 @@ def long_song(seconds, extension, test=None):
                         "-t", str(seconds), *ENCODERS[extension], partial], check=True, timeout=600)
         os.replace(partial, path)
     return path
+
+
+class _Layout:
+    """A stand-in for a panel's UILayout that records what it is asked to draw (labels, properties,
+    operator buttons), so that a headless test can read a panel: Blender draws panels only in a window."""
+
+    def __init__(self, lines):
+        self._lines = lines
+        self.enabled = self.active = self.alert = True
+        self.scale_x = self.scale_y = 1.0
+        self.use_property_split = self.use_property_decorate = False
+        self.alignment = 'EXPAND'
+        self.ui_units_x = 0
+
+    def _child(self, *_args, **_kwargs):
+        return _Layout(self._lines)
+
+    row = column = box = split = column_flow = grid_flow = _child
+
+    def label(self, text="", icon='NONE', **_kwargs):
+        self._lines.append(text)
+
+    def prop(self, data, name, text=None, **_kwargs):
+        self._lines.append(f"[{name}]")
+
+    def operator(self, idname, text="", **_kwargs):
+        self._lines.append(f"<{text or idname}>")
+        return type("Button", (), {})()
+
+    def separator(self, **_kwargs):
+        pass
+
+    def template_list(self, *args, **_kwargs):
+        self._lines.append(f"[list {args[0]}]")
+
+
+def panel_text(panel_class, context=None):
+    """The text a panel draws, one string per label, property or button, read without a window."""
+    context = context or bpy.context
+    lines = []
+    panel = type("RecordingPanel", (), {"layout": _Layout(lines)})()
+    panel_class.draw(panel, context)
+    return lines

@@ -42,7 +42,7 @@ def breed_tool_running():
 def wrapped_labels(layout, context, text, icon='NONE'):
     """Draw `text` as labels that fit the sidebar's width (Blender does not wrap labels itself).
     The first line carries `icon`; the others are indented to match."""
-    ui_scale = context.preferences.system.ui_scale
+    ui_scale = context.preferences.system.ui_scale or 1.0  # 0 without a window (a headless test reading a panel)
     region = context.region
     width = region.width if region is not None else 240
     chars = max(16, int((width - 50 * ui_scale) / (7.5 * ui_scale)))
