@@ -168,6 +168,16 @@ def all_sequencer_strips(scene):
     return list(strips if strips is not None else editor.sequences_all)
 
 
+def view_all_operator(area):
+    """The operator that shows the whole frame range in a time editor (the Home key), or None."""
+    names = {'DOPESHEET_EDITOR': ("action", "view_all"), 'GRAPH_EDITOR': ("graph", "view_all"),
+             'NLA_EDITOR': ("nla", "view_all"), 'SEQUENCE_EDITOR': ("sequencer", "view_all")}
+    module, name = names.get(area.type, (None, None))
+    if module is None:
+        return None
+    return getattr(getattr(bpy.ops, module), name)
+
+
 def choose_media_type(image_settings, media_type):
     """Blender 5.x: say 'IMAGE' or 'VIDEO' before choosing a file format (the formats offered depend on
     it); earlier versions have no media type and offer every format at once."""

@@ -1,7 +1,9 @@
 """Breeding and starting: the steps that change the population, in the order that keeps the scene
 whole when one fails (hear first, store last)."""
 
+from .. import rigs
 from .. import scene as dance_scene
+from ..scene import view
 from . import live, performing, songs, storage
 from .hearing import heard_song
 
@@ -36,9 +38,11 @@ def start(scene, population, song, song_path, keep_previous=True):
     from . import library  # it starts populations through this module
     previous = library.current_record(scene) if keep_previous else None
     songs.set_song_settings(population, song_path, song)
+    first = all(rig is None for rig in rigs.find_dancers())
     dance_scene.set_song(scene, songs.absolute(song_path), song.seconds)
     dance_scene.setup_scene(scene, performing.channel_map())
     performing.perform_and_key(scene, population, song)
+    view.frame_song_and_dancers(scene, first_population=first)  # issue 14, item 8
     settings = storage.settings(scene)
     settings.song_path = song_path
     settings.song_description = song.description

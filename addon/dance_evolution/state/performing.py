@@ -5,6 +5,7 @@ import json
 
 from .. import core, rigs
 from .. import scene as dance_scene
+from ..scene import view
 from .hearing import heard_song
 from .live import require
 
@@ -52,6 +53,7 @@ def perform_and_key(scene, population=None, song=None):
     frames = shape[1]
     if (scene.frame_start, scene.frame_end) != (1, frames):
         scene.frame_start, scene.frame_end = 1, frames
+    view.show_current_frame(scene)  # the viewport shows the new dance at once (issue 14, item 4)
     return degrees
 
 
