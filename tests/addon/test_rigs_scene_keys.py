@@ -289,6 +289,49 @@ class SceneTests(unittest.TestCase):
                 self.assertEqual(len(dance_scene.our_song_strips(self.scene)), 1)
 
 
+class StageTests(unittest.TestCase):
+    """Issue 14, item 7: in the default startup scene Dancer 3 stood inside the Cube."""
+
+    def setUp(self):
+        bpy.ops.wm.read_factory_settings(use_empty=False)
+        self.scene = bpy.context.scene
+        self.cube = bpy.data.objects["Cube"]
+
+    @staticmethod
+    def box(obj):
+        corners = [obj.matrix_world @ Vector(c) for c in obj.bound_box]
+        return [min(c[i] for c in corners) for i in range(3)], [max(c[i] for c in corners) for i in range(3)]
+
+    def overlapping(self, parts):
+        low, high = self.box(self.cube)
+        found = []
+        for part in parts:
+            a, b = self.box(part)
+            if all(a[i] < high[i] and low[i] < b[i] for i in range(3)):
+                found.append(part.name)
+        return found
+
+    def test_the_stage_stands_beside_the_startup_cube_and_stays_there(self):
+        result = dance_scene.setup_scene(self.scene, CHANNEL_MAP)
+        bpy.context.view_layer.update()
+        parts = result["dancers"] + result["bodies"] + [result["floor"]]
+        self.assertEqual(self.overlapping(parts), [])
+        place = [tuple(rig.location) for rig in result["dancers"]]
+        self.assertNotEqual(place[2], (0.0, 0.0, 0.0))
+        again = dance_scene.setup_scene(self.scene, CHANNEL_MAP)
+        self.assertEqual([tuple(rig.location) for rig in again["dancers"]], place)
+        # The camera still frames all five.
+        for rig in again["dancers"]:
+            x, y, _ = world_to_camera_view(self.scene, again["camera"], rig.matrix_world.translation)
+            self.assertTrue(0.0 < x < 1.0 and 0.0 < y < 1.0, rig.name)
+
+    def test_a_ground_plane_under_the_stage_does_not_push_it_away(self):
+        bpy.ops.mesh.primitive_plane_add(size=100.0)
+        bpy.data.objects.remove(self.cube)
+        result = dance_scene.setup_scene(self.scene, CHANNEL_MAP)
+        self.assertEqual(tuple(result["dancers"][2].location), (0.0, 0.0, 0.0))
+
+
 class KeyTests(unittest.TestCase):
     FRAMES = 240
 

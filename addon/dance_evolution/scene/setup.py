@@ -1,5 +1,8 @@
 """The Dance Evolution scene: collection, five dancers in a row, camera, light, floor, Workbench.
 
+The stage (the floor and the row on it) stands where nothing of the user's does (stage_x), at the origin
+in an empty scene.
+
 setup_scene is idempotent: it finds what an earlier call made (by name and by the role marker on each
 object) and reuses it, so calling it twice leaves one set. Dancers are kept (with their keys) when they
 still match the channel map, and rebuilt otherwise.
@@ -64,10 +67,61 @@ def _dancer_complete(rig, channel_map, collection):
     return {rigs.body_name(index), rigs.number_name(index)} <= children
 
 
-def ensure_dancers(channel_map, collection, count=rigs.DANCER_COUNT, spacing=rigs.DANCER_SPACING):
+# The stage: the floor (FLOOR_BOX, about the stage's origin) holds the row of dancers and their reach.
+FLOOR_HALF_X, FLOOR_FRONT, FLOOR_BACK = 6.0, -4.0, 3.0
+STAGE_HEIGHT = 2.6           # metres: a dancer with raised arms and its number above the head
+STAGE_PROP = "dancevo_stage_x"  # on the collection: where the stage stands along X
+STAGE_STEP = 0.5             # metres between the places tried
+STAGE_SEARCH = 400           # places tried on each side (200 m)
+GROUND = 0.02                # metres: a flat object no higher than this is ground to stand on
+GEOMETRY = {'MESH', 'CURVE', 'SURFACE', 'META', 'FONT', 'VOLUME', 'GPENCIL', 'CURVES', 'POINTCLOUD', 'ARMATURE'}
+
+
+def _stage_box(x):
+    return ((x - FLOOR_HALF_X, FLOOR_FRONT, -0.05), (x + FLOOR_HALF_X, FLOOR_BACK, STAGE_HEIGHT))
+
+
+def user_boxes(scene, collection):
+    """World bounding boxes ((min), (max)) of the scene's objects with a shape that are not ours."""
+    ours = set(collection.all_objects)
+    boxes = []
+    for obj in scene.objects:
+        if obj in ours or obj.type not in GEOMETRY:
+            continue
+        corners = [obj.matrix_world @ Vector(corner) for corner in obj.bound_box]
+        low = tuple(min(c[i] for c in corners) for i in range(3))
+        high = tuple(max(c[i] for c in corners) for i in range(3))
+        if high[2] <= GROUND and high[2] - low[2] < GROUND:
+            continue  # a ground plane: the stage may stand on it
+        boxes.append((low, high))
+    return boxes
+
+
+def _overlaps(a, b):
+    return all(a[0][i] < b[1][i] and b[0][i] < a[1][i] for i in range(3))
+
+
+def stage_x(scene, collection):
+    """Where along X the stage stands: where it stood, if nothing of the user's stands there now, else
+    the free place nearest the origin (issue 14, item 7: in the startup scene Dancer 3 stood in the
+    Cube). Kept on the collection, so that the dancers stay put from one population to the next."""
+    boxes = user_boxes(scene, collection)
+    stored = collection.get(STAGE_PROP)
+    candidates = ([float(stored)] if stored is not None else []) + \
+        [sign * STAGE_STEP * k for k in range(STAGE_SEARCH + 1) for sign in ((1, -1) if k else (1,))]
+    free = next((x for x in candidates if not any(_overlaps(_stage_box(x), box) for box in boxes)), None)
+    if free is None:  # a crowded scene: the origin, as before (the pictures still show only the dancers)
+        free = candidates[0]
+    collection[STAGE_PROP] = free
+    return free
+
+
+def ensure_dancers(channel_map, collection, count=rigs.DANCER_COUNT, spacing=rigs.DANCER_SPACING,
+                   origin_x=0.0):
     dancers = []
     for index, rig in enumerate(rigs.find_dancers(count), start=1):
-        location = rigs.dancer_location(index, count, spacing)
+        x, y, z = rigs.dancer_location(index, count, spacing)
+        location = (x + origin_x, y, z)
         if rig is not None and _dancer_complete(rig, channel_map, collection):
             rig.location = location
         else:
@@ -78,7 +132,7 @@ def ensure_dancers(channel_map, collection, count=rigs.DANCER_COUNT, spacing=rig
 
 def _floor_mesh():
     mesh = bpy.data.meshes.new(FLOOR_NAME)
-    half_x, front, back = 6.0, -4.0, 3.0
+    half_x, front, back = FLOOR_HALF_X, FLOOR_FRONT, FLOOR_BACK
     mesh.from_pydata([(-half_x, front, 0), (half_x, front, 0), (half_x, back, 0), (-half_x, back, 0)],
                      [], [(0, 1, 2, 3)])
     material = bpy.data.materials.get(FLOOR_NAME) or bpy.data.materials.new(FLOOR_NAME)
@@ -182,12 +236,14 @@ def setup_scene(scene, channel_map, floor=True):
     Must run in object mode or with the dancers' edit mode free (dancers are built with edit bones).
     """
     collection = ensure_collection(scene)
-    dancers = ensure_dancers(channel_map, collection)
+    origin_x = stage_x(scene, collection)
+    dancers = ensure_dancers(channel_map, collection, origin_x=origin_x)
     camera = _ensure_object(collection, "camera", CAMERA_NAME, lambda: bpy.data.cameras.new(CAMERA_NAME))
     light = _ensure_object(collection, "light", LIGHT_NAME, _area_light)
     floor_obj = _find_role(collection, "floor")
     if floor:
         floor_obj = _ensure_object(collection, "floor", FLOOR_NAME, _floor_mesh)
+        floor_obj.location = (origin_x, 0.0, 0.0)
     elif floor_obj is not None:
         mesh = floor_obj.data
         bpy.data.objects.remove(floor_obj)
