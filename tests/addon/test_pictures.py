@@ -17,12 +17,15 @@ import unittest
 
 import bpy
 import numpy as np
+from mathutils import Vector
 
 import test_operators_helpers as h
-from pictures_helpers import FFPROBE, PictureTestCase, clothes_mask, new_population, read_png, song_offset_of
+from pictures_helpers import (FFPROBE, PictureTestCase, clothes_mask, datablock_names, new_population, read_png,
+                              song_offset_of)
 from test_operators_helpers import _core, state
 
 from dance_evolution import pictures  # noqa: E402  (the packaged add-on, put on sys.path by h)
+from dance_evolution.pictures import keep  # noqa: E402
 
 class ContactSheetTests(PictureTestCase):
     def test_grid_of_five_posed_dancers_and_the_scene_as_it_was(self):
@@ -64,6 +67,60 @@ class ContactSheetTests(PictureTestCase):
 
 
 @unittest.skipUnless(FFPROBE, "ffprobe (Debian package ffmpeg) is not installed")
+class UserObjectTests(PictureTestCase):
+    """Issue 14, item 7: the startup scene's Cube (hidden in the viewport or not) rendered into the
+    contact sheet and the preview. The pictures show the dancers on their stage unless Whole Scene."""
+
+    def setUp(self):
+        super().setUp()
+        mesh = bpy.data.meshes.new("Users Box")
+        mesh.from_pydata([(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (0, 1)], [],
+                         [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)])
+        self.box = bpy.data.objects.new("Users Box", mesh)
+        self.scene.collection.objects.link(self.box)
+        # Right in front of dancer 1, whose contact sheet camera looks at it from -Y.
+        rig = h.dancer_rigs()[0]
+        self.box.location = rig.matrix_world.translation + Vector((0.0, -1.2, 0.0))
+        self.box.scale = (0.6, 0.2, 2.0)
+        self.box.hide_set(True)  # hidden in the viewport, as the issue's user did: still rendered before
+        self.addCleanup(self.remove_box)
+        self.blocks = datablock_names()
+        self.before = keep.snapshot(self.scene)
+
+    def remove_box(self):
+        mesh = self.box.data
+        bpy.data.objects.remove(self.box)
+        bpy.data.meshes.remove(mesh)
+
+    def sheet(self, name, **options):
+        path = os.path.join(self.folder, name)
+        pictures.contact_sheet(self.scene, path, [2.0], **options)
+        return read_png(path)
+
+    def test_the_contact_sheet_shows_the_dancers_alone_unless_whole_scene(self):
+        with_box = self.sheet("with_box.png")
+        self.assert_scene_unchanged()
+        self.box.hide_render = True  # the same scene without the box
+        without_box = self.sheet("without_box.png")
+        self.box.hide_render = False
+        np.testing.assert_array_equal(with_box, without_box)
+        whole = self.sheet("whole.png", whole_scene=True)
+        self.assertGreater(np.abs(whole.astype(int) - without_box.astype(int)).sum(), 1000)
+
+    def test_the_operator_takes_the_panel_s_whole_scene_option(self):
+        options = self.scene.dance_evolution_pictures
+        options.sheet_moments = 1
+        paths = []
+        for whole in (False, True):
+            options.whole_scene = whole
+            options.contact_sheet_path = os.path.join(self.folder, f"operator_{whole}.png")
+            self.assertEqual(bpy.ops.dancevo.contact_sheet(), {'FINISHED'})
+            paths.append(options.contact_sheet_path)
+        options.whole_scene = False
+        alone, whole = (read_png(p) for p in paths)
+        self.assertGreater(np.abs(whole.astype(int) - alone.astype(int)).sum(), 1000)
+
+
 class PreviewTests(PictureTestCase):
     def test_mp4_has_h264_video_and_aac_audio_of_the_stretch(self):
         path = os.path.join(self.folder, "preview.mp4")

@@ -1,8 +1,9 @@
 """Pictures: the contact sheet (PNG), the preview (MP4 with the song), and the pulse picture (Figure 2).
 
-The file operators open a file browser from the panel (starting at the scene's path) and take
-`filepath` from scripts; an empty filepath means the scene's setting (Scene.dance_evolution_pictures).
-The chosen path is kept in the scene's settings. Each reports the seconds per frame it measured.
+The file operators write the path in the Pictures panel (Scene.dance_evolution_pictures; no second file
+browser), asking first when that would replace a file, and run as jobs (operators/jobs.py: the window
+stays alive, the status bar counts, Esc cancels); scripts may give `filepath`, which is then kept in the
+scene's settings. Each reports the seconds per render it measured.
 """
 
 import os
@@ -11,7 +12,7 @@ import bpy
 from bpy.props import FloatProperty, IntProperty, StringProperty
 
 from .. import pictures, state
-from . import common
+from . import common, jobs
 
 
 def picture_settings(context):
@@ -19,28 +20,35 @@ def picture_settings(context):
 
 
 def _given_or(operator, name, fallback):
-    """The operator's property `name` if the caller set it, else `fallback` (the scene's setting)."""
-    return getattr(operator, name) if operator.properties.is_property_set(name) else fallback
+    """The operator's property `name` if the caller set it, else `fallback` (the scene's setting), written
+    back so that the redo panel shows the value used (common.resolved)."""
+    return common.resolved(operator, name, fallback)
 
 
 def _output_file(kind):
     return StringProperty(name="File", description=f"The {kind} to write; empty: the scene's setting",
-                          subtype='FILE_PATH')
+                          subtype='FILE_PATH', options={'SKIP_SAVE'})
 
 
-class _WritesFile(common.NeedsPopulation):
-    """A file browser from the panel (asking before it replaces a file), the scene's path from scripts."""
+class _WritesFile(jobs.Job, common.NeedsPopulation):
+    """Writes the file named in the Pictures panel (no second file browser: issue 14, item 11), asking
+    first in a dialog that names it when it would replace one; runs as a job (operators/jobs.py)."""
     setting = ""  # the DanceEvolutionPictures property holding the path
 
-    check_existing: bpy.props.BoolProperty(default=True, options={'HIDDEN'})
-
     def invoke(self, context, _event):
-        if not self.filepath:
-            path = getattr(picture_settings(context), self.setting)
-            self.filepath = bpy.path.abspath(path) if bpy.data.filepath or not path.startswith("//") \
-                else os.path.join(os.getcwd(), os.path.basename(path))
-        context.window_manager.fileselect_add(self)
-        return {'RUNNING_MODAL'}
+        self.interactive = True
+        try:
+            path = pictures.checks.output_path(self._path(context), self.bl_label.lower())
+        except ValueError as error:
+            self.report({'ERROR'}, str(error))
+            return {'CANCELLED'}
+        if os.path.exists(path):
+            return context.window_manager.invoke_props_dialog(self, width=440)
+        return self.execute(context)
+
+    def draw(self, context):
+        """The confirmation before a file is replaced (the panel's own fields set everything else)."""
+        self.layout.label(text=f"Replace {bpy.path.abspath(self._path(context))}?", icon='QUESTION')
 
     def _path(self, context):
         return self.filepath or getattr(picture_settings(context), self.setting)
@@ -50,50 +58,54 @@ class _WritesFile(common.NeedsPopulation):
 
 
 class DANCEVO_OT_contact_sheet(_WritesFile, bpy.types.Operator):
-    """Render the five dancers at a few moments of the song into one PNG (Workbench)"""
+    """Render the five dancers at a few moments of the song into one PNG (Workbench); the file and the
+    moments are the Pictures panel's"""
     bl_idname = "dancevo.contact_sheet"
     bl_label = "Contact Sheet"
     bl_options = {'REGISTER'}
     setting = "contact_sheet_path"
+    job_title = "Contact sheet"
 
     filepath: _output_file("PNG")
-    filter_glob: StringProperty(default="*.png", options={'HIDDEN'})
     moments: IntProperty(name="Moments", description="Rows: moments spread over the song; not set: the "
-                                                     "scene's setting", default=4, min=1, max=16)
+                                                     "scene's setting", default=4, min=1, max=16,
+                         options={'SKIP_SAVE'})
 
-    def _execute(self, context):
+    def steps(self, context):
         song = state.heard_song(context.scene)
-        moments = _given_or(self, "moments", picture_settings(context).sheet_moments)
+        options = picture_settings(context)
+        moments = _given_or(self, "moments", options.sheet_moments)
+        path = self._path(context)
         times = pictures.default_times(song, moments)
-        path, per_cell = pictures.contact_sheet_timed(context.scene, self._path(context), times)
-        self._remember(context, self._path(context))
-        self.report({'INFO'}, f"Contact sheet of {moments} moments: {path} ({per_cell:.2f} s a render)")
-        return {'FINISHED'}
+        full, per_cell = yield from pictures.contact_sheet_steps(context.scene, path, times, options.whole_scene)
+        self._remember(context, path)
+        return f"Contact sheet of {moments} moments: {full} ({per_cell:.2f} s a render)"
 
 
 class DANCEVO_OT_preview_mp4(_WritesFile, bpy.types.Operator):
-    """Render a short MP4 of the five dancers with the song (Workbench, H.264 and AAC)"""
+    """Render a short MP4 of the five dancers with the song (Workbench, H.264 and AAC); the file and the
+    stretch are the Pictures panel's"""
     bl_idname = "dancevo.preview_mp4"
     bl_label = "Preview Video"
     bl_options = {'REGISTER'}
     setting = "preview_path"
+    job_title = "Preview video"
 
     filepath: _output_file("MP4")
-    filter_glob: StringProperty(default="*.mp4", options={'HIDDEN'})
     start: FloatProperty(name="Start", description="Seconds into the song; not set: the scene's setting",
-                         default=0.0, min=0.0)
+                         default=0.0, min=0.0, options={'SKIP_SAVE'})
     seconds: FloatProperty(name="Length", description="Seconds of preview; not set: the scene's setting",
-                           default=4.0, min=0.01)
+                           default=4.0, min=0.01, options={'SKIP_SAVE'})
 
-    def _execute(self, context):
+    def steps(self, context):
         options = picture_settings(context)
         start = _given_or(self, "start", options.preview_start)
         seconds = _given_or(self, "seconds", options.preview_seconds)
-        path, per_frame = pictures.preview_mp4(context.scene, self._path(context), start, seconds)
-        self._remember(context, self._path(context))
-        self.report({'INFO'}, f"Preview of {seconds:g} s from {start:g} s: {path} "
-                              f"({per_frame:.2f} s a frame)")
-        return {'FINISHED'}
+        path = self._path(context)
+        full, per_frame = yield from pictures.preview_steps(context.scene, path, start, seconds,
+                                                           options.whole_scene)
+        self._remember(context, path)
+        return f"Preview of {seconds:g} s from {start:g} s: {full} ({per_frame:.2f} s a frame)"
 
 
 class DANCEVO_OT_show_pulses(common.NeedsPopulation, bpy.types.Operator):
@@ -104,9 +116,9 @@ class DANCEVO_OT_show_pulses(common.NeedsPopulation, bpy.types.Operator):
     bl_options = {'REGISTER'}
 
     from_seconds: FloatProperty(name="From", description="Start of the stretch; not set: the scene's "
-                                                         "setting", default=0.0, min=0.0)
+                                                         "setting", default=0.0, min=0.0, options={'SKIP_SAVE'})
     to_seconds: FloatProperty(name="To", description="End of the stretch; not set: the scene's setting",
-                              default=6.0, min=0.0)
+                              default=6.0, min=0.0, options={'SKIP_SAVE'})
 
     def _execute(self, context):
         options = picture_settings(context)

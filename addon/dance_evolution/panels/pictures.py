@@ -19,8 +19,9 @@ class DANCEVO_PT_pictures(DanceTabPanel, bpy.types.Panel):
         if population(context) is None:
             wrapped_labels(layout, context, "Make a new population first.", icon='INFO')
 
-        # Each button asks for a file, starting at the path above it (the scene's setting). One
-        # setting a line: the sidebar is narrow, and side by side their names get cut.
+        # Each button writes the file named above it (asking first when it would replace one), with the
+        # dancers alone unless Whole Scene. One setting a line: the sidebar is narrow.
+        layout.prop(options, "whole_scene")
         column = layout.column(align=True)
         column.prop(options, "contact_sheet_path", text="")
         column.prop(options, "sheet_moments")

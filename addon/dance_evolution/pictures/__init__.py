@@ -1,12 +1,13 @@
 """Pictures of the dancers and of what they hear, for the animator and for farm jobs.
 
 Public API (every function validates all its input first and
-raises ValueError naming the object or file and the problem, leaving the scene as it was):
-- contact_sheet(scene, path, times_seconds=None) -> path: a PNG grid, one row per moment of the song
+raises ValueError naming the object or file and the problem, leaving the scene as it was; the *_steps
+generators are the same work as steps, pure/steps.py, for jobs a window stays alive in):
+- contact_sheet(scene, path, times_seconds=None, whole_scene=False) -> path: a PNG grid, one row per moment of the song
   (default: SHEET_MOMENTS moments spread over the song), one column per dancer (1 to 5), each cell a
   Workbench render of that dancer alone, framed by its own camera, captioned "Dancer N · T s".
   contact_sheet_timed: the same, returning (path, seconds per render); default_times(song, moments).
-- preview_mp4(scene, path, start_seconds, seconds) -> (path, seconds_per_frame): H.264 video with the
+- preview_mp4(scene, path, start_seconds, seconds, whole_scene=False) -> (path, seconds_per_frame): H.264 video with the
   song's audio (AAC; a scene without an unmuted sound strip, e.g. a MIDI song, gets no audio track),
   Workbench, PREVIEW_SIZE pixels, through the scene's camera. seconds_per_frame is measured: the
   render's wall time / frames.
@@ -14,6 +15,7 @@ raises ValueError naming the object or file and the problem, leaving the scene a
   ratios, pulses) of the population's song over the stretch, drawn by the core. show_image(image)
   puts it in every open Image Editor.
 
+Both render the dancers and their stage alone (the user's objects hidden), unless whole_scene.
 Nothing is left behind: every render setting, the camera, the frame and the objects' visibility are
 restored exactly afterwards (keep.py); renders go to a private temporary folder that is removed (only
 Blender's own "Render Result" image stays, as after any render); files are written under a temporary
@@ -22,12 +24,14 @@ name in the target's folder, then renamed over it. The pulses image is a generat
 written beside it; drawing it again for another stretch replaces its pixels.
 """
 
-from .contact_sheet import (CELL_SIZE, LABEL_HEIGHT, SHEET_MOMENTS, contact_sheet, contact_sheet_timed,
-                            default_times)
-from .preview import PREVIEW_SIZE, preview_mp4
+from . import checks
+from .contact_sheet import (CELL_SIZE, LABEL_HEIGHT, SHEET_MOMENTS, contact_sheet, contact_sheet_steps,
+                            contact_sheet_timed, default_times)
+from .preview import PREVIEW_SIZE, preview_mp4, preview_steps
 from .pulses import PULSES_IMAGE_NAME, pulses_image, show_image
 
 __all__ = [
-    "CELL_SIZE", "LABEL_HEIGHT", "PREVIEW_SIZE", "PULSES_IMAGE_NAME", "SHEET_MOMENTS", "contact_sheet",
-    "contact_sheet_timed", "default_times", "preview_mp4", "pulses_image", "show_image",
+    "CELL_SIZE", "LABEL_HEIGHT", "PREVIEW_SIZE", "PULSES_IMAGE_NAME", "SHEET_MOMENTS", "checks", "contact_sheet",
+    "contact_sheet_steps", "contact_sheet_timed", "default_times", "preview_mp4", "preview_steps", "pulses_image",
+    "show_image",
 ]

@@ -16,7 +16,7 @@ import numpy as np
 from mathutils import Vector
 
 from .. import core
-from ..pure import files
+from ..pure import files, steps
 from ..scene import camera as camera_framing
 from ..scene import setup as scene_setup
 from . import checks, keep, render
@@ -62,12 +62,13 @@ def _show_only(dancers, shown):
             part.hide_render = rig is not shown
 
 
-def _render_cells(scene, dancers, frames, folder):
-    """{(row, column): uint8 cell}: every dancer at every frame, through a camera of its own."""
+def _render_cells(scene, dancers, frames, times, folder, cells, timing):
+    """Steps: every dancer at every frame, through a camera of its own, into `cells` {(row, column):
+    uint8 cell}; timing[0] accumulates the seconds spent rendering."""
     data = bpy.data.cameras.new(SHEET_CAMERA_NAME)
     camera = bpy.data.objects.new(SHEET_CAMERA_NAME, data)
     scene.collection.objects.link(camera)
-    cells = {}
+    total = len(dancers) * len(frames)
     try:
         scene.camera = camera
         for column, rig in enumerate(dancers):
@@ -75,11 +76,14 @@ def _render_cells(scene, dancers, frames, folder):
             _frame_one_dancer(scene, camera, rig)
             _show_only(dancers, rig)
             for row, frame in enumerate(frames):
+                yield len(cells) / total, (f"rendering dancer {column + 1} at {times[row]:.1f} s "
+                                           f"({len(cells) + 1} of {total})")
+                started = time.perf_counter()
                 cells[(row, column)] = render.render_still(scene, frame, folder)
+                timing[0] += time.perf_counter() - started
     finally:
         bpy.data.objects.remove(camera)
         bpy.data.cameras.remove(data)
-    return cells
 
 
 def _compose(cells, times, rows, columns):
@@ -96,27 +100,36 @@ def _compose(cells, times, rows, columns):
     return sheet
 
 
-def contact_sheet_timed(scene, path, times_seconds=None):
-    """contact_sheet, returning (path, seconds per rendered cell) as measured."""
+def contact_sheet_steps(scene, path, times_seconds=None, whole_scene=False):
+    """contact_sheet as steps (pure/steps.py): yields (fraction, text) before each render, returns
+    (path, seconds per rendered cell) as measured. Everything is checked before the first step."""
     _population, dancers, song = checks.dancers_and_song(scene)
     times = _times(song, times_seconds)
     full = checks.output_path(path, "contact sheet")
     frames = [checks.frame_of(scene, t) for t in times]
     folder = tempfile.mkdtemp(prefix="dancevo-sheet-")
+    cells, timing = {}, [0.0]
     try:
         with keep.scene_kept(scene):
             render.use_workbench(scene, *CELL_SIZE, ANTIALIASING)
-            started = time.perf_counter()
-            cells = _render_cells(scene, dancers, frames, folder)
-            seconds_per_cell = (time.perf_counter() - started) / len(cells)
+            if not whole_scene:
+                render.dancers_only(scene)
+            yield from _render_cells(scene, dancers, frames, times, folder, cells, timing)
     finally:
         shutil.rmtree(folder, ignore_errors=True)
+    yield 0.99, "writing the PNG"
     sheet = _compose(cells, times, len(frames), len(dancers))
     files.write_bytes(full, core.require().encode_png(sheet))
-    return full, seconds_per_cell
+    return full, timing[0] / len(cells)
 
 
-def contact_sheet(scene, path, times_seconds=None):
+def contact_sheet_timed(scene, path, times_seconds=None, whole_scene=False):
+    """contact_sheet, returning (path, seconds per rendered cell) as measured."""
+    return steps.run(contact_sheet_steps(scene, path, times_seconds, whole_scene))
+
+
+def contact_sheet(scene, path, times_seconds=None, whole_scene=False):
     """A PNG grid of the five dancers at `times_seconds` (default: SHEET_MOMENTS moments spread over the
-    song): one row per moment, one column per dancer. Returns the absolute path written."""
-    return contact_sheet_timed(scene, path, times_seconds)[0]
+    song): one row per moment, one column per dancer, the dancers alone (with whole_scene, the user's
+    objects too). Returns the absolute path written."""
+    return contact_sheet_timed(scene, path, times_seconds, whole_scene)[0]

@@ -1,25 +1,29 @@
 """A short MP4 preview of the five dancers with the song: H.264 and AAC, rendered with Workbench.
 
 Workbench takes about 0.1 s a frame at 640x360 here (measured in Blender 3.4: 120 frames to H.264 in
-11 to 16 s), so a whole song is a quarter of an hour: preview a stretch. The video renders through the scene's camera over the
-frames of the stretch; Blender mixes the scene's sound strips (the song, at frame 1 = time 0) into the
-same stretch, so picture and music stay together. FXAA instead of 8 samples: about half the time a
-frame, and plenty for a preview.
+11 to 16 s), so a whole song is a quarter of an hour: preview a stretch. Each frame of the stretch is rendered through
+the scene's camera as a PNG, one step each (pure/steps.py: a job the window stays alive in, Esc cancels:
+operators/jobs.py); then a temporary scene encodes the frames with the scene's sound strips mixed (the
+song, at frame 1 = time 0) over the same frames, so picture and music stay together. FXAA instead of 8
+samples: about half the time a frame, and plenty for a preview.
 """
 
 import math
 import os
+import shutil
+import tempfile
 import time
 
 import bpy
 
 from .. import compat
-from ..pure import files
+from ..pure import files, steps
 from . import checks, keep, render
 
 PREVIEW_SIZE = (640, 360)
 ANTIALIASING = 'FXAA'
 AUDIO_BITRATE = 192  # kb/s
+ENCODE_SCENE_NAME = "Dance Evolution Preview Encoder"
 
 
 def _check_ffmpeg():
@@ -61,12 +65,35 @@ def _video_settings(scene, path, with_audio):
     render_settings.use_file_extension = False
 
 
-def preview_mp4(scene, path, start_seconds, seconds):
-    """Render `seconds` of the dance from `start_seconds` into the MP4 `path` (replaced atomically).
+def _encode(scene, frame_paths, first, path, with_audio):
+    """Encode the rendered frames (PNGs, the first at scene frame `first`) with the scene's sound into the
+    MP4 `path`: a temporary scene whose sequencer holds the frames over a scene strip of `scene` (its
+    sound strips mixed as Play mixes them, frame for frame), rendered as H.264 and AAC, then removed."""
+    encoder = bpy.data.scenes.new(ENCODE_SCENE_NAME)
+    try:
+        render_settings = encoder.render
+        render_settings.fps, render_settings.fps_base = scene.render.fps, scene.render.fps_base
+        render_settings.resolution_x, render_settings.resolution_y = PREVIEW_SIZE
+        render_settings.resolution_percentage = 100
+        render_settings.pixel_aspect_x = render_settings.pixel_aspect_y = 1.0
+        encoder.frame_start, encoder.frame_end = first, first + len(frame_paths) - 1
+        strips = compat.sequencer_strips(encoder)
+        if with_audio:  # the scene's own frame f plays at the encoder's frame f
+            sound = strips.new_scene("Dance Evolution Sound", scene, 1, scene.frame_start)
+            sound.scene_input = 'SEQUENCER'  # its sequencer's sound; the frames below cover its picture
+        frames = strips.new_image("Dance Evolution Frames", frame_paths[0], 2, first)
+        for frame_path in frame_paths[1:]:
+            frames.elements.append(os.path.basename(frame_path))
+        frames.blend_type = 'REPLACE'
+        _video_settings(encoder, path, with_audio)
+        bpy.ops.render.render(animation=True, scene=encoder.name)
+    finally:
+        bpy.data.scenes.remove(encoder)
 
-    Returns (absolute path, seconds per frame measured). The scene's settings, camera, frame range and
-    current frame are exactly as before afterwards.
-    """
+
+def preview_steps(scene, path, start_seconds, seconds, whole_scene=False):
+    """preview_mp4 as steps (pure/steps.py): yields (fraction, text) before each frame and before the
+    encoding; returns (absolute path, seconds per frame measured). Everything is checked first."""
     _check_ffmpeg()
     _population, _dancers, song = checks.dancers_and_song(scene)
     first, last = _stretch(scene, song, start_seconds, seconds)
@@ -74,14 +101,37 @@ def preview_mp4(scene, path, start_seconds, seconds):
     if scene.camera is None:
         raise ValueError(f"scene '{scene.name}' has no camera to render the preview through")
     with_audio = any(strip.type == 'SOUND' and not strip.mute for strip in compat.all_sequencer_strips(scene))
-    with files.atomic_output(full) as temporary:
+    folder = tempfile.mkdtemp(prefix="dancevo-preview-")
+    count = last - first + 1
+    paths, elapsed = [], 0.0
+    try:
         with keep.scene_kept(scene):
             render.use_workbench(scene, *PREVIEW_SIZE, ANTIALIASING)
-            _video_settings(scene, temporary, with_audio)
-            scene.frame_start, scene.frame_end = first, last
-            started = time.perf_counter()
-            bpy.ops.render.render(animation=True, scene=scene.name)
-            elapsed = time.perf_counter() - started
-        if os.path.getsize(temporary) == 0:
-            raise RuntimeError(f"{full}: Blender wrote no video")
-    return full, elapsed / (last - first + 1)
+            if not whole_scene:
+                render.dancers_only(scene)
+            for number, frame in enumerate(range(first, last + 1)):
+                yield 0.9 * number / count, f"rendering frame {number + 1} of {count}"
+                paths.append(os.path.join(folder, f"frame{frame:06d}.png"))
+                started = time.perf_counter()
+                render.still_to_file(scene, frame, paths[-1], color_mode='RGB')
+                elapsed += time.perf_counter() - started
+        yield 0.9, "encoding the video with the song"
+        started = time.perf_counter()
+        with files.atomic_output(full) as temporary:
+            _encode(scene, paths, first, temporary, with_audio)
+            if os.path.getsize(temporary) == 0:
+                raise RuntimeError(f"{full}: Blender wrote no video")
+        elapsed += time.perf_counter() - started
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+    return full, elapsed / count
+
+
+def preview_mp4(scene, path, start_seconds, seconds, whole_scene=False):
+    """Render `seconds` of the dance from `start_seconds` into the MP4 `path` (replaced atomically).
+
+    Returns (absolute path, seconds per frame measured, encoding included). The dancers and their stage
+    alone, unless whole_scene. The scene's settings, camera, frame range and current frame are exactly
+    as before afterwards.
+    """
+    return steps.run(preview_steps(scene, path, start_seconds, seconds, whole_scene))

@@ -5,7 +5,7 @@ operators ask for a saved .blend or an absolute path before they write anything.
 """
 
 import bpy
-from bpy.props import FloatProperty, IntProperty, PointerProperty, StringProperty
+from bpy.props import BoolProperty, FloatProperty, IntProperty, PointerProperty, StringProperty
 
 
 class DanceEvolutionPictures(bpy.types.PropertyGroup):
@@ -26,6 +26,10 @@ class DanceEvolutionPictures(bpy.types.PropertyGroup):
     preview_seconds: FloatProperty(
         name="Length", description="How long the preview is (about a tenth of a second to render each "
                                    "frame)", default=4.0, min=0.1, soft_max=30.0, unit='TIME_ABSOLUTE')
+    whole_scene: BoolProperty(
+        name="Whole Scene", default=False,
+        description="Render every object of the scene in the contact sheet and the preview, not only the "
+                    "dancers on their stage")
     pulses_from: FloatProperty(
         name="From", description="Start of the stretch of song the pulse picture shows", default=0.0,
         min=0.0, unit='TIME_ABSOLUTE')
