@@ -99,8 +99,27 @@ def _keys_for_exporters(objects):
 
 
 @contextlib.contextmanager
-def exporting(objects, frame_start, frame_end, context=None):
-    """Select exactly `objects` with the scene's frame range frame_start..frame_end, then restore."""
+def _frames_reported(on_frame):
+    """While the exporters sample the scene frame by frame, call on_frame(frame) for each (the cursor's
+    progress count), through a frame-change handler that is removed afterwards (never saved)."""
+    if on_frame is None:
+        yield
+        return
+
+    def report(scene, *_args):
+        on_frame(scene.frame_current)
+
+    bpy.app.handlers.frame_change_post.append(report)
+    try:
+        yield
+    finally:
+        bpy.app.handlers.frame_change_post.remove(report)
+
+
+@contextlib.contextmanager
+def exporting(objects, frame_start, frame_end, context=None, on_frame=None):
+    """Select exactly `objects` with the scene's frame range frame_start..frame_end, then restore.
+    on_frame(frame), if given, is called for each frame an exporter samples."""
     context = context or bpy.context
     scene, view_layer = context.scene, context.view_layer
     check_in_view_layer(objects, view_layer)
@@ -121,7 +140,8 @@ def exporting(objects, frame_start, frame_end, context=None):
             obj.select_set(True)
         view_layer.objects.active = objects[0] if objects else None
         _set_range(scene, frame_start, frame_end)
-        yield
+        with _frames_reported(on_frame):
+            yield
     finally:
         keys.as_samples_again(converted)
         for modifier in paused:

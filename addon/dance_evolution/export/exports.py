@@ -6,15 +6,15 @@ import os
 
 import bpy
 
-from ..pure import files
+from ..pure import files, steps
 from . import bodies, checks, fbx, gltf
 from .context import exporting
 
 
-def _export(module, objects, path, frame_start, frame_end, stack):
+def _export(module, objects, path, frame_start, frame_end, stack, on_frame=None):
     """Write `objects` into a temporary file that becomes `path` when `stack` closes without error."""
     temporary = stack.enter_context(files.atomic_output(path))
-    with exporting(objects, frame_start, frame_end):
+    with exporting(objects, frame_start, frame_end, on_frame=on_frame):
         module.run_exporter(temporary, frame_start)
     if os.path.getsize(temporary) == 0:
         raise ValueError(f"{path}: the exporter wrote nothing")
@@ -46,6 +46,12 @@ def export_fbx(rig, path, frame_start, frame_end, with_bodies=True):
 
 
 def export_dancers(scene, directory, numbers=(1, 2, 3, 4, 5), formats=checks.FORMATS):
+    return steps.run(export_dancers_steps(scene, directory, numbers, formats))
+
+
+def export_dancers_steps(scene, directory, numbers=(1, 2, 3, 4, 5), formats=checks.FORMATS):
+    """export_dancers as steps (pure/steps.py): yields (fraction, text) before each file; returns the
+    paths. While an exporter runs, the cursor counts its frames (window_manager.progress_update)."""
     numbers, dancers, formats, folder = checks.check_dancer_request(scene, directory, numbers, formats)
     start, end = scene.frame_start, scene.frame_end
     names = checks.dancer_file_names(numbers, formats)
@@ -61,8 +67,16 @@ def export_dancers(scene, directory, numbers=(1, 2, 3, 4, 5), formats=checks.FOR
                  for rig, path in zip(dancers, fbx_paths)]
     for _module, _objects, path in jobs:
         files.check_writable(path)
-    # Every file goes to its temporary name first; only when all are written do they replace the old.
+    # Every file goes to its temporary name first; only when all are written do they replace the old
+    # (a job cancelled between files closes the stack: nothing is replaced, no temporary stays).
+    wm = bpy.context.window_manager
     with contextlib.ExitStack() as stack:
-        for module, objects, path in jobs:
-            _export(module, objects, path, start, end, stack)
+        for number, (module, objects, path) in enumerate(jobs):
+            yield number / len(jobs), f"writing {os.path.basename(path)} ({number + 1} of {len(jobs)})"
+
+            def on_frame(frame, number=number):
+                done = (number + (frame - start + 1) / (end - start + 1)) / len(jobs)
+                wm.progress_update(int(1000 * min(1.0, done)))
+            _export(module, objects, path, start, end, stack, on_frame)
+        yield 1.0, "renaming the files into place"
     return paths

@@ -5,5 +5,8 @@
 - mutate(dancer 1..5, power), crossover(dancer 1..5): breed from the picked dancer
 - generation_back(), generation_forward(): walk the generations (nothing is lost)
 - save_dancer(dancer 1..5, filepath), load_dancer(filepath, dancer 1..5): dancer files
-operators/breed_tool.py (the modal click-to-breed tool) lives here too.
+- return_to_population(index), delete_kept_population(index): the kept populations (library.py)
+- export, contact_sheet, preview_mp4, show_pulses: files and pictures
+operators/breed_tool.py (the modal click-to-breed tool) and jobs.py (long operators run as jobs the window
+stays alive in, Esc cancels) live here too.
 """

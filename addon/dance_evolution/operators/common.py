@@ -1,5 +1,6 @@
 """What the operators share: the dancer number property, the population poll, error reporting."""
 
+import os
 import traceback
 
 import bpy
@@ -68,20 +69,20 @@ def read_text(path):
     return files.read_text(bpy.path.abspath(path), "dancer file")
 
 
-def progress_reporter(context):
-    """(begin, update(fraction), end) on the window manager's progress cursor/bar."""
-    wm = context.window_manager
+def dancer_folder(context):
+    """Where dancer files are: the folder they were last saved to or loaded from, else the .blend's, else
+    the home folder ('' only when none of them exists)."""
+    library = getattr(context.scene, "dance_evolution_library", None)
+    candidates = [bpy.path.abspath(library.dancer_folder) if library is not None and library.dancer_folder
+                  else "", os.path.dirname(bpy.data.filepath) if bpy.data.filepath else "", os.path.expanduser("~")]
+    return next((os.path.abspath(c) for c in candidates if c and os.path.isdir(c)), "")
 
-    def begin():
-        wm.progress_begin(0, 1000)
 
-    def update(fraction):
-        wm.progress_update(int(1000 * min(1.0, max(0.0, fraction))))
-
-    def end():
-        wm.progress_end()
-
-    return begin, update, end
+def remember_dancer_folder(context, path):
+    """Keep the folder of dancer file `path` for the next Save or Load Dancer."""
+    library = getattr(context.scene, "dance_evolution_library", None)
+    if library is not None:
+        library.dancer_folder = os.path.dirname(os.path.abspath(path))
 
 
 class Reported:

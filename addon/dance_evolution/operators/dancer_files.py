@@ -7,7 +7,7 @@ crash never leaves half a file.
 import os
 
 import bpy
-from bpy.props import StringProperty
+from bpy.props import BoolProperty, StringProperty
 
 from .. import core, state
 from ..pure import files
@@ -32,7 +32,8 @@ class DANCEVO_OT_save_dancer(common.NeedsPopulation, bpy.types.Operator):
     def invoke(self, context, _event):
         if not self.filepath:
             generation = common.settings(context).generation + 1  # as the panel counts
-            self.filepath = f"dancer_{self.dancer}_generation_{generation}.json"
+            self.filepath = os.path.join(common.dancer_folder(context),
+                                         f"dancer_{self.dancer}_generation_{generation}.json")
         context.window_manager.fileselect_add(self)
         return {'RUNNING_MODAL'}
 
@@ -46,6 +47,7 @@ class DANCEVO_OT_save_dancer(common.NeedsPopulation, bpy.types.Operator):
         name = os.path.splitext(os.path.basename(path))[0]
         text = population.dancer_json(self.dancer - 1, name)
         files.write_text(path, text)  # ValueError "PATH: cannot write it (...)" on failure
+        common.remember_dancer_folder(context, path)
         self.report({'INFO'}, f"Dancer {self.dancer} saved to {path}")
         return {'FINISHED'}
 
@@ -59,14 +61,23 @@ class DANCEVO_OT_load_dancer(common.NeedsPopulation, bpy.types.Operator):
     filepath: StringProperty(name="File", description="The dancer file to load (.json)", subtype='FILE_PATH')
     dancer: common.dancer_property("The place the loaded dancer takes (1 to 5)")
     filter_glob: StringProperty(default=common.DANCE_FILE_GLOB, options={'HIDDEN'})
+    filter_folder: BoolProperty(default=True, options={'HIDDEN'})
 
     def invoke(self, context, _event):
+        # The folder of dancer files, no file name chosen (issue 14, item 10: the browser opened on the
+        # .blend's name, and accepting it said "not a dancer file"), the .json files only.
+        if not self.filepath:
+            folder = common.dancer_folder(context)
+            self.filepath = os.path.join(folder, "") if folder else ""
         context.window_manager.fileselect_add(self)
         return {'RUNNING_MODAL'}
 
     def _execute(self, context):
         _core = core.require()
         population = state.require(context.scene)
+        if not self.filepath or os.path.isdir(bpy.path.abspath(self.filepath)):
+            raise ValueError(f"{bpy.path.abspath(self.filepath) or 'no file'}: choose a dancer file (.json) "
+                             "to load")
         path, text = common.read_text(self.filepath)
         probe = parse_dancer(_core, path, text)
         if probe.kind != population.kind:
@@ -78,6 +89,7 @@ class DANCEVO_OT_load_dancer(common.NeedsPopulation, bpy.types.Operator):
                                "Population.load_dancer); rebuild and reinstall the add-on")
         slot = self.dancer - 1
         state.breed(context.scene, lambda p: p.load_dancer(slot, text, path))
+        common.remember_dancer_folder(context, path)
         self.report({'INFO'}, f"{os.path.basename(path)} is dancer {self.dancer} of generation "
                               f"{common.settings(context).generation + 1}")
         return {'FINISHED'}

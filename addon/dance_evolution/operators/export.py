@@ -13,7 +13,7 @@ import bpy
 from bpy.props import BoolProperty, EnumProperty, StringProperty
 
 from .. import export, rigs
-from . import common
+from . import jobs
 
 ALL = 'ALL'
 CHOICES = [(ALL, "All Five", "Every dancer: one .glb with all five, one .fbx each")] + [
@@ -24,7 +24,7 @@ def chosen_numbers(choice):
     return list(range(1, rigs.DANCER_COUNT + 1)) if choice == ALL else [int(choice)]
 
 
-class DANCEVO_OT_export(common.Reported, bpy.types.Operator):
+class DANCEVO_OT_export(jobs.Job, bpy.types.Operator):
     """Export the dancer (or all five) with the song's length of animation as glTF binary and/or FBX"""
     bl_idname = "dancevo.export"
     bl_label = "Export Dancers"
@@ -46,9 +46,12 @@ class DANCEVO_OT_export(common.Reported, bpy.types.Operator):
         cls.poll_message_set("No dancers yet: make a new population first")
         return False
 
+    job_title = "Export"
+
     def invoke(self, context, _event):
         if not self.directory and bpy.data.filepath:
             self.directory = os.path.dirname(bpy.data.filepath)
+        self.interactive = True  # after the folder browser: a job the window stays alive in
         context.window_manager.fileselect_add(self)
         return {'RUNNING_MODAL'}
 
@@ -61,13 +64,13 @@ class DANCEVO_OT_export(common.Reported, bpy.types.Operator):
     def formats(self):
         return tuple(name for name, wanted in (("glb", self.glb), ("fbx", self.fbx)) if wanted)
 
-    def _execute(self, context):
+    def steps(self, context):
         formats = self.formats()
         if not formats:
             raise ValueError("no format chosen: tick glTF binary (.glb), FBX (.fbx) or both")
         if not self.directory:
             raise ValueError("no folder chosen to export into")
-        paths = export.export_dancers(context.scene, self.directory, chosen_numbers(self.dancers), formats)
+        paths = yield from export.export_dancers_steps(context.scene, self.directory,
+                                                       chosen_numbers(self.dancers), formats)
         names = ", ".join(os.path.basename(p) for p in paths)
-        self.report({'INFO'}, f"Exported {names} to {os.path.dirname(paths[0])}")
-        return {'FINISHED'}
+        return f"Exported {names} to {os.path.dirname(paths[0])}"

@@ -1,7 +1,8 @@
 """New populations: random from a seed, or from saved dancer files.
 
 Both hear and parse everything first and change the scene only after, so a bad song or dancer file
-leaves the scene exactly as it was.
+leaves the scene exactly as it was. From the panel both run as jobs (operators/jobs.py): the status bar
+says what is heard, then made, and Esc before the dancers are made leaves the scene as it was.
 """
 
 import os
@@ -11,18 +12,15 @@ from bpy.props import CollectionProperty, IntProperty, StringProperty
 
 from .. import core, state
 from ..state import songs
-from . import common
+from . import common, jobs
 
 SONG_GLOB = "*.wav;*.flac;*.ogg;*.oga;*.mp3;*.mid;*.midi;*.kar"
 
 
-def _hear(context, path, hearing):
-    begin, update, end = common.progress_reporter(context)
-    begin()
-    try:
-        return songs.listen(path, hearing, progress=update)
-    finally:
-        end()
+def _hear(context, path, hearing, share=0.6):
+    """The song heard, the cursor counting the first `share` of the job (its progress is begun)."""
+    wm = context.window_manager
+    return songs.listen(path, hearing, progress=lambda done: wm.progress_update(int(1000 * share * done)))
 
 
 def kept_note(kept):
@@ -30,7 +28,7 @@ def kept_note(kept):
     return f"; the previous one is kept as '{kept}' (New Population > Kept Populations)" if kept else ""
 
 
-class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
+class DANCEVO_OT_new_population(jobs.Job, bpy.types.Operator):
     """Hear the song and start five random dancers on it (the population they replace, if bred, is kept:
     New Population > Kept Populations)"""
     bl_idname = "dancevo.new_population"
@@ -44,28 +42,32 @@ class DANCEVO_OT_new_population(common.Reported, bpy.types.Operator):
     filepath: StringProperty(subtype='FILE_PATH', options={'HIDDEN', 'SKIP_SAVE'})
     filter_glob: StringProperty(default=SONG_GLOB, options={'HIDDEN'})
 
+    job_title = "New population"
+
     def invoke(self, context, _event):
+        self.interactive = True  # a job: the status bar says what is heard, then made
         if not self.properties.is_property_set("song") and not common.settings(context).song_path:
             context.window_manager.fileselect_add(self)
             return {'RUNNING_MODAL'}
         return self.execute(context)
 
-    def _execute(self, context):
+    def steps(self, context):
         scene = context.scene
         options = common.settings(context)
         song_path = self.song or self.filepath or options.song_path
         seed = common.resolved(self, "seed", options.seed)
         hearing = state.hearing_from_settings(options)
+        yield 0.0, f"hearing {os.path.basename(song_path)}"
         song = _hear(context, song_path, hearing)
+        yield 0.6, "making the five dancers"
         population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing)
         kept = state.start(scene, population, song, song_path)
         options.seed = seed
-        self.report({'INFO'}, f"New population (seed {seed}) dancing to {os.path.basename(song_path)} "
-                              f"({song.kind}, {song.seconds:.1f} s)" + kept_note(kept))
-        return {'FINISHED'}
+        return (f"New population (seed {seed}) dancing to {os.path.basename(song_path)} "
+                f"({song.kind}, {song.seconds:.1f} s)" + kept_note(kept))
 
 
-class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator):
+class DANCEVO_OT_new_population_from_dancers(jobs.Job, bpy.types.Operator):
     """Start a population from saved dancer files (1 to 5); mutants of them fill the free places"""
     bl_idname = "dancevo.new_population_from_dancers"
     bl_label = "New Population from Dancers"
@@ -83,7 +85,13 @@ class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator
                          subtype='FILE_PATH')
     filter_glob: StringProperty(default=common.DANCE_FILE_GLOB, options={'HIDDEN'})
 
+    job_title = "New population from dancers"
+
     def invoke(self, context, _event):
+        self.interactive = True
+        folder = common.dancer_folder(context)
+        if folder and not self.directory:
+            self.directory = folder
         context.window_manager.fileselect_add(self)
         return {'RUNNING_MODAL'}
 
@@ -92,7 +100,7 @@ class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator
         paths += [os.path.join(self.directory, item.name) for item in self.files if item.name]
         return paths
 
-    def _execute(self, context):
+    def steps(self, context):
         _core = core.require()
         options = common.settings(context)
         paths = self._paths()
@@ -103,13 +111,15 @@ class DANCEVO_OT_new_population_from_dancers(common.Reported, bpy.types.Operator
         population = _core.Population.from_dancers(seed, [text for _, text in read],
                                                    [name for name, _ in read])
         song_path = self.song or options.song_path
+        yield 0.0, f"hearing {os.path.basename(song_path)}"
         song = _hear(context, song_path, population.hearing)
         if song.kind != population.kind:
             raise ValueError(f"{read[0][0]}: these dancers hear {population.kind} songs, but "
                              f"{songs.absolute(song_path)} is {songs.kind_phrase(song.kind)}")
+        yield 0.6, "making the five dancers"
         kept = state.start(context.scene, population, song, song_path)
         options.seed = seed
+        common.remember_dancer_folder(context, read[0][0])
         if population.kind == "audio":
             state.show_hearing(options, population.hearing)
-        self.report({'INFO'}, f"New population from {len(paths)} dancer file(s)" + kept_note(kept))
-        return {'FINISHED'}
+        return f"New population from {len(paths)} dancer file(s)" + kept_note(kept)
