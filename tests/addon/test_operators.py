@@ -85,6 +85,70 @@ class NewPopulationTests(unittest.TestCase):
         np.testing.assert_allclose(h.all_keys(), h.expected_keys(population, song, h.scene_fps()), atol=1e-9)
 
 
+class MidiSoundTests(unittest.TestCase):
+    """Issue 14: a population on a MIDI file danced without sound (Blender cannot play MIDI). Its strip
+    now plays FluidSynth's render of it, packed into the .blend; the dancers still hear the MIDI."""
+
+    def setUp(self):
+        fonts = [f for f in ("/usr/share/sounds/sf2/FluidR3_GM.sf2", "/usr/share/sounds/sf2/default-GM.sf2")
+                 if os.path.isfile(f)]
+        if shutil.which("fluidsynth") is None or not fonts:
+            self.skipTest("needs fluidsynth and fluid-soundfont-gm (tools/install-deps.sh installs them)")
+        self.cache = tempfile.mkdtemp(prefix="dancevo-midi-cache-")
+        self.addCleanup(shutil.rmtree, self.cache, True)
+        previous = os.environ.get("XDG_CACHE_HOME")
+        os.environ["XDG_CACHE_HOME"] = self.cache
+        self.addCleanup(lambda: os.environ.__setitem__("XDG_CACHE_HOME", previous) if previous is not None
+                        else os.environ.pop("XDG_CACHE_HOME", None))
+        self.scene = h.fresh_scene()
+
+    def strip(self):
+        strips = [s for s in h.compat.all_sequencer_strips(self.scene) if s.type == 'SOUND']
+        self.assertEqual(len(strips), 1)
+        return strips[0]
+
+    def test_a_midi_song_gets_a_packed_sound_strip_and_the_dancers_still_hear_the_midi(self):
+        self.assertEqual(new_population(song=h.MIDI_SONG), {'FINISHED'})
+        strip = self.strip()
+        self.assertEqual(strip.frame_start, 1)
+        self.assertIsNotNone(strip.sound.packed_file)  # the .blend plays it anywhere
+        import aud
+        rendered = aud.Sound(bpy.path.abspath(strip.sound.filepath))
+        rate, _channels = rendered.specs
+        song = _core.listen(h.MIDI_SONG)
+        seconds = rendered.length / rate
+        self.assertTrue(song.seconds - 0.1 <= seconds <= song.seconds + 4.0, seconds)  # notes ring on a little
+        population = state.current(self.scene)
+        self.assertEqual(population.kind, "midi")
+        np.testing.assert_allclose(h.all_keys(), h.expected_keys(population, song, h.scene_fps()), atol=1e-9)
+        self.assertIn("FluidSynth", " ".join(h.panel_text(
+            __import__("dance_evolution.panels.song", fromlist=["x"]).DANCEVO_PT_song)))
+
+    def test_the_render_is_cached_by_the_midi_file(self):
+        new_population(song=h.MIDI_SONG)
+        rendered = bpy.path.abspath(self.strip().sound.filepath)
+        self.assertTrue(rendered.startswith(self.cache), rendered)
+        made = os.stat(rendered).st_mtime_ns
+        new_population(song=h.MIDI_SONG, seed=SEED + 1)
+        self.assertEqual(bpy.path.abspath(self.strip().sound.filepath), rendered)
+        self.assertEqual(os.stat(rendered).st_mtime_ns, made)
+
+    def test_an_audio_file_of_the_song_can_be_its_sound(self):
+        h.settings().midi_sound_path = h.SONG
+        self.assertEqual(new_population(song=h.MIDI_SONG), {'FINISHED'})
+        strip = self.strip()
+        self.assertEqual(bpy.path.abspath(strip.sound.filepath), h.SONG)
+        self.assertIsNone(strip.sound.packed_file)
+        self.assertEqual(state.current(self.scene).kind, "midi")
+
+    def test_a_chosen_sound_that_is_missing_reports_and_changes_nothing(self):
+        h.settings().midi_sound_path = "/nonexistent/sound.ogg"
+        before = h.snapshot()
+        report = h.call_failing(self, bpy.ops.dancevo.new_population, song=h.MIDI_SONG)
+        self.assertIn("/nonexistent/sound.ogg", report)
+        self.assertEqual(h.snapshot(), before)
+
+
 class BreedingTests(unittest.TestCase):
     def setUp(self):
         self.scene = h.fresh_scene()

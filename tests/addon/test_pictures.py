@@ -165,12 +165,25 @@ class MidiPreviewTests(PictureTestCase):
     @classmethod
     def setUpClass(cls):
         super().setUpClass()
-        cls.scene = new_population(h.MIDI_SONG)  # Blender cannot play MIDI: no sound strip
+        cls.scene = new_population(h.MIDI_SONG)  # its strip plays FluidSynth's render of the MIDI
 
-    def test_a_midi_song_gives_a_silent_video(self):
+    def test_a_midi_song_s_video_has_the_rendered_sound(self):
+        if not h.compat.all_sequencer_strips(self.scene):
+            self.skipTest("no FluidSynth or soundfont here: the MIDI song has no sound strip")
         path = os.path.join(self.folder, "midi.mp4")
         pictures.preview_mp4(self.scene, path, 0.5, 0.5)
         self.assert_scene_unchanged()
+        probe = json.loads(subprocess.run([FFPROBE, "-v", "error", "-show_streams", "-of", "json", path],
+                                          check=True, capture_output=True, text=True).stdout)
+        self.assertEqual(sorted(s["codec_type"] for s in probe["streams"]), ["audio", "video"])
+
+    def test_without_a_sound_strip_the_video_is_silent(self):
+        strips = h.compat.sequencer_strips(self.scene)
+        for strip in list(strips):
+            strip.mute = True
+        self.addCleanup(lambda: [setattr(strip, "mute", False) for strip in strips])
+        path = os.path.join(self.folder, "muted.mp4")
+        pictures.preview_mp4(self.scene, path, 0.5, 0.5)
         probe = json.loads(subprocess.run([FFPROBE, "-v", "error", "-show_streams", "-of", "json", path],
                                           check=True, capture_output=True, text=True).stdout)
         self.assertEqual([s["codec_type"] for s in probe["streams"]], ["video"])

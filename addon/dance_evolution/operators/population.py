@@ -11,6 +11,7 @@ import bpy
 from bpy.props import CollectionProperty, IntProperty, StringProperty
 
 from .. import core, state
+from .. import scene as dance_scene
 from ..state import songs
 from . import common, jobs
 
@@ -21,6 +22,15 @@ def _hear(context, path, hearing, share=0.6):
     """The song heard, the cursor counting the first `share` of the job (its progress is begun)."""
     wm = context.window_manager
     return songs.listen(path, hearing, progress=lambda done: wm.progress_update(int(1000 * share * done)))
+
+
+def _midi_sound(options, song_path, song):
+    """Steps: for a MIDI song, its sound strip's audio (rendered by FluidSynth the first time, a step
+    the window stays alive in); None for an audio song."""
+    if song.kind != "midi":
+        return None
+    return (yield from dance_scene.midi_sound_steps(songs.absolute(song_path), song.seconds,
+                                                    options.midi_sound_path))
 
 
 def kept_note(kept):
@@ -59,9 +69,10 @@ class DANCEVO_OT_new_population(jobs.Job, bpy.types.Operator):
         hearing = state.hearing_from_settings(options)
         yield 0.0, f"hearing {os.path.basename(song_path)}"
         song = _hear(context, song_path, hearing)
+        sound = yield from _midi_sound(options, song_path, song)
         yield 0.6, "making the five dancers"
         population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing)
-        kept = state.start(scene, population, song, song_path)
+        kept = state.start(scene, population, song, song_path, sound=sound)
         options.seed = seed
         return (f"New population (seed {seed}) dancing to {os.path.basename(song_path)} "
                 f"({song.kind}, {song.seconds:.1f} s)" + kept_note(kept))
@@ -116,8 +127,9 @@ class DANCEVO_OT_new_population_from_dancers(jobs.Job, bpy.types.Operator):
         if song.kind != population.kind:
             raise ValueError(f"{read[0][0]}: these dancers hear {population.kind} songs, but "
                              f"{songs.absolute(song_path)} is {songs.kind_phrase(song.kind)}")
+        sound = yield from _midi_sound(options, song_path, song)
         yield 0.6, "making the five dancers"
-        kept = state.start(context.scene, population, song, song_path)
+        kept = state.start(context.scene, population, song, song_path, sound=sound)
         options.seed = seed
         common.remember_dancer_folder(context, read[0][0])
         if population.kind == "audio":

@@ -5,6 +5,7 @@ import os
 
 import bpy
 
+from ..scene.song import MIDI_EXTENSIONS
 from ..state import songs
 from .common import DanceTabPanel, population, property_form, settings, wrapped_labels
 
@@ -21,6 +22,8 @@ class DANCEVO_PT_song(DanceTabPanel, bpy.types.Panel):
         layout = self.layout
         props = settings(context)
         layout.prop(props, "song_path", text="")
+        if songs.absolute(props.song_path).lower().endswith(tuple(MIDI_EXTENSIONS)):
+            layout.prop(props, "midi_sound_path")
         for text, icon, alert in song_lines(props, population(context)):
             box = layout.box()
             box.alert = alert
@@ -48,6 +51,9 @@ def song_lines(props, current):
                       f"{os.path.basename(heard) or 'their song'}; Random Dancers (New Population) makes "
                       "dancers for the new one.", 'ERROR', True))
     lines.append((f"Dancing to {os.path.basename(heard) or 'their song'}: {description}", 'SOUND', False))
+    if record.get("sound"):  # a MIDI song: what its strip plays, or what to install
+        lines.append((record["sound"], 'PLAY_SOUND' if record["sound"].startswith("Sound:") else 'ERROR',
+                      not record["sound"].startswith("Sound:")))
     return lines
 
 

@@ -33,6 +33,12 @@ class DanceEvolutionSettings(bpy.types.PropertyGroup):
         description="The song the dancers hear: an audio file (WAV, FLAC, OGG, MP3) or a MIDI file",
         subtype='FILE_PATH',
     )
+    midi_sound_path: StringProperty(
+        name="Sound",
+        description="For a MIDI song: an audio file of the same song, for the sound strip (the dancers "
+                    "still hear the MIDI); empty: FluidSynth renders the MIDI",
+        subtype='FILE_PATH',
+    )
     seed: IntProperty(
         name="Seed",
         description="Seed of a new random population: the same seed and the same picks give the same "

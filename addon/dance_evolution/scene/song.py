@@ -6,8 +6,10 @@ ceil(seconds * fps) frames (the last frame starts before the song ends), so the 
 
 The sound strip starts at frame 1 and the scene plays in AUDIO_SYNC mode, so Play keeps the dance on the
 music. Only the strip this module made (named SONG_STRIP_NAME and marked with SONG_PROP) is ever
-replaced; other strips stay. A MIDI song cannot be played by Blender: it gets no strip, but the frame
-range still covers it.
+replaced; other strips stay. Blender cannot play MIDI: a MIDI song's strip plays its sound, an audio
+file of the same song that the animator chose or FluidSynth's render of it (midi_sound_steps,
+pure/midi_sound.py), packed into the .blend so that the file plays anywhere; without either it gets no
+strip (the frame range still covers it) and the Song panel says what to install.
 """
 
 import math
@@ -16,9 +18,11 @@ import os
 import bpy
 
 from .. import compat
+from ..pure import midi_sound
 
 SONG_STRIP_NAME = "Dance Evolution Song"
 SONG_PROP = "dancevo_song"
+MIDI_PROP = "dancevo_midi_song"  # on a MIDI song's strip: the MIDI file its sound is of
 MIDI_EXTENSIONS = {".mid", ".midi", ".kar", ".smf", ".rmi"}
 
 
@@ -101,13 +105,34 @@ def _add_sound_strip(scene, path, old):
     return strip
 
 
-def set_song(scene, path, seconds, fps=None):
-    """Put the song into `scene`: a sound strip at frame 1 (audio) and the frame range 1..frames.
+def midi_sound_steps(midi_path, seconds, chosen=""):
+    """Steps (pure/steps.py) that find what a MIDI song's strip plays: `chosen` (an audio file of the
+    song the animator named), else FluidSynth's render, cached (rendered now if it is not). Returns
+    (audio path or None, pack it?, a line saying where the sound comes from or why there is none)."""
+    if chosen:
+        full = os.path.abspath(bpy.path.abspath(chosen))
+        if not os.path.isfile(full):
+            raise ValueError(f"{full}: no such file (the sound chosen for the MIDI song)")
+        return full, False, f"Sound: {os.path.basename(full)} (chosen for the MIDI song)"
+    try:
+        fluidsynth, soundfont = midi_sound.tools()
+    except midi_sound.Missing as missing:
+        return None, False, str(missing)
+    out = midi_sound.cached(midi_path, soundfont, midi_sound.cache_folder())
+    if not os.path.isfile(out):
+        yield from midi_sound.render_steps(midi_path, out, fluidsynth, soundfont, seconds)
+    return out, True, f"Sound: rendered by FluidSynth with {os.path.basename(soundfont)}"
+
+
+def set_song(scene, path, seconds, fps=None, sound=None, pack=False):
+    """Put the song into `scene`: a sound strip at frame 1 and the frame range 1..frames.
 
     seconds: the song's length (from the core's analysis). fps: if given, the scene's frame rate is set
-    to it first (fractional rates use fps_base); otherwise the scene's own rate is kept. Raises
-    ValueError, leaving the scene as it was, for a bad length or rate or a sound Blender cannot read.
-    Returns {"frames": count, "fps": effective fps, "strip": the sound strip or None, "midi": bool}.
+    to it first (fractional rates use fps_base); otherwise the scene's own rate is kept. sound: for a
+    MIDI song, the audio its strip plays (midi_sound_steps; None: no strip), packed into the .blend with
+    `pack`. Raises ValueError, leaving the scene as it was, for a bad length or rate or a sound Blender
+    cannot read. Returns {"frames": count, "fps": effective fps, "strip": the sound strip or None,
+    "midi": bool}.
     """
     if not (isinstance(seconds, (int, float)) and math.isfinite(seconds) and seconds > 0):
         raise ValueError(f"song length {seconds!r} is not a positive number of seconds")
@@ -121,12 +146,17 @@ def set_song(scene, path, seconds, fps=None):
     old = our_song_strips(scene)
     midi = is_midi(path)
     strip = None
-    if not midi:
+    audible = sound if midi else path
+    if audible:
         try:
-            strip = _add_sound_strip(scene, path, old)
+            strip = _add_sound_strip(scene, audible, old)
         except ValueError:
             render.fps, render.fps_base = previous_rate
             raise
+        if midi:
+            strip[MIDI_PROP] = path
+            if pack:
+                strip.sound.pack()
     top_level = list(compat.sequencer_strips(scene))
     for previous in old:
         sound = previous.sound

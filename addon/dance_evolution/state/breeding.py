@@ -3,6 +3,7 @@ whole when one fails (hear first, store last)."""
 
 from .. import rigs
 from .. import scene as dance_scene
+from ..pure import steps
 from ..scene import view
 from . import live, performing, songs, storage
 from .hearing import heard_song
@@ -28,18 +29,23 @@ def breed(scene, change):
     return result
 
 
-def start(scene, population, song, song_path, keep_previous=True):
+def start(scene, population, song, song_path, keep_previous=True, sound=None):
     """Make the scene for a new population (song strip, frame range, dancers), key it and store it.
 
     set_song leaves the scene as it was if Blender cannot read the sound, so it runs first. With
     keep_previous, the population it replaces is kept in the scene's library when it has bred
-    generations (state/library.py); returns the kept one's label, or None.
+    generations (state/library.py); returns the kept one's label, or None. sound: for a MIDI song,
+    what scene.midi_sound_steps returned (a job renders it as a step of its own); None: found here.
     """
     from . import library  # it starts populations through this module
     previous = library.current_record(scene) if keep_previous else None
-    songs.set_song_settings(population, song_path, song)
+    full = songs.absolute(song_path)
+    if song.kind == "midi" and sound is None:
+        sound = steps.run(dance_scene.midi_sound_steps(full, song.seconds, storage.settings(scene).midi_sound_path))
+    audio, pack, note = sound if song.kind == "midi" else (None, False, "")
+    songs.set_song_settings(population, song_path, song, note)
     first = all(rig is None for rig in rigs.find_dancers())
-    dance_scene.set_song(scene, songs.absolute(song_path), song.seconds)
+    dance_scene.set_song(scene, full, song.seconds, sound=audio, pack=pack)
     dance_scene.setup_scene(scene, performing.channel_map())
     performing.perform_and_key(scene, population, song)
     view.frame_song_and_dancers(scene, first_population=first)  # issue 14, item 8

@@ -76,9 +76,13 @@ def song_settings(population):
     return record if isinstance(record, dict) else {}
 
 
-def set_song_settings(population, path, song):
-    population.song = json.dumps({"path": absolute(path), "description": song.description,
-                                  "kind": song.kind, "seconds": song.seconds})
+def set_song_settings(population, path, song, sound_note=""):
+    """sound_note: for a MIDI song, where its sound strip's audio comes from, or why it has none."""
+    record = {"path": absolute(path), "description": song.description, "kind": song.kind,
+              "seconds": song.seconds}
+    if sound_note:
+        record["sound"] = sound_note
+    population.song = json.dumps(record)
 
 
 def forget():
