@@ -30,3 +30,10 @@ if [[ -z ${1:-} || blender_bake_bench == *$1* ]] && command -v blender > /dev/nu
     -- --addon-dir "${DANCEVO_BUILD_DIR:-$root/build}/addon" 2>&1 |
     sed -n '/ fps: dancer /,$p' | grep -v '^Blender quit$'
 fi
+# Blender-side: a breeding click over 1, 4, 10 and 30 minutes of song (issue 14: linear in the song).
+if [[ -z ${1:-} || blender_breed_scaling_bench == *$1* ]] && command -v blender > /dev/null; then
+  echo "== blender_breed_scaling_bench"
+  blender -b --factory-startup --python-exit-code 1 --python "$root/tests/bench/blender_breed_scaling_bench.py" \
+    -- --addon-dir "${DANCEVO_BUILD_DIR:-$root/build}/addon" 2>&1 |
+    sed -n '/ fps, 5 rigs/,$p' | grep -v '^Blender quit$'
+fi

@@ -3,8 +3,9 @@
     blender -b --factory-startup --python-exit-code 1 --python tests/bench/blender_breed_bench.py \
         [-- --addon-dir build/addon --song SONG --fps 30 --clicks 9 --baseline-frames 600]
 
-The song defaults to a 240 s WAV made with sox from ../shared/media/supertux_chipdisko.ogg played twice
-(cached in /tmp). The packaged add-on (build/addon, or DANCEVO_ADDON_DIR) is registered as is. Prints the
+The song defaults to a 240 s WAV made with ffmpeg from ../shared/media/supertux_chipdisko.ogg played over
+and over (cached in /tmp). tests/bench/blender_breed_scaling_bench.py runs the click over 1, 4, 10 and 30
+minutes. The packaged add-on (build/addon, or DANCEVO_ADDON_DIR) is registered as is. Prints the
 median of `clicks` calls of bpy.ops.dancevo.mutate (operator call to return: song from the cache, the
 core's breeding and performance, the in-place overwrite of 5 x 34 F-curves, the population stored in
 the scene), the median of each part measured alone, and once the keyframe_insert baseline for
@@ -38,11 +39,16 @@ def arguments():
     return parser.parse_args(argv)
 
 
-def make_song(path):
+def make_song(path, seconds=240):
+    """chipdisko.ogg (158 s) played over and over for `seconds`, encoded by ffmpeg as the path's
+    extension says (WAV, FLAC, MP3), kept for the next run."""
     if os.path.isfile(path):
         return
     source = os.path.join(MEDIA, "supertux_chipdisko.ogg")
-    subprocess.run(["sox", source, source, path, "trim", "0", "240"], check=True)
+    partial = path + ".part" + os.path.splitext(path)[1]
+    subprocess.run(["ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-stream_loop", "-1", "-i", source,
+                    "-t", str(seconds), "-ac", "1", partial], check=True)
+    os.replace(partial, path)
 
 
 def timed(function):
