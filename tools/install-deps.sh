@@ -20,6 +20,7 @@ packages=(
   ffmpeg               # `ffprobe`, an outside reader of the preview MP4 (tests/addon/test_pictures.py)
   assimp-utils         # `assimp`, an outside reader of the exported FBX (tests/addon/test_export.py)
   fluidsynth fluid-soundfont-gm  # a MIDI song's sound strip, rendered to audio (scene/midi_sound.py)
+  slurm-wlm munge      # the farm's scheduler: tests/farm start a single-node cluster of their own
   "$@"
 )
 # node and npm run the Khronos glTF-Validator; a NodeSource nodejs brings its own npm.

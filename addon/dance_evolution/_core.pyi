@@ -42,6 +42,9 @@ class Song:
     seconds: float
     names: list[str]
     description: str
+    beats: np.ndarray         # float64 beat times in seconds (tracked for audio, quarter notes for MIDI)
+    beat_source: str          # "tracked" | "midi" | "none"
+    levels: np.ndarray        # float32 (steps,): each step's loudness, 10 log10(mean square) dB
 
 def listen(path: str, hearing: HearingParams = ..., progress: Optional[Callable[[float], bool]] = None,
            traces: bool = False) -> Song: ...
@@ -53,9 +56,12 @@ class Population:
     parent_generation: Optional[int]
     child_generation: Optional[int]
     hearing: HearingParams
+    motion: str               # "musical" | "paper": how the dancers move (older files: paper)
+    grounded: bool            # feet on the floor
     song: str                 # a JSON object's text, kept with the population
     @staticmethod
-    def new_random(seed: int, kind: str = "audio", hearing: HearingParams = ...) -> "Population": ...
+    def new_random(seed: int, kind: str = "audio", hearing: HearingParams = ..., motion: str = "musical",
+                   grounded: Optional[bool] = None) -> "Population": ...
     @staticmethod
     def from_dancers(seed: int, dancers: list[str], names: list[str] = ...) -> "Population": ...
     @staticmethod
@@ -64,12 +70,31 @@ class Population:
     def mutate(self, dancer: int, power: Optional[float] = None) -> None: ...
     def crossover(self, dancer: int) -> None: ...
     def load_dancer(self, dancer: int, text: str, name: str = "<memory>") -> None: ...
+    def check_song(self, song_kind: str, song_name: str) -> None: ...   # InputError naming song_name
     def go_to(self, generation: int) -> None: ...
     def back(self) -> bool: ...
     def forward(self) -> bool: ...
     def dancer_json(self, dancer: int, name: str) -> str: ...
     def summary(self) -> list[dict]: ...
 
+class DancerFile:
+    """A dancer file as check_dancer read it."""
+    kind: str                 # "audio" | "midi": the kind of song it hears
+    hearing: HearingParams    # how it hears audio songs (InputError naming the file when bad)
+    motion: str               # "musical" | "paper": how it moves (older files: paper)
+    grounded: bool
+    inputs: int
+    outputs: int
+    channel_map: str          # the body its outputs drive, e.g. "humanoid-34"
+    name: str                 # the dancer's own name (metadata)
+    file: str                 # the name check_dancer was given, as errors name it
+
+def check_dancer(text: str, name: str = "<memory>", population: Optional[Population] = None,
+                 song_kind: Optional[str] = None, song_name: str = "the song") -> DancerFile: ...
+    # Does this dancer file fit: the population's dancers when given (kind of song, input and output counts),
+    # else a standard dancer of its kind; with song_kind, a song of that kind. Raises InputError naming `name`.
+
+CHANNEL_COUNT: int            # the body's channels (34): the last axis of every dance array
 def channel_map_json() -> str: ...
 
 class Choreographer:
@@ -86,11 +111,14 @@ def figure2(song: Song, from_seconds: Optional[float] = None, to_seconds: Option
             hearing: HearingParams = ..., title: str = "") -> np.ndarray: ...   # the paper's Figure 2
 def figure2_png(song: Song, from_seconds: Optional[float] = None, to_seconds: Optional[float] = None,
                 hearing: HearingParams = ..., title: str = "") -> bytes: ...
+def dance_figure(song: Song, dances: np.ndarray, fps: float, names: list[str],
+                 from_seconds: Optional[float] = None, to_seconds: Optional[float] = None,
+                 title: str = "") -> np.ndarray: ...   # loudness, beats, each dancer's joint speed
 def draw_label(text: str, width: int, height: int) -> np.ndarray: ...   # white text on near-black
 def encode_png(rgba: np.ndarray) -> bytes: ...
 
 # Baking onto other rigs (cpp/motion/bone_map*, retarget*; cpp/bindings/retarget_bindings.cpp).
-# Bone maps are "dancevo-bone-map" v1 JSON texts (cpp/motion/BONE_MAPS.md).
+# Bone maps are "dancevo-bone-map" JSON texts, version 1 or 2 (cpp/motion/BONE_MAPS.md).
 def bone_map_preset_names() -> list[str]: ...
 def bone_map_preset_json(name: str) -> str: ...
 def check_bone_map(text: str, source: str = "<memory>") -> str: ...        # normalised JSON text
@@ -99,4 +127,31 @@ def retarget(bone_map_json: str, source: str, degrees: np.ndarray, rests: np.nda
              ancestors: np.ndarray, facing_degrees: float = 0.0) -> np.ndarray: ...
     # (frames,34),(bones,3,3),(bones,) -> (frames,bones,4); facing: the target's forward, CCW about +Z from -Y
 def quaternions_to_mode(quaternions: np.ndarray, mode: str) -> np.ndarray: ...  # (frames,4) -> (frames,3|4)
-def simplify_keys(samples: np.ndarray, quaternion: bool, tolerance: float) -> np.ndarray: ...  # int64 frames
+def simplify_keys(samples: np.ndarray, quaternion: bool, tolerance: float,
+                  order: str = "") -> np.ndarray: ...  # int64 frames; order: an Euler mode's, for its rotation
+
+# Grounding: root motion on the floor (cpp/grounding/GROUNDING.md; cpp/bindings/grounding_bindings.cpp).
+def bone_map_root_motion(text: str, source: str = "<memory>") -> dict: ...
+    # {"bone": str, "left_foot": [(bone, follows)], "right_foot": [...]}; follows "" = the bone itself
+
+class Grounder:
+    root_bone: str            # the bone whose location the root motion keys
+    floor: float              # metres, world
+    @staticmethod
+    def for_dancers(points: np.ndarray, point_bones: list[str], floor: float = 0.0) -> "Grounder": ...
+        # the body mesh at rest (n, 3) in the rig's space, each vertex's bone
+    @staticmethod
+    def for_rig(bone_map_json: str, source: str, names: list[str], parents: np.ndarray, heads: np.ndarray,
+                tails: np.ndarray, rests: np.ndarray, scale: float = 1.0,
+                facing_degrees: float = 0.0) -> "Grounder": ...
+        # every bone: parents (bones,) int, -1 a root; heads, tails (bones, 3), rests (bones, 3, 3) in the world
+    def ground(self, degrees: np.ndarray, fps: float) -> tuple[np.ndarray, np.ndarray]: ...
+        # (frames, 34) -> (planted (frames, 34), location (frames, 3)), or (dances, frames, 34) -> (dances,
+        # frames, 34), (dances, frames, 3): the dance with its feet planted, the root bone's location
+
+class FloorMeter:
+    def __init__(self, fps: float, floor: float, above: float, below: float) -> None: ...
+    def add(self, points: np.ndarray, root: Optional[np.ndarray] = None) -> None: ...  # (n, 3), (3,)
+    def figures(self) -> dict: ...
+        # frames, on_floor, median_height, deepest, highest, median_slide, slide_samples,
+        # largest_root_step, largest_speed_change

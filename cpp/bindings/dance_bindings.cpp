@@ -5,10 +5,11 @@
 #include <pybind11/stl.h>
 
 #include "bindings/module_parts.hpp"
+#include "breeding/fits.hpp"
 #include "dance/choreographer.hpp"
+#include "formats/population_file.hpp"
 #include "motion/builtin_channel_maps.hpp"
-#include "neat/dancer_file.hpp"
-#include "neat/population_file.hpp"
+#include "motion/channel_map.hpp"
 #include "song/song.hpp"
 
 namespace py = pybind11;
@@ -19,24 +20,28 @@ namespace {
 
 using Degrees = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+constexpr auto kChannels = static_cast<py::ssize_t>(motion::kChannelCount);
+
 // `out` when it has the right shape (re-breeding reuses it: no fresh pages),
 // else a new array.
 Degrees output_for(py::object out, py::ssize_t dancers, py::ssize_t frames) {
   if (!out.is_none()) {
     auto given = out.cast<py::array_t<double>>();
     if (given.ndim() == 3 && given.shape(0) == dancers && given.shape(1) == frames &&
-        given.shape(2) == 34 && (given.flags() & py::array::c_style) && given.writeable())
+        given.shape(2) == kChannels && (given.flags() & py::array::c_style) && given.writeable())
       return given;
   }
-  return Degrees({dancers, frames, py::ssize_t{34}});
+  return Degrees({dancers, frames, kChannels});
 }
 
 }  // namespace
 
 void bind_dance(py::module_& m) {
+  // The body's channel count (cpp/motion/channel_map.hpp), the last axis of every dance array.
+  m.attr("CHANNEL_COUNT") = motion::kChannelCount;
   m.def(
       "channel_map_json", [] { return std::string(motion::humanoid_34_json()); },
-      "The built-in 34-channel body (bones, axes, limits) as JSON text.");
+      "The built-in body (bones, axes, limits of its CHANNEL_COUNT channels) as JSON text.");
 
   py::class_<dance::Choreographer>(
       m, "Choreographer",
@@ -51,7 +56,7 @@ void bind_dance(py::module_& m) {
           "Frames at fps covering the song: frame f is at time f/fps.")
       .def(
           "perform",
-          [](dance::Choreographer& c, const neat::PopulationFile& population,
+          [](dance::Choreographer& c, const formats::PopulationFile& population,
              const song::Heard& song, double fps, py::object out) {
             const auto frames = static_cast<py::ssize_t>(c.frames(song.inputs, fps));
             Degrees degrees = output_for(out, neat::kPopulationSize, frames);
@@ -62,31 +67,39 @@ void bind_dance(py::module_& m) {
                                      static_cast<std::size_t>(degrees.size()));
             {
               py::gil_scoped_release release;
-              c.perform_into(genomes, song.inputs, fps, target);
+              // As the population moves (files before the motion models: paper).
+              c.perform_into(genomes, song.inputs, song.rhythm, population.motion, fps, target);
             }
             return degrees;
           },
           py::arg("population"), py::arg("song"), py::arg("fps"), py::arg("out") = py::none(),
           R"doc(The current generation's five dances over the whole song.
 
-Returns float64 degrees of shape (5, frames, 34): dancer, frame (frame f at
-time f/fps), channel (in channel_map_json's order). Pass the previous result
-as `out` to reuse its memory when the shape is unchanged. GIL released.)doc")
+Returns float64 degrees of shape (5, frames, CHANNEL_COUNT): dancer, frame (frame f at
+time f/fps), channel (in channel_map_json's order), danced with the population's
+motion model (the musical one times the moves by the song's rhythm). Pass the
+previous result as `out` to reuse its memory when the shape is unchanged. GIL
+released.)doc")
       .def(
           "perform_dancer",
           [](dance::Choreographer& c, const std::string& dancer_json, const song::Heard& song,
              double fps) {
-            const auto dancer = neat::parse_dancer(dancer_json);
+            // A dancer of the body that hears the song's kind (cpp/breeding's fits-check).
+            const auto dancer = breeding::read_dancer({dancer_json, "<memory>"});
+            breeding::check_fits(dancer, "<memory>",
+                                 breeding::song_of_kind(song.inputs.kind, "the song"));
             const auto frames = static_cast<py::ssize_t>(c.frames(song.inputs, fps));
-            Degrees degrees({frames, py::ssize_t{34}});
+            Degrees degrees({frames, kChannels});
             std::span<double> target(degrees.mutable_data(),
                                      static_cast<std::size_t>(degrees.size()));
             py::gil_scoped_release release;
-            c.perform_into(std::span(&dancer.genome, 1), song.inputs, fps, target);
+            c.perform_into(std::span(&dancer.genome, 1), song.inputs, song.rhythm, dancer.motion,
+                           fps, target);
             return degrees;
           },
           py::arg("dancer_json"), py::arg("song"), py::arg("fps"),
-          "One dancer file's dance: float64 degrees of shape (frames, 34).");
+          "One dancer file's dance, as its file says it moves: float64 degrees of shape\n"
+          "(frames, CHANNEL_COUNT).");
 }
 
 }  // namespace dancevo::bindings

@@ -1,8 +1,13 @@
 """bake(): a dance onto any armature as a named Action, through a bone map (BONE_MAPS.md).
 
 Order matters: everything is checked and every number is computed (the core retargets all frames in one
-call) before the first change to the scene, so a bad map, a missing bone or a bad option leaves the file
-exactly as it was.
+call, and grounds them in another) before the first change to the scene, so a bad map, a missing bone or
+a bad option leaves the file exactly as it was.
+
+With grounded=True the dance goes on the floor (cpp/grounding/GROUNDING.md): its feet are planted (the
+legs' angles changed while a foot is on the floor) before it is retargeted, and the bone map's root-motion
+bone also gets location keys, computed on the target's own skeleton, at the same frames as its rotation
+(every frame, or every k-th; with simplify, within ROOT_SIMPLIFY_METRES).
 """
 
 import json
@@ -11,11 +16,12 @@ import math
 import bpy
 import numpy as np
 
-from .. import compat, core, keys, state
+from .. import compat, core, grounding, keys, state
 from ..pure import key_arrays, timing
 from . import maps, rest
 
-BAKE_PROP = "dancevo_bake"  # on baked actions: JSON {map, fps, frames, keys}
+BAKE_PROP = "dancevo_bake"  # on baked actions: JSON {map, fps, frames, keys, root}
+ROOT_SIMPLIFY_METRES = 0.001  # how far simplified root-motion keys may stray from the grounded path
 
 
 def _check_target(target):
@@ -25,12 +31,26 @@ def _check_target(target):
         raise ValueError(f"{target.name}: linked from a library; make it local to bake onto it")
 
 
-def _check_bones(target, bone_map):
-    problems = [f"bone {name!r} is missing" for name in maps.missing_bones(target, bone_map)]
+def _check_bones(target, bone_map, grounded):
+    missing = maps.missing_bones(target, bone_map)
+    if grounded:
+        missing += [name for name in grounding.grounding_bones(bone_map)
+                    if name not in target.data.bones and name not in missing]
+    problems = [f"bone {name!r} is missing" for name in missing]
     problems += [f"pose bone property {name} is missing" for name in maps.missing_properties(target, bone_map)]
     if problems:
         raise ValueError(f"{target.name}: bone map {bone_map.get('name', '?')!r} does not fit this armature; "
                          "nothing was written:\n" + "\n".join(f"- {p}" for p in problems))
+
+
+def _root_keys(location, base, simplify_error_degrees, scale):
+    """Which of the `base` frames keep a root-motion key: all, or with simplify those that keep the path
+    within ROOT_SIMPLIFY_METRES (in the bone's units: metres divided by the armature's scale)."""
+    if not simplify_error_degrees:
+        return base
+    kept = core.require().simplify_keys(np.ascontiguousarray(location[base]), False,
+                                        ROOT_SIMPLIFY_METRES / scale)
+    return base[kept]
 
 
 def _key_subsets(bone_names, modes, values, count, step, simplify_error_degrees):
@@ -44,8 +64,10 @@ def _key_subsets(bone_names, modes, values, count, step, simplify_error_degrees)
     _core = core.require()
     subsets = []
     for name, mode, bone_values in zip(bone_names, modes, values):
+        # The bound is on each bone's rotation, however its curves interpolate (an Euler mode's three
+        # angles one by one: the core measures the rotation they make, in the mode's order).
         kept = _core.simplify_keys(np.ascontiguousarray(bone_values[base]), mode == 'QUATERNION',
-                                   math.radians(error))
+                                   math.radians(error), "" if mode == 'QUATERNION' else mode)
         subsets.append(base[kept])
     return subsets
 
@@ -140,11 +162,12 @@ def _push_to_nla(target, action, start):
 
 def bake(target, degrees, bone_map, *, fps, action_name=None, frame_start=1, frame_range=None,
          song_offset_seconds=0.0, step=1, simplify_error_degrees=0.0, push_to_nla=False, facing=0.0,
-         replace_shared=False):
+         grounded=False, replace_shared=False):
     """Key `degrees` (frames, 34; row f at song time f / fps) onto `target` through `bone_map`.
 
     facing: the way the target faces (facing_degrees(): degrees from -Y, or "OBJECT"); the dance turns
-    with it. Returns the Action (assigned to the target, or on a new NLA track with push_to_nla).
+    with it. grounded: put the dance on the floor (location keys on the map's root-motion bone). Returns
+    the Action (assigned to the target, or on a new NLA track with push_to_nla).
     action_name None: the target's own Action (default_action_name). An existing Action of the name is
     reused, its keys replaced; one that another object plays is refused (a bake must never change another
     object's animation) unless replace_shared, which the Bake operator passes once the user has
@@ -153,6 +176,8 @@ def bake(target, degrees, bone_map, *, fps, action_name=None, frame_start=1, fra
     _check_target(target)
     if action_name is not None and (not isinstance(action_name, str) or not action_name.strip()):
         raise ValueError(f"the action name must be a non-empty string, not {action_name!r}")
+    if not isinstance(grounded, bool):
+        raise ValueError(f"grounded must be True or False, not {grounded!r}")
     plan = Plan(target, action_name)
     action_name = plan.name
     if plan.others and not replace_shared:
@@ -160,12 +185,17 @@ def bake(target, degrees, bone_map, *, fps, action_name=None, frame_start=1, fra
                          f"{', '.join(o.name for o in plan.others)}; baking into it would change their dance. "
                          "Nothing was written: choose another action name (or none, for the target's own)")
     bone_map = maps.check_bone_map(bone_map)
-    _check_bones(target, bone_map)
+    _check_bones(target, bone_map, grounded)
     dance = key_arrays.validated_dance(degrees, len(state.channel_map()["channels"]))
     frames, poses = timing.frames_and_poses(dance, fps, frame_start, frame_range, song_offset_seconds)
     facing = facing_degrees(target, facing)
 
     _core = core.require()
+    root = None
+    if grounded:  # the feet planted and the root's path, on the target's own skeleton and facing
+        grounder = grounding.rig_grounder(target, bone_map, facing)
+        poses, location = grounder.ground(poses, fps)
+        root = (grounder.root_bone, location)
     names = maps.target_bones(bone_map)
     rests, ancestors = rest.rests_and_ancestors(target, names)
     quaternions = _core.retarget(json.dumps(bone_map), target.name, poses, rests, ancestors,
@@ -174,6 +204,9 @@ def bake(target, degrees, bone_map, *, fps, action_name=None, frame_start=1, fra
     values = [_core.quaternions_to_mode(np.ascontiguousarray(quaternions[:, t]), mode)
               for t, mode in enumerate(modes)]
     subsets = _key_subsets(names, modes, values, len(frames), step, simplify_error_degrees)
+    if root is not None:
+        root = root + (_root_keys(root[1], timing.stepped(len(frames), step), simplify_error_degrees,
+                                  grounding.skeletons.armature_scale(target)),)
     if push_to_nla and target.animation_data is not None and \
             any(track.name == action_name for track in target.animation_data.nla_tracks):
         raise ValueError(f"{target.name}: an NLA track named {action_name!r} already exists")
@@ -184,13 +217,18 @@ def bake(target, degrees, bone_map, *, fps, action_name=None, frame_start=1, fra
     compat.clear_fcurves(action, target)
     for name, mode, bone_values, kept in zip(names, modes, values, subsets):
         keys.write(action, target, keys.rotation_channels(name, mode), frames[kept], bone_values[kept])
+    if root is not None:
+        bone, location, kept = root
+        keys.write(action, target, keys.location_channels(bone), frames[kept], location[kept])
     for item in bone_map.get("properties", []):
         target.pose.bones[item["bone"]][item["property"]] = item["value"]
         keys.write(action, target, [keys.property_channel(item["bone"], item["property"])], frames[:1],
                    [[item["value"]]], keys.CONSTANT)
     action[BAKE_PROP] = json.dumps({"map": bone_map["name"], "fps": float(fps),
                                     "frames": [int(frames[0]), int(frames[-1])],
-                                    "keys": int(sum(len(k) for k in subsets))})
+                                    "keys": int(sum(len(k) for k in subsets)) +
+                                    (3 * len(root[2]) if root else 0),
+                                    "root": root[0] if root else None})
     if push_to_nla:
         _push_to_nla(target, action, frames[0])
     keys.changed(action, target, {'OBJECT', 'DATA', 'TIME'})

@@ -8,10 +8,11 @@ says what is heard, then made, and Esc before the dancers are made leaves the sc
 import os
 
 import bpy
-from bpy.props import CollectionProperty, IntProperty, StringProperty
+from bpy.props import CollectionProperty, EnumProperty, IntProperty, StringProperty
 
 from .. import core, state
 from .. import scene as dance_scene
+from ..properties.settings import MOTION_MODELS
 from ..state import songs
 from . import common, jobs
 
@@ -49,6 +50,8 @@ class DANCEVO_OT_new_population(jobs.Job, bpy.types.Operator):
                                                    "MIDI; empty: the scene's song", subtype='FILE_PATH')
     seed: IntProperty(name="Seed", description="Seed of the random population; not set: the scene's seed",
                       default=1, min=0, options={'SKIP_SAVE'})
+    motion: EnumProperty(name="Motion", description="How the dancers move; not set: the scene's choice",
+                         items=MOTION_MODELS, default='MUSICAL', options={'SKIP_SAVE'})
     filepath: StringProperty(subtype='FILE_PATH', options={'HIDDEN', 'SKIP_SAVE'})
     filter_glob: StringProperty(default=SONG_GLOB, options={'HIDDEN'})
 
@@ -66,16 +69,19 @@ class DANCEVO_OT_new_population(jobs.Job, bpy.types.Operator):
         options = common.settings(context)
         song_path = self.song or self.filepath or options.song_path
         seed = common.resolved(self, "seed", options.seed)
+        motion = common.resolved(self, "motion", options.motion_model)
         hearing = state.hearing_from_settings(options)
         yield 0.0, f"hearing {os.path.basename(song_path)}"
         song = _hear(context, song_path, hearing)
         sound = yield from _midi_sound(options, song_path, song)
         yield 0.6, "making the five dancers"
-        population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing)
+        population = core.require().Population.new_random(seed, kind=song.kind, hearing=hearing,
+                                                          motion=motion.lower())
         kept = state.start(scene, population, song, song_path, sound=sound)
         options.seed = seed
-        return (f"New population (seed {seed}) dancing to {os.path.basename(song_path)} "
-                f"({song.kind}, {song.seconds:.1f} s)" + kept_note(kept))
+        options.motion_model = motion
+        return (f"New population (seed {seed}, {motion.lower()} motion) dancing to "
+                f"{os.path.basename(song_path)} ({song.kind}, {song.seconds:.1f} s)" + kept_note(kept))
 
 
 class DANCEVO_OT_new_population_from_dancers(jobs.Job, bpy.types.Operator):
@@ -124,9 +130,8 @@ class DANCEVO_OT_new_population_from_dancers(jobs.Job, bpy.types.Operator):
         song_path = self.song or options.song_path
         yield 0.0, f"hearing {os.path.basename(song_path)}"
         song = _hear(context, song_path, population.hearing)
-        if song.kind != population.kind:
-            raise ValueError(f"{read[0][0]}: these dancers hear {population.kind} songs, but "
-                             f"{songs.absolute(song_path)} is {songs.kind_phrase(song.kind)}")
+        # The core's one fits-check: the first dancer's file is named, and the song.
+        _core.check_dancer(read[0][1], read[0][0], song_kind=song.kind, song_name=songs.absolute(song_path))
         sound = yield from _midi_sound(options, song_path, song)
         yield 0.6, "making the five dancers"
         kept = state.start(context.scene, population, song, song_path, sound=sound)
@@ -134,4 +139,5 @@ class DANCEVO_OT_new_population_from_dancers(jobs.Job, bpy.types.Operator):
         common.remember_dancer_folder(context, read[0][0])
         if population.kind == "audio":
             state.show_hearing(options, population.hearing)
+        options.motion_model = population.motion.upper()  # the founders' model
         return f"New population from {len(paths)} dancer file(s)" + kept_note(kept)

@@ -31,10 +31,12 @@ class DanceEvolutionPictures(bpy.types.PropertyGroup):
         description="Render every object of the scene in the contact sheet and the preview, not only the "
                     "dancers on their stage")
     pulses_from: FloatProperty(
-        name="From", description="Start of the stretch of song the pulse picture shows", default=0.0,
+        name="From", description="Start of the stretch of song the pulse and dance pictures show",
+        default=0.0,
         min=0.0, unit='TIME_ABSOLUTE')
     pulses_to: FloatProperty(
-        name="To", description="End of the stretch of song the pulse picture shows", default=6.0,
+        name="To", description="End of the stretch of song the pulse and dance pictures show",
+        default=6.0,
         min=0.0, unit='TIME_ABSOLUTE')
 
 

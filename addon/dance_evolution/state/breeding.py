@@ -1,7 +1,7 @@
 """Breeding and starting: the steps that change the population, in the order that keeps the scene
 whole when one fails (hear first, store last)."""
 
-from .. import rigs
+from .. import grounding, rigs
 from .. import scene as dance_scene
 from ..pure import steps
 from ..scene import view
@@ -61,3 +61,4 @@ def forget():
     live.forget()
     performing.forget()
     songs.forget()
+    grounding.bodies.forget()

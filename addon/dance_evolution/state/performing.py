@@ -1,9 +1,10 @@
-"""Performing: the core's choreographer dances the current generation over the whole song, and the
-five rigs' keys are overwritten in place (rigs/keying.py). The performance buffer is reused."""
+"""Performing: the core's choreographer dances the current generation over the whole song, the core puts
+the dances on the floor when the population is grounded (grounding/), and the five rigs' keys are
+overwritten in place (rigs/keying.py). The performance buffer is reused."""
 
 import json
 
-from .. import core, rigs
+from .. import core, grounding, rigs
 from .. import scene as dance_scene
 from ..scene import view
 from .hearing import heard_song
@@ -35,8 +36,10 @@ def dancers(scene):
     return found
 
 
-def perform_and_key(scene, population=None, song=None):
-    """Perform the current generation over the whole song and overwrite the five rigs' keys."""
+def dances(scene, population=None, song=None):
+    """The current generation's five dances over the whole song at the scene's frame rate, as the core
+    performs them (degrees (5, frames, channels), before any planting of the feet); the performance
+    buffer, reused by the next call."""
     if population is None:
         population = require(scene)
     if song is None:
@@ -49,8 +52,24 @@ def perform_and_key(scene, population=None, song=None):
     if buffer is None:
         _buffers.clear()  # one song at a time: do not hoard buffers of other lengths
         _buffers[shape] = degrees
-    rigs.write_dances(dancers(scene), degrees, channel_map())
-    frames = shape[1]
+    return degrees
+
+
+def perform_and_key(scene, population=None, song=None):
+    """Perform the current generation over the whole song and overwrite the five rigs' keys. Returns the
+    degrees keyed (the performance buffer, or for a grounded population the planted dances)."""
+    if population is None:
+        population = require(scene)
+    if song is None:
+        song = heard_song(scene, population)
+    fps = dance_scene.scene_fps(scene)
+    degrees = dances(scene, population, song)
+    frames = degrees.shape[1]
+    dancer_rigs = dancers(scene)
+    root_bone, locations = None, None
+    if grounding.grounding_wanted(population):  # the feet planted, the root on the floor
+        root_bone, degrees, locations = grounding.dancers_root_motion(dancer_rigs, degrees, fps)
+    rigs.write_dances(dancer_rigs, degrees, channel_map(), locations, root_bone)
     if (scene.frame_start, scene.frame_end) != (1, frames):
         scene.frame_start, scene.frame_end = 1, frames
     view.show_current_frame(scene)  # the viewport shows the new dance at once (issue 14, item 4)
