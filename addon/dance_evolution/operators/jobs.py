@@ -117,7 +117,10 @@ class Job(common.Reported):
         return {'RUNNING_MODAL'}
 
     def cancel(self, context):
-        # Blender ends the job itself (a file loaded, the window closed): undo the half-done step.
+        # Blender ends the job itself (a file loaded, the window closed): undo the half-done step. It also
+        # calls this when the confirmation invoke() opened is cancelled, before any job has started.
+        if self not in _running:
+            return
         self._generator.close()
         self._end(context)
 
