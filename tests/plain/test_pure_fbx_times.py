@@ -1,8 +1,9 @@
 """pure/fbx_times.py: an FBX's times put in song seconds (issue 14, item 12: the FBX was a frame late).
 
 The files here are written by a small FBX writer of this test's own, laid out as Blender's exporter lays
-them out (io_scene_fbx/encode_bin.py): compressed and raw arrays, nodes closed by a null record, the
-footer's 16-byte alignment; version 7400 (32-bit offsets, what Blender writes) and 7500 (64-bit).
+them out (the encode_bin module of Blender's io_scene_fbx): compressed and raw arrays, nodes closed by a
+null record, the footer's 16-byte alignment; version 7400 (32-bit offsets, what Blender writes) and 7500
+(64-bit).
 """
 
 import os

@@ -10,7 +10,7 @@ f = t * fps recovered exactly, fps = render.fps / fps_base (the exporter's rate)
 - the KTime properties LocalStart/Stop, ReferenceStart/Stop (AnimationStack) and TimeSpanStart/Stop
   (GlobalSettings).
 
-The binary FBX layout (as Blender's io_scene_fbx/encode_bin.py writes it): a 23-byte magic, a uint32
+The binary FBX layout (as the encode_bin module of Blender's io_scene_fbx writes it): a 23-byte magic, a uint32
 version, then node records: end offset, property count, property bytes (uint32 each, uint64 from
 version 7500), a name (uint8 length), the properties (a type byte, then the value; arrays are a length,
 an encoding (0 raw, 1 zlib) and a byte count), the nested records, and a null record closing a node
