@@ -263,10 +263,10 @@ def steps(driver):
         scene = live_scene()
         check(f"4: {label} changed the dancers", genomes() != before)
         check(f"4: {label} left the frame where it was", scene.frame_current == FRAME, scene.frame_current)
+        after = shot(window, f"after_{label.lower()}")  # before anything of the test's evaluates the scene
         error = worst_pose_error(scene)
         check(f"4: after {label} the evaluated poses are the new keys at frame {FRAME}", error < 1e-4,
               f"off by {error:.4f} rad")
-        after = shot(window, f"after_{label.lower()}")
         scene.frame_set(FRAME)  # what the animator did to see the new dance
         for area in window.screen.areas:
             area.tag_redraw()
