@@ -109,7 +109,9 @@ class DancersOnTheFloor(unittest.TestCase):
         for rig in self.rigs:
             curves = location_curves(rig, "hips")
             self.assertTrue(all(curve is not None for curve in curves), rig.name)
-            self.assertEqual({len(curve.keyframe_points) for curve in curves}, {frames})
+            # The dancers hold a sample a frame, not keys (issue 14, item 6: the .blend's size).
+            self.assertEqual({(len(curve.keyframe_points), len(curve.sampled_points)) for curve in curves},
+                             {(0, frames)})
             heights = np.array([curves[1].evaluate(f) for f in range(1, 400)])  # hips' local Y is up
             self.assertGreater(heights.max() - heights.min(), 0.02, "the hips rise and sink with the dance")
 
