@@ -9,6 +9,9 @@ dancers performed alone from their dancer files), never from the add-on's own co
 """
 
 import json
+import os
+import shutil
+import tempfile
 import unittest
 
 import bpy
@@ -82,6 +85,70 @@ class NewPopulationTests(unittest.TestCase):
         np.testing.assert_allclose(h.all_keys(), h.expected_keys(population, song, h.scene_fps()), atol=1e-9)
 
 
+class MidiSoundTests(unittest.TestCase):
+    """Issue 14: a population on a MIDI file danced without sound (Blender cannot play MIDI). Its strip
+    now plays FluidSynth's render of it, packed into the .blend; the dancers still hear the MIDI."""
+
+    def setUp(self):
+        fonts = [f for f in ("/usr/share/sounds/sf2/FluidR3_GM.sf2", "/usr/share/sounds/sf2/default-GM.sf2")
+                 if os.path.isfile(f)]
+        if shutil.which("fluidsynth") is None or not fonts:
+            self.skipTest("needs fluidsynth and fluid-soundfont-gm (tools/install-deps.sh installs them)")
+        self.cache = tempfile.mkdtemp(prefix="dancevo-midi-cache-")
+        self.addCleanup(shutil.rmtree, self.cache, True)
+        previous = os.environ.get("XDG_CACHE_HOME")
+        os.environ["XDG_CACHE_HOME"] = self.cache
+        self.addCleanup(lambda: os.environ.__setitem__("XDG_CACHE_HOME", previous) if previous is not None
+                        else os.environ.pop("XDG_CACHE_HOME", None))
+        self.scene = h.fresh_scene()
+
+    def strip(self):
+        strips = [s for s in h.compat.all_sequencer_strips(self.scene) if s.type == 'SOUND']
+        self.assertEqual(len(strips), 1)
+        return strips[0]
+
+    def test_a_midi_song_gets_a_packed_sound_strip_and_the_dancers_still_hear_the_midi(self):
+        self.assertEqual(new_population(song=h.MIDI_SONG), {'FINISHED'})
+        strip = self.strip()
+        self.assertEqual(strip.frame_start, 1)
+        self.assertIsNotNone(strip.sound.packed_file)  # the .blend plays it anywhere
+        import aud
+        rendered = aud.Sound(bpy.path.abspath(strip.sound.filepath))
+        rate, _channels = rendered.specs
+        song = _core.listen(h.MIDI_SONG)
+        seconds = rendered.length / rate
+        self.assertTrue(song.seconds - 0.1 <= seconds <= song.seconds + 4.0, seconds)  # notes ring on a little
+        population = state.current(self.scene)
+        self.assertEqual(population.kind, "midi")
+        np.testing.assert_allclose(h.all_keys(), h.expected_keys(population, song, h.scene_fps()), atol=1e-9)
+        self.assertIn("FluidSynth", " ".join(h.panel_text(
+            __import__("dance_evolution.panels.song", fromlist=["x"]).DANCEVO_PT_song)))
+
+    def test_the_render_is_cached_by_the_midi_file(self):
+        new_population(song=h.MIDI_SONG)
+        rendered = bpy.path.abspath(self.strip().sound.filepath)
+        self.assertTrue(rendered.startswith(self.cache), rendered)
+        made = os.stat(rendered).st_mtime_ns
+        new_population(song=h.MIDI_SONG, seed=SEED + 1)
+        self.assertEqual(bpy.path.abspath(self.strip().sound.filepath), rendered)
+        self.assertEqual(os.stat(rendered).st_mtime_ns, made)
+
+    def test_an_audio_file_of_the_song_can_be_its_sound(self):
+        h.settings().midi_sound_path = h.SONG
+        self.assertEqual(new_population(song=h.MIDI_SONG), {'FINISHED'})
+        strip = self.strip()
+        self.assertEqual(bpy.path.abspath(strip.sound.filepath), h.SONG)
+        self.assertIsNone(strip.sound.packed_file)
+        self.assertEqual(state.current(self.scene).kind, "midi")
+
+    def test_a_chosen_sound_that_is_missing_reports_and_changes_nothing(self):
+        h.settings().midi_sound_path = "/nonexistent/sound.ogg"
+        before = h.snapshot()
+        report = h.call_failing(self, bpy.ops.dancevo.new_population, song=h.MIDI_SONG)
+        self.assertIn("/nonexistent/sound.ogg", report)
+        self.assertEqual(h.snapshot(), before)
+
+
 class BreedingTests(unittest.TestCase):
     def setUp(self):
         self.scene = h.fresh_scene()
@@ -119,6 +186,30 @@ class BreedingTests(unittest.TestCase):
         self.assertEqual(bpy.ops.dancevo.mutate(dancer=5), {'FINISHED'})
         self.twin.mutate(4, 0.2)
         self.check_keys_match_twin()
+
+    def test_the_redo_panel_shows_the_power_used_and_the_next_click_takes_the_slider_again(self):
+        # Issue 14, item 9: Adjust Last Operation showed power 0.50 after a mutate with the slider at 1.00.
+        h.settings().mutation_power = 1.0
+        # 'EXEC_DEFAULT', True: with an undo step, as a click in the panel or the breeding tool calls it,
+        # which is what registers it for the redo panel.
+        self.assertEqual(bpy.ops.dancevo.mutate('EXEC_DEFAULT', True, dancer=2), {'FINISHED'})
+        last = bpy.context.window_manager.operators[-1]
+        self.assertEqual(last.bl_idname, "DANCEVO_OT_mutate")
+        self.assertAlmostEqual(last.properties.power, 1.0, places=6)
+        self.twin.mutate(1, 1.0)
+        self.check_keys_match_twin()
+        h.settings().mutation_power = 0.25  # not remembered from the last call: the slider again
+        self.assertEqual(bpy.ops.dancevo.mutate('EXEC_DEFAULT', True, dancer=4), {'FINISHED'})
+        self.assertAlmostEqual(bpy.context.window_manager.operators[-1].properties.power, 0.25, places=6)
+        self.twin.mutate(3, 0.25)
+        self.check_keys_match_twin()
+
+    def test_the_redo_panel_shows_the_seed_used(self):
+        h.settings().seed = 42
+        self.assertEqual(bpy.ops.dancevo.new_population('EXEC_DEFAULT', True, song=h.SONG), {'FINISHED'})
+        self.assertEqual(bpy.context.window_manager.operators[-1].properties.seed, 42)
+        self.assertEqual(h.genome(state.current(self.scene), 0),
+                         h.genome(_core.Population.new_random(42, hearing=_core.hearing_preset("musical")), 0))
 
     def test_crossover_children_carry_genes_of_both_parents(self):
         before = [h.genome(state.current(self.scene), slot) for slot in range(5)]
@@ -194,6 +285,114 @@ class BreedingTests(unittest.TestCase):
                      "load_dancer"):
             self.assertFalse(getattr(bpy.ops.dancevo, name).poll(), name)
         self.assertTrue(bpy.ops.dancevo.new_population.poll())
+
+
+class SongPanelTests(unittest.TestCase):
+    """Issue 14, item 3: after picking another song the Song panel still showed the previous file's
+    format and length, and nothing said that the dancers still danced to the old song."""
+
+    def setUp(self):
+        self.scene = h.fresh_scene()
+        new_population()
+        from dance_evolution.panels import song as song_panel
+        self.panel = song_panel.DANCEVO_PT_song
+
+    def text(self):
+        return " ".join(h.panel_text(self.panel))
+
+    def test_the_heard_song_is_named_with_its_description(self):
+        text = self.text()
+        self.assertIn("Dancing to demo_dnb.wav", text)
+        self.assertIn(h.settings().song_description, text)
+        self.assertNotIn("Not heard yet", text)
+
+    def test_another_picked_song_is_not_passed_off_as_the_dancers_song(self):
+        h.settings().song_path = h.MIDI_SONG
+        text = self.text()
+        self.assertIn("Not heard yet: demo_dnb.mid", text)
+        self.assertIn("still dance to demo_dnb.wav", text)
+        self.assertIn("Dancing to demo_dnb.wav", text)  # the description says whose it is
+        h.settings().song_path = "/nonexistent/other.ogg"
+        self.assertIn("other.ogg (no such file)", self.text())
+
+    def test_a_new_population_hears_the_picked_song_and_the_line_follows(self):
+        h.settings().song_path = h.MIDI_SONG
+        self.assertEqual(bpy.ops.dancevo.new_population(), {'FINISHED'})
+        text = self.text()
+        self.assertNotIn("Not heard yet", text)
+        self.assertIn("Dancing to demo_dnb.mid", text)
+        self.assertIn("MIDI", text)
+
+
+class KeptPopulationTests(unittest.TestCase):
+    """Issue 14, item 2: Random Dancers discarded every generation of the current population."""
+
+    def setUp(self):
+        self.scene = h.fresh_scene()
+        new_population()
+        for number in (1, 2, 3, 4, 5, 1, 2):  # eight generations, as in the issue
+            bpy.ops.dancevo.mutate(dancer=number)
+        self.bred = h.settings().population_json
+        self.keys = h.all_keys()
+
+    def library(self):
+        return bpy.context.scene.dance_evolution_library
+
+    def test_a_new_population_keeps_the_bred_one_it_replaces(self):
+        self.assertEqual(h.settings().generation_count, 8)
+        self.assertEqual(new_population(seed=SEED + 1), {'FINISHED'})
+        kept = self.library().populations
+        self.assertEqual(len(kept), 1)
+        self.assertEqual(kept[0].population_json, self.bred)
+        self.assertEqual((kept[0].generation, kept[0].generation_count), (7, 8))
+        self.assertEqual(kept[0].song_path, h.SONG)
+        self.assertIn("demo_dnb.wav · 8 generations", kept[0].name)
+        self.assertEqual(h.settings().generation_count, 1)  # the new one is current
+
+    def test_returning_to_it_brings_back_every_generation_and_keeps_the_bred_replacement(self):
+        new_population(seed=SEED + 1)
+        bpy.ops.dancevo.mutate(dancer=3)  # the new one gets bred too
+        second = h.settings().population_json
+        self.assertEqual(bpy.ops.dancevo.return_to_population(index=0), {'FINISHED'})
+        self.assertEqual(h.settings().population_json, self.bred)
+        self.assertEqual((h.settings().generation, h.settings().generation_count), (7, 8))
+        np.testing.assert_array_equal(h.all_keys(), self.keys)
+        self.assertEqual([k.population_json for k in self.library().populations], [second])
+        self.assertEqual(bpy.ops.dancevo.mutate(dancer=2), {'FINISHED'})  # breeding goes on from it
+        self.assertEqual(h.settings().generation_count, 9)
+
+    def test_an_unbred_first_generation_is_not_kept(self):
+        new_population(seed=SEED + 1)
+        new_population(seed=SEED + 2)  # replaces a first generation nobody bred from
+        self.assertEqual(len(self.library().populations), 1)
+
+    def test_undo_takes_the_new_population_and_its_keeping_back(self):
+        bpy.ops.ed.undo_push(message="before")
+        new_population(seed=SEED + 1)
+        bpy.ops.ed.undo_push(message="new population")
+        bpy.ops.ed.undo()
+        self.assertEqual(h.settings().population_json, self.bred)
+        self.assertEqual(len(bpy.context.scene.dance_evolution_library.populations), 0)
+
+    def test_a_kept_population_whose_song_is_gone_reports_and_changes_nothing(self):
+        with tempfile.TemporaryDirectory() as folder:
+            song = os.path.join(folder, "moved.wav")
+            shutil.copy(h.SONG, song)
+            new_population(song=song)
+            bpy.ops.dancevo.mutate(dancer=1)
+            new_population()  # keeps the population of moved.wav
+        before = h.snapshot()
+        kept_before = [k.population_json for k in self.library().populations]
+        report = h.call_failing(self, bpy.ops.dancevo.return_to_population, index=1)
+        self.assertIn("moved.wav", report)
+        self.assertEqual(h.snapshot(), before)
+        self.assertEqual([k.population_json for k in self.library().populations], kept_before)
+
+    def test_delete_forgets_one(self):
+        new_population(seed=SEED + 1)
+        self.assertEqual(bpy.ops.dancevo.delete_kept_population(index=0), {'FINISHED'})
+        self.assertEqual(len(self.library().populations), 0)
+        self.assertFalse(bpy.ops.dancevo.return_to_population.poll())
 
 
 class BadSongTests(unittest.TestCase):

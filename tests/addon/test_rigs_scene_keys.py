@@ -146,9 +146,17 @@ class RigTests(unittest.TestCase):
         self.assertEqual(len(bpy.data.objects), before)
 
     def test_different_dancer_colours(self):
-        colours = {tuple(round(c, 3) for c in bpy.data.objects[f"Dancer {i} Body"].data.materials[0].diffuse_color)
-                   for i in range(1, 6)}
+        bodies = [bpy.data.objects[f"Dancer {i} Body"] for i in range(1, 6)]
+        colours = {tuple(round(c, 3) for c in body.material_slots[0].material.diffuse_color) for body in bodies}
         self.assertEqual(len(colours), 5)
+
+    def test_the_five_bodies_share_one_mesh(self):
+        # Issue 14, item 6: one body mesh in the .blend, not five; each body keeps its own clothes.
+        bodies = [bpy.data.objects[f"Dancer {i} Body"] for i in range(1, 6)]
+        self.assertEqual(len({body.data.name for body in bodies}), 1)
+        self.assertEqual({body.material_slots[0].link for body in bodies}, {'OBJECT'})
+        self.assertEqual([[g.name for g in body.vertex_groups] for body in bodies],
+                         [[b.name for b in rig.data.bones] for rig in rigs.find_dancers()])
 
 
 class SceneTests(unittest.TestCase):
@@ -281,6 +289,49 @@ class SceneTests(unittest.TestCase):
                 self.assertEqual(len(dance_scene.our_song_strips(self.scene)), 1)
 
 
+class StageTests(unittest.TestCase):
+    """Issue 14, item 7: in the default startup scene Dancer 3 stood inside the Cube."""
+
+    def setUp(self):
+        bpy.ops.wm.read_factory_settings(use_empty=False)
+        self.scene = bpy.context.scene
+        self.cube = bpy.data.objects["Cube"]
+
+    @staticmethod
+    def box(obj):
+        corners = [obj.matrix_world @ Vector(c) for c in obj.bound_box]
+        return [min(c[i] for c in corners) for i in range(3)], [max(c[i] for c in corners) for i in range(3)]
+
+    def overlapping(self, parts):
+        low, high = self.box(self.cube)
+        found = []
+        for part in parts:
+            a, b = self.box(part)
+            if all(a[i] < high[i] and low[i] < b[i] for i in range(3)):
+                found.append(part.name)
+        return found
+
+    def test_the_stage_stands_beside_the_startup_cube_and_stays_there(self):
+        result = dance_scene.setup_scene(self.scene, CHANNEL_MAP)
+        bpy.context.view_layer.update()
+        parts = result["dancers"] + result["bodies"] + [result["floor"]]
+        self.assertEqual(self.overlapping(parts), [])
+        place = [tuple(rig.location) for rig in result["dancers"]]
+        self.assertNotEqual(place[2], (0.0, 0.0, 0.0))
+        again = dance_scene.setup_scene(self.scene, CHANNEL_MAP)
+        self.assertEqual([tuple(rig.location) for rig in again["dancers"]], place)
+        # The camera still frames all five.
+        for rig in again["dancers"]:
+            x, y, _ = world_to_camera_view(self.scene, again["camera"], rig.matrix_world.translation)
+            self.assertTrue(0.0 < x < 1.0 and 0.0 < y < 1.0, rig.name)
+
+    def test_a_ground_plane_under_the_stage_does_not_push_it_away(self):
+        bpy.ops.mesh.primitive_plane_add(size=100.0)
+        bpy.data.objects.remove(self.cube)
+        result = dance_scene.setup_scene(self.scene, CHANNEL_MAP)
+        self.assertEqual(tuple(result["dancers"][2].location), (0.0, 0.0, 0.0))
+
+
 class KeyTests(unittest.TestCase):
     FRAMES = 240
 
@@ -300,7 +351,7 @@ class KeyTests(unittest.TestCase):
             self.assertLess(np.abs(back - keying.stored_degrees(dances[i])).max(), 1e-6)
             self.assertLess(np.abs(back - dances[i]).max(), 1e-5)
 
-    def test_fcurves_are_linear_grouped_radians_in_one_action_per_rig(self):
+    def test_fcurves_are_sampled_grouped_radians_in_one_action_per_rig(self):
         dances = random_dances(2, 30)
         keying.write_dances(self.dancers, dances, CHANNEL_MAP)
         for i, rig in enumerate(self.dancers, start=1):
@@ -312,8 +363,28 @@ class KeyTests(unittest.TestCase):
                 self.assertEqual(fcurve.data_path, f'pose.bones["{channel["bone"]}"].rotation_euler')
                 self.assertEqual(fcurve.array_index, "XYZ".index(channel["euler"]))
                 self.assertEqual(compat.fcurve_group_name(fcurve), channel["bone"])
-                self.assertEqual({k.interpolation for k in fcurve.keyframe_points}, {'LINEAR'})
-            self.assertAlmostEqual(fcurves[12].keyframe_points[4].co[1], math.radians(dances[i - 1, 4, 12]), 6)
+                # Issue 14, item 6: a sample a frame (16 bytes in the .blend), no keys (72 bytes each).
+                self.assertEqual(len(fcurve.keyframe_points), 0)
+                self.assertEqual([p.co[0] for p in fcurve.sampled_points], list(range(1, 31)))
+            self.assertAlmostEqual(fcurves[12].sampled_points[4].co[1], math.radians(dances[i - 1, 4, 12]), 6)
+            # Between two frames the curve is the straight line between their samples, as LINEAR keys.
+            middle = fcurves[12].evaluate(5.5)
+            self.assertAlmostEqual(middle, 0.5 * (fcurves[12].sampled_points[4].co[1] +
+                                                  fcurves[12].sampled_points[5].co[1]), 6)
+
+    def test_a_rig_keyed_by_an_older_version_is_resampled_on_the_next_write(self):
+        # Files made before issue 14 hold keys: they still play, and the next breed writes samples.
+        rig = self.dancers[0]
+        dances = random_dances(12, 40)
+        keying.write_dances(self.dancers, dances, CHANNEL_MAP)
+        action = rig.animation_data.action
+        compat.clear_fcurves(action, rig)
+        keys.write(action, rig, keying.channel_keys(CHANNEL_MAP), np.arange(1, 41), np.radians(dances[0]))
+        np.testing.assert_allclose(keying.read_keys(rig), dances[0], atol=1e-4)
+        self.assertEqual(keying.write_dances(self.dancers, dances, CHANNEL_MAP)[0], keying.REBUILT)
+        fcurve = next(iter(compat.fcurve_collection(action, rig)))
+        self.assertEqual((len(fcurve.keyframe_points), len(fcurve.sampled_points)), (0, 40))
+        np.testing.assert_allclose(keying.read_keys(rig), dances[0], atol=1e-4)
 
     def test_location_channels_key_root_translation_and_bones_in_bulk(self):
         # keys.py writes any channel, not only rotations: the object's own location (root translation)

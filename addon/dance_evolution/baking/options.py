@@ -10,7 +10,7 @@ def bake_options(settings, fps, bred_grounded=False):
     grounded = {'ON': True, 'OFF': False}.get(settings.root_motion, bool(bred_grounded))
     options = {
         "fps": fps,
-        "action_name": settings.action_name.strip(),
+        "action_name": settings.action_name.strip() or None,  # empty: the target's own Action
         "frame_start": settings.frame_start,
         "frame_range": (settings.frame_start, settings.frame_end) if settings.use_frame_range else None,
         "song_offset_seconds": settings.song_offset,

@@ -12,11 +12,15 @@ the bodies deforming, 1.0 ms without). Neither exporter reads the deformed mesh 
 modifiers", FBX without "use mesh modifiers" export the rest mesh and its skin), so the Armature
 modifiers are paused (show_viewport off) while exporting, except on meshes a constraint follows (then
 bones could depend on the deformed mesh), and switched back afterwards.
+
+The dancers' sampled F-curves (keys.write_samples) become keys while exporting and samples again after.
 """
 
 import contextlib
 
 import bpy
+
+from .. import keys
 
 
 def _animation_state(obj):
@@ -83,9 +87,39 @@ def _pause_deformation(scene):
     return paused
 
 
+def _keys_for_exporters(objects):
+    """The dancers hold samples, not keys (rigs/keying.py); Blender's glTF exporter reads keys
+    (keyframe_points) even when it samples the scene: give the exported actions keys for the export."""
+    converted = []
+    for obj in objects:
+        anim = obj.animation_data
+        if anim is not None and anim.action is not None:
+            converted += keys.samples_as_keys(anim.action, obj)
+    return converted
+
+
 @contextlib.contextmanager
-def exporting(objects, frame_start, frame_end, context=None):
-    """Select exactly `objects` with the scene's frame range frame_start..frame_end, then restore."""
+def _frames_reported(on_frame):
+    """While the exporters sample the scene frame by frame, call on_frame(frame) for each (the cursor's
+    progress count), through a frame-change handler that is removed afterwards (never saved)."""
+    if on_frame is None:
+        yield
+        return
+
+    def report(scene, *_args):
+        on_frame(scene.frame_current)
+
+    bpy.app.handlers.frame_change_post.append(report)
+    try:
+        yield
+    finally:
+        bpy.app.handlers.frame_change_post.remove(report)
+
+
+@contextlib.contextmanager
+def exporting(objects, frame_start, frame_end, context=None, on_frame=None):
+    """Select exactly `objects` with the scene's frame range frame_start..frame_end, then restore.
+    on_frame(frame), if given, is called for each frame an exporter samples."""
     context = context or bpy.context
     scene, view_layer = context.scene, context.view_layer
     check_in_view_layer(objects, view_layer)
@@ -94,8 +128,9 @@ def exporting(objects, frame_start, frame_end, context=None):
     selected = [obj for obj in view_layer.objects if obj.select_get()]
     frames = (scene.frame_start, scene.frame_end, scene.frame_current, scene.frame_subframe)
     animations = {obj: _animation_state(obj) for obj in objects}
-    paused = []
+    paused, converted = [], []
     try:
+        converted = _keys_for_exporters(objects)
         paused = _pause_deformation(scene)
         if mode != 'OBJECT':
             bpy.ops.object.mode_set(mode='OBJECT')
@@ -105,8 +140,10 @@ def exporting(objects, frame_start, frame_end, context=None):
             obj.select_set(True)
         view_layer.objects.active = objects[0] if objects else None
         _set_range(scene, frame_start, frame_end)
-        yield
+        with _frames_reported(on_frame):
+            yield
     finally:
+        keys.as_samples_again(converted)
         for modifier in paused:
             modifier.show_viewport = True
         for obj, saved in animations.items():

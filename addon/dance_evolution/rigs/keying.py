@@ -10,12 +10,15 @@ A grounded dance (grounding/) also keys the root bone's location, (frames, 3) in
 more F-curves after the channels'; a dance without root motion has none and leaves that bone at its rest
 place.
 
-One Action per rig ("Dancer N Dance"), one F-curve per channel, grouped by bone. Two paths:
-- rebuild (first write, or a different frame count / channel layout): keys.write, new F-curves;
-- overwrite (a re-breed over the same song): the keys already exist, so keys.overwrite replaces only
-  their values, about ten times faster because Blender allocates nothing.
+One Action per rig ("Dancer N Dance"), one F-curve per channel, grouped by bone, holding a sample at
+every frame (keys.write_samples: a fifth of the memory and .blend size of keys, played the same way by
+any Blender, with or without the add-on). Two paths:
+- rebuild (first write, or a different frame count / channel layout, or a rig keyed by an older version
+  of the add-on): keys.write_samples, new F-curves;
+- overwrite (a re-breed over the same song): the samples already exist, so keys.overwrite_samples
+  replaces only their values, and Blender allocates nothing.
 
-Blender stores key values as 32-bit floats: `stored_degrees` gives the exact value kept.
+Blender stores the values as 32-bit floats: `stored_degrees` gives the exact value kept.
 """
 
 import json
@@ -29,6 +32,7 @@ from ..pure.key_arrays import stored_degrees, validated_dance
 from .dancer import CHANNELS_PROP
 
 DANCE_PROP = "dancevo_dance"  # marks actions written here
+FIRST_FRAME = 1  # row 0 of a dance, song time 0 (scene/song.py)
 
 REBUILT = "rebuilt"
 OVERWRITTEN = "overwritten"
@@ -78,15 +82,14 @@ def write_dance(rig, degrees, channel_map, location=None, root_bone=None):
     targets = channel_keys(channel_map)
     radians = np.radians(validated_dance(degrees, len(targets)))
     targets, radians = _with_root_motion(targets, radians, location, root_bone)
-    frames = np.arange(1, radians.shape[0] + 1)
     action = _dance_action(rig)
-    fcurves = keys.find(action, rig, targets, len(frames))
+    fcurves = keys.find_samples(action, rig, targets, FIRST_FRAME, radians.shape[0])
     if fcurves is not None:
-        keys.overwrite(fcurves, frames, radians)
+        keys.overwrite_samples(fcurves, FIRST_FRAME, radians)
         mode = OVERWRITTEN
     else:
         compat.clear_fcurves(action, rig)
-        keys.write(action, rig, targets, frames, radians, keys.LINEAR)
+        keys.write_samples(action, rig, targets, FIRST_FRAME, radians)
         mode = REBUILT
         if location is None:  # root motion gone with its curves: no bone stays where it last was
             for pose_bone in rig.pose.bones:

@@ -21,10 +21,13 @@ Public API (dancers are 0..4 here, as in _core):
   five rigs (grounded populations: feet planted, root motion on the hips, grounding/); the array may be
   the performance buffer, reused by the next call: copy it to keep.
 - breed(scene, change) -> change(population)'s result: hear, change, perform, key, store
-- start(scene, population, song, song_path) : make the scene for a new population and store it
+- start(scene, population, song, song_path, keep_previous=True) -> the kept one's label or None: make the
+  scene for a new population and store it, keeping the replaced one (if bred) in the library
+- library.return_to(scene, index), library.forget(scene, index): the kept populations (library.py)
 - store(scene, population); hearing_from_settings(settings); channel_map(); dancers(scene); forget()
 """
 
+from . import library
 from .breeding import breed, forget, start
 from .hearing import heard_song, hearing_from_settings, show_hearing
 from .live import StateProblem, current, problem, require, store
@@ -32,7 +35,7 @@ from .performing import channel_map, choreographer, dancers, dances, perform_and
 from .songs import SongProblem
 
 __all__ = [
-    "SongProblem", "StateProblem", "breed", "channel_map", "choreographer", "current", "dancers", "dances",
+    "SongProblem", "StateProblem", "breed", "library", "channel_map", "choreographer", "current", "dancers", "dances",
     "forget",
     "heard_song", "hearing_from_settings", "perform_and_key", "problem", "require", "show_hearing",
     "start", "store",
