@@ -26,7 +26,8 @@ constexpr std::string_view kAxisLetters = "XYZ";
 // The version read (1 or 2): only version 2 has "root_motion".
 int read_header(const JsonReader& document, BoneMap& map) {
   if (!document.json().is_object()) document.fail("a bone map must be a JSON object");
-  const json& version = document.field("version").json();
+  const JsonReader version_field = document.field("version");  // the reader outlives the reference
+  const json& version = version_field.json();
   if (!version.is_number_integer()) document.fail("version must be an integer");
   const long long number = version.get<long long>();
   if (number != 1 && number != kBoneMapVersion)

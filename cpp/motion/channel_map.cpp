@@ -44,7 +44,8 @@ void read_header(const JsonReader& document, ChannelMap& map) {
     document.fail("format is \"" + format + "\", expected \"" + std::string(kChannelMapFormat) +
                   "\"");
   }
-  const json& version = document.field("version").json();
+  const JsonReader version_field = document.field("version");  // the reader outlives the reference
+  const json& version = version_field.json();
   if (!version.is_number_integer()) document.fail("version must be an integer");
   // Compared as a double so that a huge version cannot wrap around into a small int.
   const double number = version.get<double>();

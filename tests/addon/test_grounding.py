@@ -95,11 +95,14 @@ class DancersOnTheFloor(unittest.TestCase):
         frames = self.scene.frame_end
         for rig in self.rigs:
             curves = location_curves(rig, "hips")
-            self.assertTrue(all(curve is not None for curve in curves), rig.name)
-            # The dancers hold a sample a frame, not keys (issue 14, item 6: the .blend's size).
-            self.assertEqual({(len(curve.keyframe_points), len(curve.sampled_points)) for curve in curves},
-                             {(0, frames)})
-            heights = np.array([curves[1].evaluate(f) for f in range(1, 400)])  # hips' local Y is up
+            # The hips' local Y is up: planted, they stay over the dancer's spot, so only Y moves and the
+            # other two axes get no curve of zeros (issue 14, item 6: the .blend's size).
+            self.assertIsNotNone(curves[1], rig.name)
+            self.assertEqual((curves[0], curves[2]), (None, None), rig.name)
+            self.assertEqual(tuple(rig.pose.bones["hips"].location)[::2], (0.0, 0.0))
+            # The dancers hold a sample a frame, not keys.
+            self.assertEqual((len(curves[1].keyframe_points), len(curves[1].sampled_points)), (0, frames))
+            heights = np.array([curves[1].evaluate(f) for f in range(1, 400)])
             self.assertGreater(heights.max() - heights.min(), 0.02, "the hips rise and sink with the dance")
 
     def test_nothing_sinks_into_the_floor_and_the_root_never_pops(self):
@@ -131,10 +134,11 @@ class DancersOnTheFloor(unittest.TestCase):
             self.assertLessEqual(figures["median_slide"], AIM_SLIDE, figures["armature"])
 
     def test_a_breed_click_overwrites_the_grounded_keys_in_place(self):
-        curves_before = [location_curves(rig, "hips")[2] for rig in self.rigs]
+        curves_before = [location_curves(rig, "hips")[1] for rig in self.rigs]
         self.assertEqual(bpy.ops.dancevo.mutate(dancer=2), {'FINISHED'})
         for rig, before in zip(self.rigs, curves_before):
-            self.assertEqual(location_curves(rig, "hips")[2], before, "the same F-curve, its keys overwritten")
+            self.assertIsNotNone(before)
+            self.assertEqual(location_curves(rig, "hips")[1], before, "the same F-curve, its keys overwritten")
         self.scene.frame_set(1)
 
 

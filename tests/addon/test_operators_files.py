@@ -209,22 +209,32 @@ class BlendSizeTests(TemporaryFolder):
     # Issue 14, item 6: one generation of a 290 s song was an 88 MB .blend (a key of 72 bytes for each
     # of 5 x 34 x 6,960 joint frames). The dancers hold samples now (16 bytes a frame) and share one body.
     LIMIT = 20 * 1024 * 1024
+    # A grounded population's dancers also hold their root's height: one more sampled curve each (their
+    # hips move along their local up axis alone), which the aim did not count.
+    ROOT_CURVES = 5 * 6960 * 16
 
-    def test_one_generation_of_a_290_s_song_fits_in_20_mib_and_plays_without_the_addon(self):
+    def saved_size(self, motion):
         song = h.long_song(290, ".mp3", self)
         bpy.ops.wm.read_factory_settings(use_empty=False)  # the default startup scene, as an animator has
         h.ensure_registered()
         state.forget()
-        self.assertEqual(bpy.ops.dancevo.new_population(song=song, seed=SEED), {'FINISHED'})
+        self.assertEqual(bpy.ops.dancevo.new_population(song=song, seed=SEED, motion=motion), {'FINISHED'})
         scene = bpy.context.scene
         self.assertEqual((scene.render.fps, scene.frame_end), (24, 6960))
-        blend = self.path("long.blend")
+        blend = self.path(f"long {motion}.blend")
         bpy.ops.wm.save_as_mainfile(filepath=blend)
         size = os.path.getsize(blend)
-        print(f"one generation of a 290 s song at 24 fps: {size:,} bytes ({size / 2 ** 20:.2f} MiB)")
-        self.assertLessEqual(size, self.LIMIT)
-        expected = h.keying.stored_degrees(_core.Choreographer().perform(state.current(scene),
-                                                                         _core.listen(song), 24.0))
+        print(f"one generation of a 290 s song at 24 fps, {motion.lower()}: {size:,} bytes "
+              f"({size / 2 ** 20:.2f} MiB)")
+        return song, scene, blend, size
+
+    def test_one_generation_of_a_290_s_song_of_paper_dancers_fits_in_20_mib(self):
+        self.assertLessEqual(self.saved_size('PAPER')[3], self.LIMIT)
+
+    def test_one_generation_of_a_290_s_song_fits_and_plays_without_the_addon(self):
+        song, scene, blend, size = self.saved_size('MUSICAL')
+        self.assertLessEqual(size, self.LIMIT + self.ROOT_CURVES)
+        expected = h.expected_keys(state.current(scene), _core.listen(song), 24.0)
         frames = [1, 3481, 6960]
         out, still = self.path("poses.json"), self.path("still.png")
         result = h.run_blender(NO_ADDON_PLAYBACK.format(frames=frames, out=out, still=still), blend=blend)

@@ -66,14 +66,32 @@ def channel_keys(channel_map):
     return [keys.euler_channel(bone, axis) for bone, axis in channels.channel_targets(channel_map)]
 
 
+STILL_AXIS_METRES = 1e-9  # a root-motion axis never farther from 0 than this gets no curve
+
+
 def _with_root_motion(targets, radians, location, root_bone):
-    """The channels and values, with the root bone's location curves after the rotations'."""
+    """The channels and values, with the root bone's location curves after the rotations': only the axes
+    that move. A planted dancer's hips stay over its spot and move along their local up axis alone; the
+    other two would be a curve of zeros each, a sample a frame (1.1 MB in a 290 s song's .blend)."""
     if location is None:
         return targets, radians
     location = np.asarray(location, dtype=np.float64)
     if location.shape != (radians.shape[0], 3) or not np.all(np.isfinite(location)):
         raise ValueError(f"root motion must be finite, of shape ({radians.shape[0]}, 3), not {location.shape}")
-    return targets + keys.location_channels(root_bone), np.concatenate([radians, location], axis=1)
+    moving = [axis for axis in range(3) if np.abs(location[:, axis]).max() > STILL_AXIS_METRES]
+    channels = keys.location_channels(root_bone)
+    return (targets + [channels[axis] for axis in moving],
+            np.concatenate([radians, location[:, moving]], axis=1))
+
+
+def _still_axes_at_zero(rig, location, root_bone):
+    """The root bone's axes that get no curve stand at 0 (no curve holds them)."""
+    pose_bone = rig.pose.bones.get(root_bone) if location is not None else None
+    if pose_bone is None:
+        return
+    for axis in range(3):
+        if np.abs(np.asarray(location)[:, axis]).max() <= STILL_AXIS_METRES:
+            pose_bone.location[axis] = 0.0
 
 
 def write_dance(rig, degrees, channel_map, location=None, root_bone=None):
@@ -94,6 +112,7 @@ def write_dance(rig, degrees, channel_map, location=None, root_bone=None):
         if location is None:  # root motion gone with its curves: no bone stays where it last was
             for pose_bone in rig.pose.bones:
                 pose_bone.location = (0.0, 0.0, 0.0)
+        _still_axes_at_zero(rig, location, root_bone)
     keys.changed(action, rig)
     return mode
 
