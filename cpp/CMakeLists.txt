@@ -1,5 +1,5 @@
 # The core, one static library per concern. The arrows point one way:
-#   song -> audio, midi     formats -> neat, motion     dance -> neat, motion     measure -> motion
+#   song -> audio, midi     formats -> neat, motion     dance -> neat, motion     measure -> motion, dance
 #   figures -> audio, measure     breeding -> formats, song     grounding -> motion
 #   (all on common)
 #   cli, bindings -> all

@@ -9,6 +9,7 @@ dancevo_library(cli_commands
   eval_onsets_command.cpp
   beats_command.cpp
   eval_dance_command.cpp
+  eval_mutation_command.cpp
   population_commands.cpp
   dancer_commands.cpp)
 target_link_libraries(dancevo_cli_commands PUBLIC dancevo_core CLI11::CLI11)

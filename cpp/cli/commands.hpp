@@ -9,6 +9,7 @@ void add_pulses_command(CLI::App& app);
 void add_eval_onsets_command(CLI::App& app);
 void add_beats_command(CLI::App& app);
 void add_eval_dance_command(CLI::App& app);
+void add_eval_mutation_command(CLI::App& app);
 void add_population_commands(CLI::App& app);
 void add_dancer_commands(CLI::App& app);
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   dancevo::cli::add_eval_onsets_command(app);
   dancevo::cli::add_beats_command(app);
   dancevo::cli::add_eval_dance_command(app);
+  dancevo::cli::add_eval_mutation_command(app);
   dancevo::cli::add_population_commands(app);
   dancevo::cli::add_dancer_commands(app);
   try {

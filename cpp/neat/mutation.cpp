@@ -50,14 +50,21 @@ bool reaches(const Genome& genome, NodeId from, NodeId to) {
 
 }  // namespace
 
+double weight_step(double power) noexcept {
+  // Nearly linear near 0 (fine steps at the bottom of the slider), steeper
+  // towards 1; its slope 0.1 - 0.16 p + 0.84 p^2 is positive everywhere.
+  return power * (0.1 + power * (-0.08 + 0.28 * power));
+}
+
 void mutate_weights(Genome& genome, Random& random, const MutationParameters& p) {
+  const double step = weight_step(p.power);
   for (auto& c : genome.connections) {
     double w = c.weight;
     if (random.chance(p.weight_replace_probability)) {
       const double fresh = random.uniform(-p.replacement_range, p.replacement_range);
-      w = (1.0 - p.power) * w + p.power * fresh;
+      w = (1.0 - step) * w + step * fresh;
     } else {
-      w += p.power * p.perturbation_range * random.uniform(-1.0, 1.0);
+      w += step * p.perturbation_range * random.uniform(-1.0, 1.0);
     }
     c.weight = std::clamp(w, -p.weight_limit, p.weight_limit);
   }

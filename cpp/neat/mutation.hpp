@@ -16,8 +16,23 @@ struct MutationSummary {
   bool node_added = false;
 };
 
-// Perturbs or replaces every weight as MutationParameters describes (the
-// caller decides whether this genome's weights mutate at all).
+// The calibrated mutation power: how strongly weights move at the slider's
+// power p in [0, 1],
+//
+//   weight_step(p) = 0.1 p - 0.08 p^2 + 0.28 p^3:
+//     0 at 0, 0.0095 at 0.1, 0.065 at 0.5, 0.30 at 1, increasing all the way,
+//
+// chosen so that by the clip measure (measure/mutation_distance.hpp) a variant
+// differs from its parent by about 0.04 of what unrelated dancers do at power
+// 0.1, 0.25 at 0.5 and 0.6 at 1, smoothly in between, for both motion models
+// (NEAT.md, "Mutation power", has the measurements). The paper's power scaled
+// the weights directly, which made even power 0.1 give a third of a new dancer.
+// A polynomial of basic operations, so its bits are the same on every machine.
+double weight_step(double power) noexcept;
+
+// Perturbs or replaces every weight as MutationParameters describes, at the
+// strength weight_step(parameters.power) (the caller decides whether this
+// genome's weights mutate at all).
 void mutate_weights(Genome& genome, Random& random, const MutationParameters& parameters);
 
 // Splits a random enabled connection a -> b: it is disabled, and a new hidden

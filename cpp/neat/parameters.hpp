@@ -13,15 +13,16 @@
 namespace dancevo::neat {
 
 struct MutationParameters {
-  // The add-on's "mutation power" slider, 0..1. It scales how far weights move;
-  // structural mutations do not depend on it. Weight w of a mutated genome:
+  // The add-on's "mutation power" slider, 0..1. It sets how far weights move
+  // through the calibrated step s = weight_step(power) (neat/mutation.hpp,
+  // NEAT.md "Mutation power"); structural mutations do not depend on it.
+  // Weight w of a mutated genome:
   //   perturbed (probability 1 - weight_replace_probability), uniformly as in
   //   the paper:
-  //     w += power * perturbation_range * U(-1, 1)
+  //     w += s * perturbation_range * U(-1, 1)
   //   replaced (probability weight_replace_probability):
-  //     w = (1 - power) * w + power * U(-replacement_range, replacement_range)
-  // then clamped to [-weight_limit, weight_limit]. Power 0 leaves weights alone,
-  // power 1 moves a weight by up to perturbation_range and replaces outright.
+  //     w = (1 - s) * w + s * U(-replacement_range, replacement_range)
+  // then clamped to [-weight_limit, weight_limit]. Power 0 leaves weights alone.
   double power = 0.5;
   double weight_mutation_probability = 0.8;  // paper: 80% of genomes
   double weight_replace_probability = 0.1;   // paper: 10% of their weights

@@ -145,9 +145,9 @@ TEST(MutateWeights, PowerZeroChangesNothingAndPowerOneDoes) {
   EXPECT_EQ(changed, g.connections.size());
 }
 
-TEST(MutateWeights, StrengthFollowsPower) {
-  // Mean absolute change of a perturbed weight is power * range / 2; measure it
-  // at two powers (replacement off).
+TEST(MutateWeights, StrengthFollowsTheCalibratedPower) {
+  // Mean absolute change of a perturbed weight is weight_step(power) * range / 2;
+  // measure it at two powers (replacement off).
   auto mean_change = [](double power) {
     Random random(8);
     Genome g = minimal_genome(kAudio, random, 1.0);
@@ -162,9 +162,18 @@ TEST(MutateWeights, StrengthFollowsPower) {
     }
     return total / static_cast<double>(g.connections.size());
   };
-  // 578 draws of |U(-1,1)|: mean 1/2, standard error 0.012.
-  EXPECT_NEAR(mean_change(1.0), 0.5, 0.06);
-  EXPECT_NEAR(mean_change(0.2), 0.1, 0.012);
+  // 578 draws of |U(-1,1)|: mean 1/2, standard error 0.012 (relative 2.4%).
+  EXPECT_NEAR(mean_change(1.0), 0.5 * weight_step(1.0), 0.1 * 0.5 * weight_step(1.0));
+  EXPECT_NEAR(mean_change(0.2), 0.5 * weight_step(0.2), 0.1 * 0.5 * weight_step(0.2));
+}
+
+TEST(WeightStep, IsTheDocumentedCurveAndGrowsWithPower) {
+  EXPECT_EQ(weight_step(0.0), 0.0);
+  EXPECT_NEAR(weight_step(0.1), 0.00948, 1e-12);
+  EXPECT_NEAR(weight_step(0.5), 0.065, 1e-12);
+  EXPECT_NEAR(weight_step(1.0), 0.30, 1e-12);
+  for (int i = 1; i <= 1000; ++i)
+    EXPECT_GT(weight_step(i / 1000.0), weight_step((i - 1) / 1000.0)) << i;
 }
 
 TEST(ToggleEnable, FlipsOneGene) {
