@@ -1,6 +1,6 @@
-// dancevo population new|mutate|crossover|show: breeding from scripts, one
-// population file in, one out. Dancers count 1 to 5, as the user sees them.
-// A thin adapter over cpp/breeding, which the Python module shares.
+// dancevo population new|mutate|crossover|show (mutate --parts: only some body parts): breeding
+// from scripts, one population file in, one out. Dancers count 1 to 5, as the user sees them. A
+// thin adapter over cpp/breeding, which the Python module shares.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -14,6 +14,8 @@
 #include "cli/motion_options.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
+#include "motion/body_parts.hpp"
+#include "motion/builtin_channel_maps.hpp"
 
 namespace dancevo::cli {
 
@@ -32,6 +34,7 @@ struct BreedOptions {
   std::filesystem::path input, output;
   std::size_t pick = 0;  // 1..5
   std::optional<double> power;
+  std::optional<std::string> parts;  // "arms,legs": a parts-mutation
 };
 
 struct ShowOptions {
@@ -71,16 +74,18 @@ void run_breed(const BreedOptions& o, bool mutation) {
   auto file = formats::read_population_file(o.input);
   const std::size_t slot = o.pick - 1;
   if (mutation) {
-    if (o.power)
-      file.population.mutate(slot, *o.power);
+    const double power = o.power.value_or(file.population.parameters().mutation.power);
+    if (o.parts)
+      file.population.mutate(slot, power, motion::part_channels(motion::humanoid_34(), *o.parts));
     else
-      file.population.mutate(slot);
+      file.population.mutate(slot, power);
   } else {
     file.population.crossover(slot);
   }
   formats::write_population_file(o.output, file);
   std::cout << o.output.string() << ": generation " << file.population.current_index() << " by "
-            << (mutation ? "mutating" : "crossing over") << " dancer " << o.pick << "\n";
+            << (mutation ? "mutating" : "crossing over") << " dancer " << o.pick
+            << (o.parts ? " (" + *o.parts + ")" : std::string()) << "\n";
 }
 
 nlohmann::json describe(const formats::PopulationFile& file) {
@@ -161,9 +166,13 @@ void add_population_commands(CLI::App& app) {
                  : "Replace each other dancer by its child with the picked one");
     breed->add_option("POPULATION", options->input, "The population file")->required();
     add_pick(*breed, options->pick);
-    if (mutation)
+    if (mutation) {
       breed->add_option("--power", options->power, "Mutation power, 0 to 1")
           ->check(CLI::Range(0.0, 1.0));
+      breed->add_option("--parts", options->parts,
+                        "Change only these body parts, e.g. arms,legs (head, torso, arm.L, "
+                        "arm.R, leg.L, leg.R, arms, legs, all); the rest dances as before");
+    }
     breed->add_option("-o,--output", options->output, "The population file to write")->required();
     breed->callback([options, mutation] { run_breed(*options, mutation); });
   }

@@ -36,6 +36,7 @@ foreach(preset dancer rigify-metarig rigify mixamo)
 endforeach()
 
 dancevo_library(motion
+  body_parts.cpp
   builtin_channel_maps.cpp
   channel_map.cpp
   motor.cpp

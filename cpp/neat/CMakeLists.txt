@@ -7,6 +7,7 @@ dancevo_library(neat
   innovation_history.cpp
   parameters.cpp
   mutation.cpp
+  mutation_scope.cpp
   crossover.cpp
   compatibility.cpp
   speciation.cpp

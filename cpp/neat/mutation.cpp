@@ -48,6 +48,11 @@ bool reaches(const Genome& genome, NodeId from, NodeId to) {
   return false;
 }
 
+// Whether a link into `target` may change: always, without a scope.
+bool in_scope(const MutationScope* scope, NodeId target) {
+  return scope == nullptr || scope->allows(target);
+}
+
 }  // namespace
 
 double weight_step(double power) noexcept {
@@ -56,9 +61,11 @@ double weight_step(double power) noexcept {
   return power * (0.1 + power * (-0.08 + 0.28 * power));
 }
 
-void mutate_weights(Genome& genome, Random& random, const MutationParameters& p) {
+void mutate_weights(Genome& genome, Random& random, const MutationParameters& p,
+                    const MutationScope* scope) {
   const double step = weight_step(p.power);
   for (auto& c : genome.connections) {
+    if (!in_scope(scope, c.target)) continue;
     double w = c.weight;
     if (random.chance(p.weight_replace_probability)) {
       const double fresh = random.uniform(-p.replacement_range, p.replacement_range);
@@ -70,13 +77,18 @@ void mutate_weights(Genome& genome, Random& random, const MutationParameters& p)
   }
 }
 
-bool add_node(Genome& genome, InnovationHistory& history, Random& random) {
-  const std::size_t enabled = genome.enabled_connection_count();
+bool add_node(Genome& genome, InnovationHistory& history, Random& random,
+              const MutationScope* scope) {
+  const auto splittable = [scope](const ConnectionGene& c) {
+    return c.enabled && in_scope(scope, c.target);
+  };
+  const auto enabled = static_cast<std::size_t>(
+      std::count_if(genome.connections.begin(), genome.connections.end(), splittable));
   if (enabled == 0) return false;
   std::size_t chosen = random.below(enabled);
-  auto old =
-      std::find_if(genome.connections.begin(), genome.connections.end(),
-                   [&chosen](const ConnectionGene& c) { return c.enabled && chosen-- == 0; });
+  auto old = std::find_if(
+      genome.connections.begin(), genome.connections.end(),
+      [&chosen, &splittable](const ConnectionGene& c) { return splittable(c) && chosen-- == 0; });
   old->enabled = false;
   const ConnectionGene split = *old;  // copied: the inserts below move the genes
 
@@ -95,13 +107,17 @@ bool add_node(Genome& genome, InnovationHistory& history, Random& random) {
 }
 
 bool add_connection(Genome& genome, InnovationHistory& history, Random& random,
-                    const MutationParameters& p) {
+                    const MutationParameters& p, const MutationScope* scope) {
   const std::size_t inputs_and_bias = genome.count(NodeKind::input) + 1;
   if (genome.nodes.size() <= inputs_and_bias) return false;
-  const std::size_t targets = genome.nodes.size() - inputs_and_bias;
+  const std::size_t targets =
+      scope != nullptr ? scope->targets.size() : genome.nodes.size() - inputs_and_bias;
+  if (targets == 0) return false;
   for (std::size_t attempt = 0; attempt < p.add_connection_tries; ++attempt) {
     const NodeId source = genome.nodes[random.below(genome.nodes.size())].id;
-    const NodeId target = genome.nodes[inputs_and_bias + random.below(targets)].id;
+    const std::size_t drawn = random.below(targets);
+    const NodeId target =
+        scope != nullptr ? scope->targets[drawn] : genome.nodes[inputs_and_bias + drawn].id;
     if (genome.find_connection(source, target) != nullptr) continue;
     if (!p.allow_recurrent && (source == target || reaches(genome, target, source))) continue;
     Innovation innovation = history.connection(source, target);
@@ -114,25 +130,41 @@ bool add_connection(Genome& genome, InnovationHistory& history, Random& random,
   return false;
 }
 
-bool toggle_enable(Genome& genome, Random& random) {
-  if (genome.connections.empty()) return false;
-  auto& gene = genome.connections[random.below(genome.connections.size())];
-  gene.enabled = !gene.enabled;
+bool toggle_enable(Genome& genome, Random& random, const MutationScope* scope) {
+  if (scope == nullptr) {
+    if (genome.connections.empty()) return false;
+    auto& gene = genome.connections[random.below(genome.connections.size())];
+    gene.enabled = !gene.enabled;
+    return true;
+  }
+  const auto togglable = [scope](const ConnectionGene& c) { return scope->allows(c.target); };
+  const auto count = static_cast<std::size_t>(
+      std::count_if(genome.connections.begin(), genome.connections.end(), togglable));
+  if (count == 0) return false;
+  std::size_t chosen = random.below(count);
+  auto gene = std::find_if(
+      genome.connections.begin(), genome.connections.end(),
+      [&chosen, &togglable](const ConnectionGene& c) { return togglable(c) && chosen-- == 0; });
+  gene->enabled = !gene->enabled;
   return true;
 }
 
 MutationSummary mutate(Genome& genome, InnovationHistory& history, Random& random,
-                       const MutationParameters& p) {
+                       const MutationParameters& p, const MutationScope* scope) {
+  // The scope is computed once: no change below can make a node in scope reach
+  // a protected one (mutation_scope.hpp), so it holds for every part.
   MutationSummary summary;
   if (random.chance(p.weight_mutation_probability)) {
-    mutate_weights(genome, random, p);
+    mutate_weights(genome, random, p, scope);
     summary.weights_mutated = true;
   }
-  if (random.chance(p.toggle_enable_probability)) summary.toggled = toggle_enable(genome, random);
+  if (random.chance(p.toggle_enable_probability))
+    summary.toggled = toggle_enable(genome, random, scope);
   if (random.chance(p.add_connection_probability)) {
-    summary.connection_added = add_connection(genome, history, random, p);
+    summary.connection_added = add_connection(genome, history, random, p, scope);
   }
-  if (random.chance(p.add_node_probability)) summary.node_added = add_node(genome, history, random);
+  if (random.chance(p.add_node_probability))
+    summary.node_added = add_node(genome, history, random, scope);
   return summary;
 }
 

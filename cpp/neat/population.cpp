@@ -25,10 +25,11 @@ void check_pick(std::size_t pick) {
 }
 
 Genome mutant_of(const Genome& parent, InnovationHistory& history, Random& random,
-                 const MutationParameters& parameters) {
+                 const MutationParameters& parameters, const MutationScope* scope = nullptr) {
   Genome child = parent;
+  // A retry starts from an unchanged child, so the parent's scope still holds.
   for (int attempt = 0; attempt < kMutationRetries && child == parent; ++attempt) {
-    mutate(child, history, random, parameters);
+    mutate(child, history, random, parameters, scope);
   }
   return child;
 }
@@ -238,6 +239,23 @@ const Generation& Population::mutate(std::size_t pick) {
 }
 
 const Generation& Population::mutate(std::size_t pick, double power) {
+  return mutate_scoped(pick, power, nullptr);
+}
+
+const Generation& Population::mutate(std::size_t pick, double power,
+                                     std::span<const std::size_t> outputs) {
+  check_pick(pick);
+  if (outputs.empty()) throw std::invalid_argument("a parts-mutation needs at least one output");
+  const MutationScope scope = scope_of_outputs(current().dancers[pick].genome, outputs);
+  std::vector<bool> chosen(shape_.outputs, false);
+  for (const std::size_t output : outputs) chosen[output] = true;
+  // Every output chosen is a whole-body mutation, drawn exactly as one.
+  const bool whole = std::find(chosen.begin(), chosen.end(), false) == chosen.end();
+  return mutate_scoped(pick, power, whole ? nullptr : &scope);
+}
+
+const Generation& Population::mutate_scoped(std::size_t pick, double power,
+                                            const MutationScope* scope) {
   check_pick(pick);
   if (!(power >= 0.0 && power <= 1.0)) {
     throw std::invalid_argument("mutation power must be between 0 and 1");
@@ -249,7 +267,7 @@ const Generation& Population::mutate(std::size_t pick, double power) {
   next.power = power;
   for (std::size_t slot = 0; slot < kPopulationSize; ++slot) {
     next.dancers[slot].genome =
-        slot == pick ? picked : mutant_of(picked, history_, random_, mutation);
+        slot == pick ? picked : mutant_of(picked, history_, random_, mutation, scope);
     next.dancers[slot].parents = {SlotRef{current_, pick}};
   }
   return append(std::move(next));

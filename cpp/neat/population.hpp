@@ -26,6 +26,7 @@
 #include "common/input_matrix.hpp"
 #include "neat/genome.hpp"
 #include "neat/innovation_history.hpp"
+#include "neat/mutation_scope.hpp"
 #include "neat/parameters.hpp"
 #include "neat/random.hpp"
 
@@ -130,6 +131,14 @@ class Population {
   const Generation& mutate(std::size_t pick);
   const Generation& mutate(std::size_t pick, double power);
 
+  // A parts-mutation: the variants change only `outputs` (0-based output
+  // indices, e.g. motion::part_channels of "arms"); every other output computes
+  // exactly what the picked dancer's does, bit for bit, on any song
+  // (mutation_scope.hpp says how). All outputs given is mutate(pick, power)
+  // exactly. Throws std::invalid_argument for no outputs, std::out_of_range
+  // for an output outside the shape, as mutate() for the pick and the power.
+  const Generation& mutate(std::size_t pick, double power, std::span<const std::size_t> outputs);
+
   // The picked dancer stays; every other slot gets the child of the picked
   // dancer (the chosen parent) and that slot's dancer.
   const Generation& crossover(std::size_t pick);
@@ -151,6 +160,7 @@ class Population {
  private:
   Population(InputKind kind, const GenomeShape& shape, const NeatParameters& parameters,
              std::uint64_t seed);
+  const Generation& mutate_scoped(std::size_t pick, double power, const MutationScope* scope);
   // A new generation bred from the current one (its dancers still to fill).
   Generation begin_child(Breeding breeding, std::size_t pick);
   const Generation& append(Generation generation);

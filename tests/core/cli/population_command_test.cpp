@@ -91,6 +91,56 @@ TEST_F(PopulationCommand, ExtractedDancersDanceAndFoundNewPopulations) {
   EXPECT_EQ(show(path("next.json"))["kind"], "audio");
 }
 
+// The columns of a `dancevo dance` CSV, one vector of cells per column.
+std::vector<std::vector<std::string>> csv_columns(const std::string& text) {
+  std::vector<std::vector<std::string>> columns;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (std::size_t c = 0; std::getline(cells, cell, ','); ++c) {
+      if (columns.size() <= c) columns.emplace_back();
+      columns[c].push_back(cell);
+    }
+  }
+  return columns;
+}
+
+TEST_F(PopulationCommand, APartsMutationChangesOnlyThoseParts) {
+  ASSERT_EQ(dancevo({"population", "new", "--seed", "5", "-o", path("pop.json")}).exit_code, 0);
+  const auto run = dancevo({"population", "mutate", path("pop.json"), "--pick", "2", "--parts",
+                            "arms", "--power", "1", "-o", path("next.json")});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("by mutating dancer 2 (arms)"), std::string::npos) << run.output;
+  std::vector<std::vector<std::vector<std::string>>> dances;
+  for (const char* pick : {"2", "4"}) {
+    ASSERT_EQ(
+        dancevo({"dancer", "extract", path("next.json"), "--pick", pick, "-o", path("d.json")})
+            .exit_code,
+        0);
+    ASSERT_EQ(dancevo({"dance", path("d.json"), (kSamples / "demo_dnb.wav").string(), "--csv",
+                       path("d.csv")})
+                  .exit_code,
+              0);
+    dances.push_back(csv_columns(read(path("d.csv"))));
+  }
+  ASSERT_EQ(dances[0].size(), 35u);  // time and 34 channels
+  for (std::size_t c = 1; c < dances[0].size(); ++c) {
+    const std::string& name = dances[0][c][0];
+    const bool arm =
+        name.find("arm") != std::string::npos || name.find("hand") != std::string::npos;
+    if (arm)
+      EXPECT_NE(dances[0][c], dances[1][c]) << name;
+    else
+      EXPECT_EQ(dances[0][c], dances[1][c]) << name;
+  }
+  const auto wrong = dancevo({"population", "mutate", path("pop.json"), "--pick", "2", "--parts",
+                              "wings", "-o", path("next.json")});
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.output.find("unknown body part 'wings'"), std::string::npos) << wrong.output;
+}
+
 TEST_F(PopulationCommand, ErrorsGoToStderrAndLeaveTheOutputUntouched) {
   ASSERT_EQ(dancevo({"population", "new", "--seed", "1", "-o", path("pop.json")}).exit_code, 0);
   std::ofstream(path("out.json")) << "keep me";

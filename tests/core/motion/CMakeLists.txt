@@ -2,7 +2,7 @@
 dancevo_test(motion_tests
   LIBRARIES dancevo_motion nlohmann_json::nlohmann_json
   SOURCES channel_map_test.cpp motor_test.cpp perform_test.cpp sine_test.cpp
-    musical_drive_test.cpp)
+    musical_drive_test.cpp body_parts_test.cpp)
 target_compile_definitions(motion_tests PRIVATE
   DANCEVO_MOTION_SOURCE="${PROJECT_SOURCE_DIR}/cpp/motion")
 
