@@ -1,6 +1,6 @@
-// dancevo population new|mutate|crossover|show (mutate --parts: only some body parts): breeding
-// from scripts, one population file in, one out. Dancers count 1 to 5, as the user sees them. A
-// thin adapter over cpp/breeding, which the Python module shares.
+// dancevo population new|mutate|crossover|graft|show (mutate --parts: only some body parts):
+// breeding from scripts, one population file in, one out. Dancers count 1 to 5, as the user sees
+// them. A thin adapter over cpp/breeding, which the Python module shares.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -68,6 +68,20 @@ formats::PopulationFile new_population(const NewOptions& o) {
 void run_new(const NewOptions& o) {
   formats::write_population_file(o.output, new_population(o));
   std::cout << o.output.string() << ": a new population, seed " << o.seed << "\n";
+}
+
+struct GraftOptions {
+  std::filesystem::path input, output;
+  std::size_t pick = 0;  // 1..5
+  std::string parts;
+};
+
+void run_graft(const GraftOptions& o) {
+  auto file = formats::read_population_file(o.input);
+  file.population.graft(o.pick - 1, motion::part_channels(motion::humanoid_34(), o.parts));
+  formats::write_population_file(o.output, file);
+  std::cout << o.output.string() << ": generation " << file.population.current_index()
+            << " by grafting dancer " << o.pick << "'s " << o.parts << " onto the others\n";
 }
 
 void run_breed(const BreedOptions& o, bool mutation) {
@@ -176,6 +190,19 @@ void add_population_commands(CLI::App& app) {
     breed->add_option("-o,--output", options->output, "The population file to write")->required();
     breed->callback([options, mutation] { run_breed(*options, mutation); });
   }
+
+  auto grafted = std::make_shared<GraftOptions>();
+  CLI::App* graft = population->add_subcommand(
+      "graft", "Give every other dancer the picked dancer's body parts, keeping the rest");
+  graft->add_option("POPULATION", grafted->input, "The population file")->required();
+  add_pick(*graft, grafted->pick);
+  graft
+      ->add_option("--parts", grafted->parts,
+                   "The parts to graft, e.g. arms (head, torso, arm.L, arm.R, leg.L, leg.R, "
+                   "arms, legs, all)")
+      ->required();
+  graft->add_option("-o,--output", grafted->output, "The population file to write")->required();
+  graft->callback([grafted] { run_graft(*grafted); });
 
   auto shown = std::make_shared<ShowOptions>();
   CLI::App* show = population->add_subcommand("show", "The dancers of the current generation");

@@ -26,12 +26,13 @@ namespace {
 
 constexpr std::string_view kRandomAlgorithm = "xoshiro256**";
 
-constexpr std::array<std::pair<neat::Breeding, std::string_view>, 5> kBreedingNames{{
+constexpr std::array<std::pair<neat::Breeding, std::string_view>, 6> kBreedingNames{{
     {neat::Breeding::random, "random"},
     {neat::Breeding::founders, "founders"},
     {neat::Breeding::mutation, "mutation"},
     {neat::Breeding::crossover, "crossover"},
     {neat::Breeding::loaded, "loaded"},
+    {neat::Breeding::graft, "graft"},
 }};
 
 std::string_view breeding_name(neat::Breeding breeding) {
@@ -41,12 +42,14 @@ std::string_view breeding_name(neat::Breeding breeding) {
   return "mutation";
 }
 
-neat::Breeding breeding_from(const JsonReader& reader) {
+// Grafts came with version 4.
+neat::Breeding breeding_from(const JsonReader& reader, int version) {
   const std::string text = reader.string();
   for (const auto& [breeding, name] : kBreedingNames) {
-    if (name == text) return breeding;
+    if (name == text && !(breeding == neat::Breeding::graft && version < 4)) return breeding;
   }
-  reader.fail("unknown breeding \"" + text + "\" (random, founders, mutation or crossover)");
+  reader.fail("unknown breeding \"" + text + "\" (random, founders, mutation, crossover, loaded" +
+              (version >= 4 ? " or graft)" : " or, from version 4, graft)"));
 }
 
 std::string hex(std::uint64_t word) {
@@ -87,10 +90,12 @@ void append_generation(const std::vector<neat::Generation>& generations,
                        const GenomeHolders& holders, std::size_t g, std::size_t indent,
                        std::string& out) {
   const neat::Generation& generation = generations[g];
-  const nlohmann::ordered_json fields = {{"parent", optional_to_json(generation.parent)},
-                                         {"breeding", breeding_name(generation.breeding)},
-                                         {"pick", optional_to_json(generation.pick)},
-                                         {"power", optional_to_json(generation.power)}};
+  nlohmann::ordered_json fields = {{"parent", optional_to_json(generation.parent)},
+                                   {"breeding", breeding_name(generation.breeding)},
+                                   {"pick", optional_to_json(generation.pick)},
+                                   {"power", optional_to_json(generation.power)}};
+  // Only grafts name outputs, so other generations read as they always did.
+  if (generation.breeding == neat::Breeding::graft) fields["outputs"] = generation.outputs;
   out.push_back('{');
   bool first = true;
   for (auto it = fields.begin(); it != fields.end(); ++it) {
@@ -180,11 +185,16 @@ class GenerationsReader {
     neat::Generation g;
     const JsonReader parent = reader.field("parent");
     if (!parent.json().is_null()) g.parent = parent.unsigned_integer(1u << 30);
-    g.breeding = breeding_from(reader.field("breeding"));
+    g.breeding = breeding_from(reader.field("breeding"), version_);
     const JsonReader pick = reader.field("pick");
     if (!pick.json().is_null()) g.pick = pick.unsigned_integer(neat::kPopulationSize - 1);
     const JsonReader power = reader.field("power");
     if (!power.json().is_null()) g.power = power.finite_number();
+    if (g.breeding == neat::Breeding::graft) {
+      const JsonReader outputs = reader.field("outputs");
+      for (std::size_t i = 0; i < outputs.array_size(); ++i)
+        g.outputs.push_back(outputs.element(i).unsigned_integer(1u << 30));
+    }
     const JsonReader dancers = reader.field("dancers");
     if (dancers.array_size() != neat::kPopulationSize) {
       dancers.fail("must list exactly " + std::to_string(neat::kPopulationSize) + " dancers");

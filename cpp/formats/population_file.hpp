@@ -16,9 +16,11 @@ namespace dancevo::formats {
 
 inline constexpr std::string_view kPopulationFormat = "dance-evolution/population";
 // Version 2 stores genomes as tables (genome_table_json.hpp), version 3 adds
-// "motion" (formats/motion_json.hpp); versions 1 (one object per gene) and 2
-// are still read, and dance the paper model as they always did.
-inline constexpr int kPopulationVersion = 3;
+// "motion" (formats/motion_json.hpp), version 4 graft generations (breeding
+// "graft" with their "outputs"); versions 1 (one object per gene) and 2 are
+// still read, and dance the paper model as they always did; version 3 files
+// read exactly as before (they hold no graft).
+inline constexpr int kPopulationVersion = 4;
 
 struct PopulationFile {
   neat::Population population;
@@ -31,12 +33,12 @@ struct PopulationFile {
   motion::Motion motion{};
 };
 
-// Version 3: genomes as tables, one gene per line, and each kept dancer as a
+// Version 4: genomes as tables, one gene per line, and each kept dancer as a
 // reference to the genome it copies (FILE_FORMATS.md). Throws
 // std::invalid_argument when the result would not read back.
 std::string format_population(const PopulationFile& file);
 
-// Reads versions 1 (genomes as objects), 2 and 3. Throws InputError "file: problem".
+// Reads versions 1 (genomes as objects), 2, 3 and 4. Throws InputError "file: problem".
 PopulationFile parse_population(std::string_view text,
                                 const std::filesystem::path& file = "<memory>");
 

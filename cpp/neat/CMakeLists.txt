@@ -8,6 +8,7 @@ dancevo_library(neat
   parameters.cpp
   mutation.cpp
   mutation_scope.cpp
+  graft.cpp
   crossover.cpp
   compatibility.cpp
   speciation.cpp

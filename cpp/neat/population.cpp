@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "neat/crossover.hpp"
+#include "neat/graft.hpp"
 #include "neat/mutation.hpp"
 
 namespace dancevo::neat {
@@ -84,6 +85,16 @@ std::optional<std::string> find_generation_problem(const PopulationState& state,
   }
   if (generation.power && !(*generation.power >= 0.0 && *generation.power <= 1.0)) {
     return here + "power must be between 0 and 1";
+  }
+  const bool graft = generation.breeding == Breeding::graft;
+  if (graft && generation.outputs.empty()) return here + "a graft names the outputs it grafted";
+  if (!graft && !generation.outputs.empty()) return here + "only a graft names grafted outputs";
+  for (std::size_t i = 0; i < generation.outputs.size(); ++i) {
+    if (generation.outputs[i] >= state.shape.outputs ||
+        (i > 0 && generation.outputs[i] <= generation.outputs[i - 1])) {
+      return here + "grafted outputs must be ascending outputs 0.." +
+             to_string(state.shape.outputs - 1);
+    }
   }
   for (std::size_t s = 0; s < kPopulationSize; ++s) {
     const Dancer& dancer = generation.dancers[s];
@@ -285,6 +296,30 @@ const Generation& Population::crossover(std::size_t pick) {
     next.dancers[slot].genome = neat::crossover(
         from.dancers[pick].genome, from.dancers[slot].genome, random_, parameters_.crossover);
     next.dancers[slot].parents = {SlotRef{current_, pick}, SlotRef{current_, slot}};
+  }
+  return append(std::move(next));
+}
+
+const Generation& Population::graft(std::size_t pick, std::span<const std::size_t> outputs) {
+  check_pick(pick);
+  if (outputs.empty()) throw std::invalid_argument("a graft needs at least one output");
+  std::vector<std::size_t> sorted(outputs.begin(), outputs.end());
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  if (sorted.back() >= shape_.outputs)
+    throw std::out_of_range("output " + std::to_string(sorted.back()) + " is outside 0.." +
+                            std::to_string(shape_.outputs - 1));
+  Generation next = begin_child(Breeding::graft, pick);
+  next.outputs = sorted;
+  const Generation& from = current();
+  for (std::size_t slot = 0; slot < kPopulationSize; ++slot) {
+    if (slot == pick) {
+      next.dancers[slot] = {from.dancers[pick].genome, {SlotRef{current_, pick}}};
+      continue;
+    }
+    next.dancers[slot].genome =
+        neat::graft(from.dancers[slot].genome, from.dancers[pick].genome, sorted, history_);
+    next.dancers[slot].parents = {SlotRef{current_, slot}, SlotRef{current_, pick}};
   }
   return append(std::move(next));
 }

@@ -56,6 +56,7 @@ enum class Breeding {
   mutation,   // mutate(pick)
   crossover,  // crossover(pick)
   loaded,     // load(slot, genome): a saved dancer put into one slot, the others kept
+  graft,      // graft(pick, outputs): the others take the pick's outputs (body parts)
 };
 
 struct Generation {
@@ -63,6 +64,8 @@ struct Generation {
   Breeding breeding = Breeding::random;
   std::optional<std::size_t> pick;  // the slot picked in the parent
   std::optional<double> power;      // the mutation power used, when mutants were made
+  // A graft's grafted outputs (0-based, ascending); empty for every other kind.
+  std::vector<std::size_t> outputs;
   std::array<Dancer, kPopulationSize> dancers;
   friend bool operator==(const Generation&, const Generation&) = default;
 };
@@ -142,6 +145,14 @@ class Population {
   // The picked dancer stays; every other slot gets the child of the picked
   // dancer (the chosen parent) and that slot's dancer.
   const Generation& crossover(std::size_t pick);
+
+  // A graft (neat/graft.hpp): the picked dancer stays; every other dancer
+  // takes its `outputs` (0-based, e.g. motion::part_channels of "arms") and
+  // keeps the rest of itself, so the grafted outputs compute exactly what the
+  // pick's do and the others what they did. Each grafted dancer's parents are
+  // itself (first) and the pick. Throws std::out_of_range for a pick or an
+  // output outside the shape, std::invalid_argument for no outputs.
+  const Generation& graft(std::size_t pick, std::span<const std::size_t> outputs);
 
   // A saved dancer (for instance from another song) into `slot` as a new
   // generation; the other four stay as they are. Its hidden node ids and

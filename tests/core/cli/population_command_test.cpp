@@ -141,6 +141,38 @@ TEST_F(PopulationCommand, APartsMutationChangesOnlyThoseParts) {
   EXPECT_NE(wrong.output.find("unknown body part 'wings'"), std::string::npos) << wrong.output;
 }
 
+TEST_F(PopulationCommand, AGraftGivesTheOthersThePickedDancersParts) {
+  ASSERT_EQ(dancevo({"population", "new", "--seed", "6", "-o", path("pop.json")}).exit_code, 0);
+  const auto run = dancevo({"population", "graft", path("pop.json"), "--pick", "3", "--parts",
+                            "legs", "-o", path("next.json")});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("by grafting dancer 3's legs"), std::string::npos) << run.output;
+  EXPECT_EQ(nlohmann::json::parse(read(path("next.json")))["generations"][1]["breeding"], "graft");
+  std::vector<std::vector<std::vector<std::string>>> dances;
+  for (const auto& [file, pick] :
+       {std::pair{"pop.json", "1"}, std::pair{"pop.json", "3"}, std::pair{"next.json", "1"}}) {
+    ASSERT_EQ(
+        dancevo({"dancer", "extract", path(file), "--pick", pick, "-o", path("d.json")}).exit_code,
+        0);
+    ASSERT_EQ(dancevo({"dance", path("d.json"), (kSamples / "demo_dnb.wav").string(), "--csv",
+                       path("d.csv")})
+                  .exit_code,
+              0);
+    dances.push_back(csv_columns(read(path("d.csv"))));
+  }
+  for (std::size_t c = 1; c < dances[2].size(); ++c) {
+    const std::string& name = dances[2][c][0];
+    const bool leg = name.find("thigh") != std::string::npos ||
+                     name.find("shin") != std::string::npos ||
+                     name.find("foot") != std::string::npos;
+    EXPECT_EQ(dances[2][c], dances[leg ? 1 : 0][c]) << name;
+  }
+  EXPECT_NE(
+      dancevo({"population", "graft", path("pop.json"), "--pick", "3", "-o", path("next.json")})
+          .exit_code,
+      0);  // --parts is required
+}
+
 TEST_F(PopulationCommand, ErrorsGoToStderrAndLeaveTheOutputUntouched) {
   ASSERT_EQ(dancevo({"population", "new", "--seed", "1", "-o", path("pop.json")}).exit_code, 0);
   std::ofstream(path("out.json")) << "keep me";

@@ -114,11 +114,11 @@ std::size_t row_lines(const std::string& text) {
   return rows;
 }
 
-TEST(PopulationFile, WritesVersion3TablesOneRowPerLineAndKeptDancersOnce) {
+TEST(PopulationFile, WritesVersion4TablesOneRowPerLineAndKeptDancersOnce) {
   const PopulationFile original = sample();
   const std::string text = format_population(original);
   const json document = json::parse(text);
-  EXPECT_EQ(document["version"], 3);
+  EXPECT_EQ(document["version"], 4);
   const auto& generations = original.population.generations();
   std::size_t expected_rows = 0;
   for (std::size_t g = 0; g < generations.size(); ++g) {
@@ -188,16 +188,20 @@ TEST(PopulationFile, ReadsTheCommittedVersion1Sample) {
   EXPECT_EQ(file.song["title"], "sample");
 }
 
-// The same population saved by versions 1, 2 and 3 (each made from the one
+// The same population saved by versions 1, 2, 3 and 4 (each made from the one
 // before); reading them must give the same population, dancing the paper model
-// as it always did, and writing any gives the committed version 3 text, so a
+// as it always did, and writing any gives the committed version 4 text, so a
 // change of the writer shows here.
-TEST(PopulationFile, Versions1And2MigrateToTheCommittedVersion3Sample) {
+TEST(PopulationFile, Versions1To3MigrateToTheCommittedVersion4Sample) {
   const PopulationFile v1 = read_population_file(sample_path("midi_population_v1.json"));
   const PopulationFile v2 = read_population_file(sample_path("midi_population_v2.json"));
-  const PopulationFile v3 = read_population_file(sample_path("midi_population.json"));
+  const PopulationFile v3 = read_population_file(sample_path("midi_population_v3.json"));
+  const PopulationFile v4 = read_population_file(sample_path("midi_population.json"));
   EXPECT_TRUE(v1.population == v2.population);
   EXPECT_TRUE(v1.population == v3.population);
+  EXPECT_TRUE(v1.population == v4.population);
+  EXPECT_EQ(v4.motion, motion::Motion{});
+  EXPECT_EQ(format_population(v3), read_text_file(sample_path("midi_population.json")));
   EXPECT_EQ(v1.song, v2.song);
   EXPECT_EQ(v1.hearing, v2.hearing);
   EXPECT_EQ(v1.motion, motion::Motion{});
@@ -247,6 +251,29 @@ std::string problem_after_v1(const std::function<void(json&)>& spoil) {
   return problem_of(document.dump());
 }
 
+TEST(PopulationFile, GraftGenerationsRoundTripWithTheirOutputs) {
+  PopulationFile original = sample();
+  original.population.graft(1, std::vector<std::size_t>{24, 25, 26, 27, 28});
+  original.population.go_to(2);
+  original.population.graft(4, std::vector<std::size_t>{8, 9});
+  original.population.mutate(0, 0.5);
+  const std::string text = format_population(original);
+  const PopulationFile back = parse_population(text);
+  EXPECT_TRUE(back.population == original.population);
+  const json document = json::parse(text);
+  const auto& graft = document["generations"][original.population.generation_count() - 2];
+  EXPECT_EQ(graft["breeding"], "graft");
+  EXPECT_EQ(graft["outputs"], json({8, 9}));
+  EXPECT_FALSE(document["generations"][1].contains("outputs"));  // only grafts name outputs
+  // Grafts came with version 4: a version 3 file cannot hold one.
+  json old = document;
+  old["version"] = 3;
+  EXPECT_NE(problem_of(old.dump()).find("unknown breeding \"graft\""), std::string::npos);
+  json unnamed = document;
+  unnamed["generations"][original.population.generation_count() - 2].erase("outputs");
+  EXPECT_NE(problem_of(unnamed.dump()).find("missing field \"outputs\""), std::string::npos);
+}
+
 json& connection_rows(json& d, std::size_t g, std::size_t s) {
   return d["generations"][g]["dancers"][s]["genome"]["connections"]["rows"];
 }
@@ -257,8 +284,8 @@ json& connection_rows(json& d, std::size_t g, std::size_t s) {
 TEST(BadPopulationFile, HeaderProblems) {
   EXPECT_PROBLEM(problem_after([](json& d) { d["format"] = "dance-evolution/dancer"; }),
                  "expected \"dance-evolution/population\"");
-  EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 4; }),
-                 "version: version 4 is newer than this program supports (up to 3)");
+  EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 5; }),
+                 "version: version 5 is newer than this program supports (up to 4)");
   EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 0; }), "version: must be 1 or more");
   EXPECT_PROBLEM(problem_after([](json& d) { d["inputs"]["count"] = 16; }), "wrong input count 16");
   EXPECT_PROBLEM(problem_after([](json& d) { d.erase("song"); }), "missing field \"song\"");

@@ -7,4 +7,5 @@ dancevo_test(neat_tests LIBRARIES dancevo_neat SOURCES
   crossover_test.cpp
   network_test.cpp
   population_test.cpp
+  graft_test.cpp
 )
