@@ -18,6 +18,8 @@
 #include "formats/dancer_file.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
+#include "motion/body_parts.hpp"
+#include "motion/builtin_channel_maps.hpp"
 #include "motion/motion_model.hpp"
 #include "song/hearing_json.hpp"
 
@@ -192,14 +194,25 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           "The add-on's song settings, as a JSON object text, kept with the population.")
       .def(
           "mutate",
-          [](PopulationFile& f, std::size_t dancer, std::optional<double> power) {
-            if (power)
-              f.population.mutate(dancer, *power);
+          [](PopulationFile& f, std::size_t dancer, std::optional<double> power,
+             std::optional<std::string> parts) {
+            const double p = power.value_or(f.population.parameters().mutation.power);
+            if (parts)
+              f.population.mutate(dancer, p, motion::part_channels(motion::humanoid_34(), *parts));
             else
-              f.population.mutate(dancer);
+              f.population.mutate(dancer, p);
           },
-          py::arg("dancer"), py::arg("power") = py::none(),
-          "Keep dancer (0-4); the other four become its mutants. Power in [0, 1].")
+          py::arg("dancer"), py::arg("power") = py::none(), py::arg("parts") = py::none(),
+          "Keep dancer (0-4); the other four become its mutants. Power in [0, 1]. With parts "
+          "(e.g. \"arms,legs\"), only those body parts change; ValueError for an unknown part.")
+      .def(
+          "graft",
+          [](PopulationFile& f, std::size_t dancer, const std::string& parts) {
+            f.population.graft(dancer, motion::part_channels(motion::humanoid_34(), parts));
+          },
+          py::arg("dancer"), py::arg("parts"),
+          "Every other dancer takes dancer (0-4)'s body parts (e.g. \"arms\") and keeps the "
+          "rest of itself, as a new generation. ValueError for an unknown part.")
       .def(
           "crossover",
           [](PopulationFile& f, std::size_t dancer) { f.population.crossover(dancer); },

@@ -99,6 +99,25 @@ class CoreModuleTests(unittest.TestCase):
         again = _core.Population.from_json(population.to_json())
         np.testing.assert_array_equal(_core.Choreographer().perform(again, song, 24.0), degrees)
 
+    def test_parts_mutations_and_grafts_change_only_those_parts(self):
+        _core = self.core
+        song = _core.listen(DEMO_SONG, _core.hearing_preset("musical"))
+        population = _core.Population.new_random(11)
+        before = _core.Choreographer().perform(population, song, 24.0)
+        population.mutate(1, power=1.0, parts="arms")
+        mutated = _core.Choreographer().perform(population, song, 24.0)
+        arms = list(range(12, 24))
+        others = [c for c in range(before.shape[2]) if c not in arms]
+        np.testing.assert_array_equal(mutated[:, :, others], np.repeat(before[1:2, :, others], 5, axis=0))
+        self.assertFalse(np.array_equal(mutated[0, :, arms], before[1, :, arms]))
+        population.graft(3, "legs")
+        grafted = _core.Choreographer().perform(population, song, 24.0)
+        legs = list(range(24, 34))
+        np.testing.assert_array_equal(grafted[0, :, legs], mutated[3, :, legs])
+        np.testing.assert_array_equal(grafted[0, :, :24], mutated[0, :, :24])
+        with self.assertRaises(ValueError):
+            population.graft(0, "wings")
+
     def test_bad_input_is_an_input_error_naming_the_file(self):
         missing = os.path.join(plain.REPOSITORY, "no such song.wav")
         with self.assertRaises(self.core.InputError) as raised:
