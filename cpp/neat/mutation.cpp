@@ -57,8 +57,8 @@ bool in_scope(const MutationScope* scope, NodeId target) {
 
 double weight_step(double power) noexcept {
   // Nearly linear near 0 (fine steps at the bottom of the slider), steeper
-  // towards 1; its slope 0.1 - 0.16 p + 0.84 p^2 is positive everywhere.
-  return power * (0.1 + power * (-0.08 + 0.28 * power));
+  // towards 1; its slope 0.105 - 0.27 p + 0.99 p^2 is positive everywhere.
+  return power * (0.105 + power * (-0.135 + 0.33 * power));
 }
 
 void mutate_weights(Genome& genome, Random& random, const MutationParameters& p,

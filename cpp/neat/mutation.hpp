@@ -20,8 +20,8 @@ struct MutationSummary {
 // The calibrated mutation power: how strongly weights move at the slider's
 // power p in [0, 1],
 //
-//   weight_step(p) = 0.1 p - 0.08 p^2 + 0.28 p^3:
-//     0 at 0, 0.0095 at 0.1, 0.065 at 0.5, 0.30 at 1, increasing all the way,
+//   weight_step(p) = 0.105 p - 0.135 p^2 + 0.33 p^3:
+//     0 at 0, 0.0095 at 0.1, 0.06 at 0.5, 0.30 at 1, increasing all the way,
 //
 // chosen so that by the clip measure (measure/mutation_distance.hpp) a variant
 // differs from its parent by about 0.04 of what unrelated dancers do at power

@@ -170,7 +170,7 @@ TEST(MutateWeights, StrengthFollowsTheCalibratedPower) {
 TEST(WeightStep, IsTheDocumentedCurveAndGrowsWithPower) {
   EXPECT_EQ(weight_step(0.0), 0.0);
   EXPECT_NEAR(weight_step(0.1), 0.00948, 1e-12);
-  EXPECT_NEAR(weight_step(0.5), 0.065, 1e-12);
+  EXPECT_NEAR(weight_step(0.5), 0.06, 1e-12);
   EXPECT_NEAR(weight_step(1.0), 0.30, 1e-12);
   for (int i = 1; i <= 1000; ++i)
     EXPECT_GT(weight_step(i / 1000.0), weight_step((i - 1) / 1000.0)) << i;
