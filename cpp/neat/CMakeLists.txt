@@ -7,6 +7,8 @@ dancevo_library(neat
   innovation_history.cpp
   parameters.cpp
   mutation.cpp
+  mutation_scope.cpp
+  graft.cpp
   crossover.cpp
   compatibility.cpp
   speciation.cpp
