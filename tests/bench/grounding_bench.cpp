@@ -32,8 +32,8 @@ const std::vector<std::vector<double>>& dances() {
     const std::filesystem::path song =
         std::filesystem::path(DANCEVO_SHARED_MEDIA) / "supertux_chipdisko.ogg";
     const song::Heard heard = song::listen(song);
-    auto population = neat::Population::random(
-        heard.inputs.kind, neat::GenomeShape{formats::standard_input_count(heard.inputs.kind)}, 1);
+    auto population =
+        neat::Population::random(heard.inputs.kind, formats::dancer_shape(heard.inputs.kind), 1);
     dance::Choreographer choreographer(motion::humanoid_34());
     const motion::Motion musical = motion::default_motion();
     std::vector<std::vector<double>> result;
