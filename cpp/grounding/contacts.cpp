@@ -44,7 +44,8 @@ std::array<double, 2> place(const Body::Group& group, const Body::Pose& pose, st
 }  // namespace
 
 Contacts find_contacts(const Body& body, std::span<const double> degrees,
-                       const GroundingParameters& parameters, bool shifts) {
+                       const GroundingParameters& parameters, bool shifts,
+                       const PoseVisitor& visit) {
   const std::size_t frames = degrees.size() / motion::kChannelCount;
   Contacts contacts;
   contacts.frames = frames;
@@ -64,6 +65,7 @@ Contacts find_contacts(const Body& body, std::span<const double> degrees,
 
   for (std::size_t f = 0; f < frames; ++f) {
     body.pose(degrees.data() + f * motion::kChannelCount, now);
+    if (visit) visit(f, now);
     std::array<double, 3> lowest{kInfinity, kInfinity, kInfinity};
     double best = kInfinity;
     for (std::size_t g = 0; g < groups.size(); ++g) {

@@ -5,6 +5,7 @@
 // the next. The expensive part of the grounding; the rest is sequences.
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <span>
 #include <vector>
@@ -31,10 +32,17 @@ struct Contacts {
   std::vector<double> root_parent_turn;
 };
 
+// Called with every frame's pose, in frame order.
+using PoseVisitor = std::function<void(std::size_t frame, const Body::Pose& pose)>;
+
 // degrees: frames x 34 (the dancer's pose-bone angles, row-major). Without
 // `shifts` the patches' moves are left at 0 (they cost most of the time, and
-// only a root that follows the supporting foot needs them).
+// only a root that follows the supporting foot needs them). `visit`, when
+// given, sees each pose made: posing is most of the cost, so a caller that
+// reads the same poses for something else does it here instead of posing the
+// dance again.
 Contacts find_contacts(const Body& body, std::span<const double> degrees,
-                       const GroundingParameters& parameters, bool shifts = true);
+                       const GroundingParameters& parameters, bool shifts = true,
+                       const PoseVisitor& visit = {});
 
 }  // namespace dancevo::grounding

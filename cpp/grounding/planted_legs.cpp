@@ -124,38 +124,36 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body)
   }
 }
 
-std::vector<LegPlanter::LegFrame> LegPlanter::leg_frames(std::span<const double> degrees) const {
-  std::vector<LegFrame> frames(degrees.size() / motion::kChannelCount);
-  Body::Pose pose;
-  for (std::size_t f = 0; f < frames.size(); ++f) {
-    body_.pose(degrees.data() + f * motion::kChannelCount, pose);
-    LegFrame& frame = frames[f];
-    frame.hips = pose.turns[legs_[0].hips];
-    for (std::size_t side = 0; side < 2; ++side) {
-      frame.thigh[side] = pose.turns[legs_[side].thigh];
-      frame.foot[side] = pose.turns[legs_[side].foot];
-      frame.hip[side] = pose.heads[legs_[side].thigh];
-      frame.ankle[side] = pose.heads[legs_[side].foot];
-    }
+LegPlanter::LegFrame LegPlanter::leg_frame(const Body::Pose& pose) const {
+  LegFrame frame;
+  frame.hips = pose.turns[legs_[0].hips];
+  for (std::size_t side = 0; side < 2; ++side) {
+    frame.thigh[side] = pose.turns[legs_[side].thigh];
+    frame.foot[side] = pose.turns[legs_[side].foot];
+    frame.hip[side] = pose.heads[legs_[side].thigh];
+    frame.ankle[side] = pose.heads[legs_[side].foot];
   }
-  return frames;
+  return frame;
 }
 
 std::vector<double> LegPlanter::plant(std::span<const double> degrees, double fps,
                                       const GroundingParameters& p) const {
-  const std::vector<LegFrame> danced = leg_frames(degrees);
+  // The danced dance is posed once: its contacts and the legs the solve reads.
+  std::vector<LegFrame> danced(degrees.size() / motion::kChannelCount);
+  const Contacts seen =
+      find_contacts(body_, degrees, p, false,
+                    [&](std::size_t f, const Body::Pose& pose) { danced[f] = leg_frame(pose); });
   // Twice: the second pass finds the stances on the first's planted dance,
   // where the feet that are held no longer dance under the floor.
-  const std::vector<double> first = plant_once(degrees, danced, degrees, fps, p);
-  return plant_once(degrees, danced, first, fps, p);
+  const std::vector<double> first = plant_once(degrees, danced, seen, fps, p);
+  return plant_once(degrees, danced, find_contacts(body_, first, p, false), fps, p);
 }
 
 std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
                                            const std::vector<LegFrame>& danced,
-                                           std::span<const double> seen, double fps,
+                                           const Contacts& contacts, double fps,
                                            const GroundingParameters& p) const {
   std::vector<double> out(degrees.begin(), degrees.end());
-  const Contacts contacts = find_contacts(body_, seen, p, false);
   const std::size_t frames = contacts.frames;
   if (frames == 0) return out;
   const auto count = [&](double seconds) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grounding/body.hpp"
+#include "grounding/contacts.hpp"
 #include "grounding/parameters.hpp"
 #include "motion/channel_map.hpp"
 
@@ -35,12 +36,12 @@ class LegPlanter {
     std::array<motion::Quaternion, 2> thigh{}, foot{};
     std::array<Vec3, 2> hip{}, ankle{};
   };
-  std::vector<LegFrame> leg_frames(std::span<const double> degrees) const;
+  LegFrame leg_frame(const Body::Pose& pose) const;
 
-  // One pass: the stances and the hips' height found on `seen`, the legs of
-  // `degrees` (posed in `frames`) planted by them.
+  // One pass: the stances and the hips' height found on `seen` (the contacts
+  // of a dance), the legs of `degrees` (posed in `frames`) planted by them.
   std::vector<double> plant_once(std::span<const double> degrees,
-                                 const std::vector<LegFrame>& frames, std::span<const double> seen,
+                                 const std::vector<LegFrame>& frames, const Contacts& seen,
                                  double fps, const GroundingParameters& parameters) const;
 
   struct Leg {
