@@ -129,6 +129,7 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
       const Vec3 to = rotation::rotate(dancer_rest_[target.dancer_bone], {0.0, 1.0, 0.0});
       const Vec3 across = rotation::rotate(target.rest, {1.0, 0.0, 0.0});
       target.alignment = rotation::between(from, to, across);
+      target.aligned = target.alignment != Quaternion{1.0, 0.0, 0.0, 0.0};
     }
     targets_.push_back(std::move(target));
   }
@@ -190,16 +191,22 @@ void Retargeter::dancer_turns(const double* frame_degrees, Scratch& scratch) con
   for (std::size_t k = 0; k < dancer_rest_.size(); ++k) {
     // L_k = R_k E_k R_k^-1: the bone's rotation about its rest axes, in world
     // space, as the product of turns about the rest-rotated axes.
+    // A product with the identity is skipped: it would return its other
+    // factor exactly, and these products are most of the grounding's posing.
+    const std::size_t first = first_slot_[k], end = first_slot_[k + 1];
     Quaternion turn{1.0, 0.0, 0.0, 0.0};
-    for (std::size_t i = first_slot_[k]; i < first_slot_[k + 1]; ++i) {
+    for (std::size_t i = first; i < end; ++i) {
       const Vec3& u = slots_[i].world_axis;
-      turn =
-          rotation::multiply({cosines[i], sines[i] * u[0], sines[i] * u[1], sines[i] * u[2]}, turn);
+      const Quaternion about{cosines[i], sines[i] * u[0], sines[i] * u[1], sines[i] * u[2]};
+      turn = i == first ? about : rotation::multiply(about, turn);
     }
-    scratch.dancer_world[k] =
-        dancer_parent_[k] < 0
-            ? turn
-            : rotation::multiply(scratch.dancer_world[static_cast<std::size_t>(dancer_parent_[k])],
+    Quaternion& world = scratch.dancer_world[k];
+    if (dancer_parent_[k] < 0)
+      world = turn;
+    else if (first == end)
+      world = scratch.dancer_world[static_cast<std::size_t>(dancer_parent_[k])];
+    else
+      world = rotation::multiply(scratch.dancer_world[static_cast<std::size_t>(dancer_parent_[k])],
                                  turn);
   }
 }
@@ -209,9 +216,11 @@ void Retargeter::world_turns(std::span<const double> frame_degrees, std::span<Qu
   if (frame_degrees.size() != kChannelCount || out.size() != targets_.size())
     throw std::invalid_argument("world_turns: one frame of 34 angles, one turn per bone");
   dancer_turns(frame_degrees.data(), scratch);
-  for (std::size_t t = 0; t < targets_.size(); ++t)
-    out[t] =
-        rotation::multiply(scratch.dancer_world[targets_[t].dancer_bone], targets_[t].alignment);
+  for (std::size_t t = 0; t < targets_.size(); ++t) {
+    const Target& target = targets_[t];
+    const Quaternion& dancer = scratch.dancer_world[target.dancer_bone];
+    out[t] = target.aligned ? rotation::multiply(dancer, target.alignment) : dancer;
+  }
 }
 
 void Retargeter::retarget(std::span<const double> degrees, std::span<double> out) const {

@@ -97,6 +97,7 @@ class Retargeter {
     int ancestor = -1;
     Quaternion rest{};       // target rest orientation
     Quaternion alignment{};  // turns the target's rest direction onto the dancer's
+    bool aligned = false;    // alignment is not the identity (a product with it is skipped)
   };
 
   // D_k of every dancer bone at one frame, into scratch.dancer_world.

@@ -4,13 +4,6 @@
 
 namespace dancevo::motion::rotation {
 
-Mat3 to_matrix(const Quaternion& q) noexcept {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  return {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
-          2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-          2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
-}
-
 Quaternion from_matrix(const Mat3& m) noexcept {
   // Shepperd's method: divide by the largest of the four candidates, which is
   // never small for a rotation matrix, so no branch loses precision.

@@ -31,7 +31,13 @@ inline Vec3 rotate(const Quaternion& q, const Vec3& v) noexcept {
   return {p[1], p[2], p[3]};
 }
 
-Mat3 to_matrix(const Quaternion& q) noexcept;
+// Inline: the grounding turns every bone of every frame into a matrix.
+inline Mat3 to_matrix(const Quaternion& q) noexcept {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
+          2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+          2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
+}
 // `m` must be a proper rotation (orthonormal, det +1).
 Quaternion from_matrix(const Mat3& m) noexcept;
 // The shortest-arc rotation taking unit vector `from` onto unit vector `to`;
