@@ -45,11 +45,6 @@ double angle_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
   return std::atan2(dot(axis, cross(pa, pb)), dot(pa, pb));
 }
 
-// A bone's turn about its rest X by `radians` (its pitch), in world axes.
-Quaternion pitch_turn(const Quaternion& rest, double radians) {
-  return about(rotation::rotate(rest, {1.0, 0.0, 0.0}), radians);
-}
-
 std::size_t channel(const motion::ChannelMap& body, const std::string& name) {
   const auto found = body.channel_index(name);
   if (!found) throw InputError(kSource, "planted feet need the channel \"" + name + "\"");
@@ -121,7 +116,13 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body)
     leg.foot_along = minus(foot.tail, foot.head);
     leg.thigh_length = length(leg.thigh_to_shin);
     leg.shin_length = length(leg.shin_to_foot);
+    leg.foot_direction = scaled(leg.foot_along, 1.0 / length(leg.foot_along));
+    leg.shin_pitch_axis = rotation::rotate(leg.shin_rest, {1.0, 0.0, 0.0});
+    leg.foot_pitch_axis = rotation::rotate(leg.foot_rest, {1.0, 0.0, 0.0});
   }
+  if (!rotation::parse_order(body.rotation_mode, thigh_order_))
+    throw InputError(kSource, "the channel map's rotation mode \"" + body.rotation_mode +
+                                  "\" is not an Euler order");
 }
 
 LegPlanter::LegFrame LegPlanter::leg_frame(const Body::Pose& pose) const {
@@ -184,8 +185,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       const Vec3 ankle = shifted(danced[first].ankle[side], first, 0.0);
       const Vec3 toe = plus(ankle, rotation::rotate(danced[first].foot[side], leg.foot_along));
       const Plant plant{{ankle[0], ankle[1], body_.floor() + ankle[2] - std::min(ankle[2], toe[2])},
-                        rotation::rotate(danced[first].foot[side],
-                                         scaled(leg.foot_along, 1.0 / length(leg.foot_along)))};
+                        rotation::rotate(danced[first].foot[side], leg.foot_direction)};
       const std::size_t end = std::min(frames, last + 1 + ease_out);
       const std::size_t stop = r + 1 < runs.size() ? std::min(end, runs[r + 1].first) : end;
       for (std::size_t f = first; f < stop; ++f) {
@@ -252,35 +252,30 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       // The danced leg with that knee, swung about the hip onto the plant,
       // then twisted about the hip-to-plant line to keep the foot's direction.
       const Quaternion& thigh = danced[f].thigh[side];
-      const Quaternion shin = rotation::multiply(thigh, pitch_turn(leg.shin_rest, knee / kDegrees));
+      const Quaternion knee_turn = about(leg.shin_pitch_axis, knee / kDegrees);
+      const Quaternion shin = rotation::multiply(thigh, knee_turn);
       const Vec3 ankle_now = plus(plus(hip, rotation::rotate(thigh, leg.thigh_to_shin)),
                                   rotation::rotate(shin, leg.shin_to_foot));
       const Vec3 from = minus(ankle_now, hip);
       const Quaternion swing = rotation::between(scaled(from, 1.0 / length(from)), toward,
                                                  rotation::rotate(thigh, {1.0, 0.0, 0.0}));
       const double foot_danced = row[leg.foot_pitch] / kDegrees;
-      const Quaternion foot = rotation::multiply(shin, pitch_turn(leg.foot_rest, foot_danced));
-      const Vec3 swung_foot = rotation::rotate(
-          rotation::multiply(swing, foot), scaled(leg.foot_along, 1.0 / length(leg.foot_along)));
+      const Quaternion foot = rotation::multiply(shin, about(leg.foot_pitch_axis, foot_danced));
+      const Vec3 swung_foot = rotation::rotate(rotation::multiply(swing, foot), leg.foot_direction);
       const Quaternion turn =
           rotation::multiply(about(toward, angle_about(toward, swung_foot, pointing)), swing);
       const Quaternion new_thigh = rotation::multiply(turn, thigh);
-      const Quaternion new_shin =
-          rotation::multiply(new_thigh, pitch_turn(leg.shin_rest, knee / kDegrees));
+      const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
       // The ankle brings the foot's direction back (about the foot's own pitch axis).
-      const Vec3 foot_axis =
-          rotation::rotate(new_shin, rotation::rotate(leg.foot_rest, {1.0, 0.0, 0.0}));
-      const Vec3 foot_rest_direction =
-          rotation::rotate(new_shin, scaled(leg.foot_along, 1.0 / length(leg.foot_along)));
+      const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
+      const Vec3 foot_rest_direction = rotation::rotate(new_shin, leg.foot_direction);
       const double foot_pitch = angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees;
       // The thigh's angles: its turn relative to the hips, in its rest axes, as Euler YXZ.
       const Quaternion local = rotation::multiply(
           rotation::multiply(rotation::conjugate(leg.thigh_rest),
                              rotation::multiply(rotation::conjugate(danced[f].hips), new_thigh)),
           leg.thigh_rest);
-      std::array<std::size_t, 3> order{};
-      rotation::parse_order(map_.rotation_mode, order);
-      const Vec3 euler = rotation::euler_from_matrix(rotation::to_matrix(local), order);
+      const Vec3 euler = rotation::euler_from_matrix(rotation::to_matrix(local), thigh_order_);
       const std::pair<std::size_t, double> solved[] = {{leg.thigh_pitch, euler[0] * kDegrees},
                                                        {leg.thigh_heading, euler[1] * kDegrees},
                                                        {leg.thigh_roll, euler[2] * kDegrees},

@@ -51,10 +51,14 @@ class LegPlanter {
     motion::Quaternion thigh_rest{}, shin_rest{}, foot_rest{};
     Vec3 thigh_to_shin{}, shin_to_foot{}, foot_along{};  // rest offsets, metres
     double thigh_length = 0.0, shin_length = 0.0;
+    // Made once, not per frame: the foot's unit direction at rest, the shin's
+    // and the foot's pitch axes (their rest X) in world axes.
+    Vec3 foot_direction{}, shin_pitch_axis{}, foot_pitch_axis{};
   };
   const motion::ChannelMap& map_;
   Body body_;  // the dancer's rig, its bone ends as the points
   std::array<Leg, 2> legs_;
+  std::array<std::size_t, 3> thigh_order_{};  // the channel map's Euler order (as axes)
 };
 
 }  // namespace dancevo::grounding
