@@ -144,6 +144,7 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
   // Euler order, each axis already turned by the bone's rest.
   for (std::size_t k = 0; k < dancer_rest_.size(); ++k) {
     first_slot_.push_back(slots_.size());
+    first_row_.push_back(rows_.size());
     for (const std::size_t axis : euler_order) {
       const bool used = std::any_of(turning.begin(), turning.end(), [&](const Turning& turn) {
         return turn.bone == k && turn.axis == axis;
@@ -159,6 +160,7 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
     }
   }
   first_slot_.push_back(slots_.size());
+  first_row_.push_back(rows_.size());
   // An ancestor chain must end: a cycle would mean the hierarchy handed over is wrong.
   for (std::size_t t = 0; t < targets_.size(); ++t) {
     int at = targets_[t].ancestor;
@@ -169,26 +171,30 @@ Retargeter::Retargeter(const ChannelMap& body, const BoneMap& map,
   }
 }
 
-void Retargeter::dancer_turns(const double* frame_degrees, Scratch& scratch) const {
-  const std::size_t slots = slots_.size();
-  scratch.half_angles.assign(slots, 0.0);
+void Retargeter::dancer_turns(const double* frame_degrees, Scratch& scratch,
+                              std::size_t from_bone) const {
+  const std::size_t slots = slots_.size(), from_slot = first_slot_[from_bone];
+  scratch.half_angles.resize(slots);
   scratch.sines.resize(slots);
   scratch.cosines.resize(slots);
   scratch.dancer_world.resize(dancer_rest_.size());
   double* const half = scratch.half_angles.data();
-  for (const Row& r : rows_)
-    half[r.slot] += 0.5 * r.sign *
-                    std::clamp(frame_degrees[r.channel], r.min_degrees, r.max_degrees) *
-                    kRadiansPerDegree;
+  std::fill(half + from_slot, half + slots, 0.0);
+  // The rows of the slots from from_slot on are the rows from first_row_[from_bone] on.
+  for (auto r = rows_.begin() + static_cast<std::ptrdiff_t>(first_row_[from_bone]);
+       r != rows_.end(); ++r)
+    half[r->slot] += 0.5 * r->sign *
+                     std::clamp(frame_degrees[r->channel], r->min_degrees, r->max_degrees) *
+                     kRadiansPerDegree;
   // Branch-free sines the compiler vectorises: std::sin and std::cos of every
   // slot would cost more than all the quaternion products below.
   double* const sines = scratch.sines.data();
   double* const cosines = scratch.cosines.data();
-  for (std::size_t i = 0; i < slots; ++i) {
+  for (std::size_t i = from_slot; i < slots; ++i) {
     sines[i] = detail::vectorizable_sine(half[i]);
     cosines[i] = detail::vectorizable_sine(half[i] + 0.5 * std::numbers::pi);
   }
-  for (std::size_t k = 0; k < dancer_rest_.size(); ++k) {
+  for (std::size_t k = from_bone; k < dancer_rest_.size(); ++k) {
     // L_k = R_k E_k R_k^-1: the bone's rotation about its rest axes, in world
     // space, as the product of turns about the rest-rotated axes.
     // A product with the identity is skipped: it would return its other
@@ -216,11 +222,32 @@ void Retargeter::world_turns(std::span<const double> frame_degrees, std::span<Qu
   if (frame_degrees.size() != kChannelCount || out.size() != targets_.size())
     throw std::invalid_argument("world_turns: one frame of 34 angles, one turn per bone");
   dancer_turns(frame_degrees.data(), scratch);
+  target_turns(scratch, out);
+}
+
+void Retargeter::world_turns_from(std::span<const double> frame_degrees, std::size_t from_bone,
+                                  std::span<const Quaternion> dancer_world,
+                                  std::span<Quaternion> out, Scratch& scratch) const {
+  if (frame_degrees.size() != kChannelCount || out.size() != targets_.size() ||
+      dancer_world.size() != dancer_rest_.size() || from_bone > dancer_rest_.size())
+    throw std::invalid_argument(
+        "world_turns_from: one frame of 34 angles, a turn per dancer bone and per bone");
+  scratch.dancer_world.assign(dancer_world.begin(), dancer_world.end());
+  dancer_turns(frame_degrees.data(), scratch, from_bone);
+  target_turns(scratch, out);
+}
+
+void Retargeter::target_turns(const Scratch& scratch, std::span<Quaternion> out) const {
   for (std::size_t t = 0; t < targets_.size(); ++t) {
     const Target& target = targets_[t];
     const Quaternion& dancer = scratch.dancer_world[target.dancer_bone];
     out[t] = target.aligned ? rotation::multiply(dancer, target.alignment) : dancer;
   }
+}
+
+bool Retargeter::turns_dancer_like(const Retargeter& other) const noexcept {
+  return dancer_parent_ == other.dancer_parent_ && slots_ == other.slots_ &&
+         first_slot_ == other.first_slot_ && first_row_ == other.first_row_ && rows_ == other.rows_;
 }
 
 void Retargeter::retarget(std::span<const double> degrees, std::span<double> out) const {

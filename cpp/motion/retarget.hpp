@@ -73,6 +73,22 @@ class Retargeter {
   void world_turns(std::span<const double> frame_degrees, std::span<Quaternion> out,
                    Scratch& scratch) const;
 
+  // world_turns for a frame that differs from one turned before only in the
+  // channels of the dancer bones from `from_bone` on (the channel map's order,
+  // parents first): `dancer_world` holds that frame's turn D_k of every dancer
+  // bone (what world_turns leaves in scratch.dancer_world), and only the bones
+  // from `from_bone` on are turned again. The grounding re-poses the legs alone
+  // this way, the upper body being as danced.
+  void world_turns_from(std::span<const double> frame_degrees, std::size_t from_bone,
+                        std::span<const Quaternion> dancer_world, std::span<Quaternion> out,
+                        Scratch& scratch) const;
+
+  // The number of the dancer's bones (D_k per frame), and whether `other`
+  // turns them the same way (the same channels, axes, signs and limits), so
+  // that it can be handed this one's D_k.
+  std::size_t dancer_bone_count() const noexcept { return dancer_rest_.size(); }
+  bool turns_dancer_like(const Retargeter& other) const noexcept;
+
   // Index of each bone's nearest mapped ancestor (as given), or -1.
   int ancestor(std::size_t bone) const noexcept { return targets_[bone].ancestor; }
 
@@ -84,6 +100,7 @@ class Retargeter {
     double sign = 1.0;
     double min_degrees = 0.0;
     double max_degrees = 0.0;
+    friend bool operator==(const Row&, const Row&) = default;
   };
   // One turning axis of a dancer bone, rotated into the world by the bone's
   // rest: R E R^-1, for E the Euler rotation about X, Y, Z in the channel
@@ -91,6 +108,7 @@ class Retargeter {
   struct Slot {
     std::size_t dancer_bone = 0;
     std::array<double, 3> world_axis{};
+    friend bool operator==(const Slot&, const Slot&) = default;
   };
   struct Target {
     std::size_t dancer_bone = 0;
@@ -100,13 +118,16 @@ class Retargeter {
     bool aligned = false;    // alignment is not the identity (a product with it is skipped)
   };
 
-  // D_k of every dancer bone at one frame, into scratch.dancer_world.
-  void dancer_turns(const double* frame_degrees, Scratch& scratch) const;
+  // D_k of the dancer bones from `from_bone` on at one frame, into
+  // scratch.dancer_world (whose other entries must hold that frame's already).
+  void dancer_turns(const double* frame_degrees, Scratch& scratch, std::size_t from_bone = 0) const;
+  void target_turns(const Scratch& scratch, std::span<Quaternion> out) const;
 
   std::vector<Quaternion> dancer_rest_;
   std::vector<int> dancer_parent_;
   std::vector<Slot> slots_;              // dancer bone after dancer bone, each in the Euler order
   std::vector<std::size_t> first_slot_;  // per dancer bone, then the end
+  std::vector<std::size_t> first_row_;   // the same for rows (in slot order), then the end
   std::vector<Row> rows_;  // every channel the map turns a target with, and those of free
                            // dancer bones (no target), which still turn the bones below them
   std::vector<Target> targets_;
