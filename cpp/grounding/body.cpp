@@ -274,6 +274,23 @@ void Body::pose(const double* frame_degrees, Pose& pose) const {
   pose.heads.resize(carriers_.size());
   retargeter_.world_turns(std::span<const double>(frame_degrees, motion::kChannelCount),
                           std::span<Quaternion>(pose.turns.data(), driven), pose.scratch);
+  place(pose);
+}
+
+void Body::pose_from(const double* frame_degrees, std::size_t from_bone,
+                     std::span<const motion::Quaternion> dancer_turns, Pose& pose) const {
+  const std::size_t driven = carriers_.size() - 1;
+  pose.turns.resize(carriers_.size());
+  pose.matrices.resize(carriers_.size());
+  pose.heads.resize(carriers_.size());
+  retargeter_.world_turns_from(std::span<const double>(frame_degrees, motion::kChannelCount),
+                               from_bone, dancer_turns,
+                               std::span<Quaternion>(pose.turns.data(), driven), pose.scratch);
+  place(pose);
+}
+
+void Body::place(Pose& pose) const {
+  const std::size_t driven = carriers_.size() - 1;
   pose.turns[driven] = {1.0, 0.0, 0.0, 0.0};
   for (std::size_t c = 0; c < carriers_.size(); ++c)
     pose.matrices[c] = rotation::to_matrix(pose.turns[c]);

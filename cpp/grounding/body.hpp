@@ -50,6 +50,18 @@ class Body {
     motion::Retargeter::Scratch scratch;
   };
   void pose(const double* frame_degrees, Pose& pose) const;
+  // The same for a frame that differs from one posed before only in the
+  // channels of the dancer bones from `from_bone` on: `dancer_turns` are that
+  // pose's turns of the dancer's own bones (its scratch.dancer_world), and only
+  // the bones from `from_bone` on are turned again (the legs, for planted feet).
+  void pose_from(const double* frame_degrees, std::size_t from_bone,
+                 std::span<const motion::Quaternion> dancer_turns, Pose& pose) const;
+  // How many turns of the dancer's own bones a pose holds, and whether
+  // `other` turns them the same way (so that it can pose from this one's).
+  std::size_t dancer_bone_count() const noexcept { return retargeter_.dancer_bone_count(); }
+  bool turns_dancer_like(const Body& other) const noexcept {
+    return retargeter_.turns_dancer_like(other.retargeter_);
+  }
 
   // The point groups: points of one part carried by one bone, as offsets from
   // the carrier's rest head, with a sphere around them (for pruning).
@@ -85,6 +97,9 @@ class Body {
     Vec3 rest_head{};
     Vec3 from_parent{};  // rest_head minus the parent's
   };
+
+  // The carriers' matrices and heads from their turns.
+  void place(Pose& pose) const;
 
   motion::Retargeter retargeter_;
   std::vector<Carrier> carriers_;   // the map's target bones, then one still carrier

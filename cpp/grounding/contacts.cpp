@@ -46,7 +46,15 @@ std::array<double, 2> place(const Body::Group& group, const Body::Pose& pose, st
 Contacts find_contacts(const Body& body, std::span<const double> degrees,
                        const GroundingParameters& parameters, bool shifts,
                        const PoseVisitor& visit) {
-  const std::size_t frames = degrees.size() / motion::kChannelCount;
+  const auto make = [&](std::size_t f, Body::Pose& pose) {
+    body.pose(degrees.data() + f * motion::kChannelCount, pose);
+    if (visit) visit(f, pose);
+  };
+  return find_contacts(body, degrees.size() / motion::kChannelCount, make, parameters, shifts);
+}
+
+Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& make,
+                       const GroundingParameters& parameters, bool shifts) {
   Contacts contacts;
   contacts.frames = frames;
   contacts.lowest.resize(frames);
@@ -64,8 +72,7 @@ Contacts find_contacts(const Body& body, std::span<const double> degrees,
   const double patch = parameters.patch_height;
 
   for (std::size_t f = 0; f < frames; ++f) {
-    body.pose(degrees.data() + f * motion::kChannelCount, now);
-    if (visit) visit(f, now);
+    make(f, now);
     std::array<double, 3> lowest{kInfinity, kInfinity, kInfinity};
     double best = kInfinity;
     for (std::size_t g = 0; g < groups.size(); ++g) {

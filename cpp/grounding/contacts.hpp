@@ -34,6 +34,8 @@ struct Contacts {
 
 // Called with every frame's pose, in frame order.
 using PoseVisitor = std::function<void(std::size_t frame, const Body::Pose& pose)>;
+// Makes frame `frame`'s pose (frames in order).
+using PoseMaker = std::function<void(std::size_t frame, Body::Pose& pose)>;
 
 // degrees: frames x 34 (the dancer's pose-bone angles, row-major). Without
 // `shifts` the patches' moves are left at 0 (they cost most of the time, and
@@ -44,5 +46,9 @@ using PoseVisitor = std::function<void(std::size_t frame, const Body::Pose& pose
 Contacts find_contacts(const Body& body, std::span<const double> degrees,
                        const GroundingParameters& parameters, bool shifts = true,
                        const PoseVisitor& visit = {});
+// The same for `frames` poses made by `make` (for a dance posed in part from
+// another's turns, Body::pose_from).
+Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& make,
+                       const GroundingParameters& parameters, bool shifts = true);
 
 }  // namespace dancevo::grounding

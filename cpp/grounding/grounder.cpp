@@ -54,11 +54,13 @@ Grounder::Grounder(const motion::ChannelMap& body, const motion::BoneMap& map,
 
 RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   const std::size_t frames = checked_frames(danced, fps);
-  std::vector<double> planted;
+  LegPlanter::Planted planted;
   if (parameters_.plant_feet) planted = planter_.plant(danced, fps, parameters_);
   std::span<const double> degrees =
-      parameters_.plant_feet ? std::span<const double>(planted) : danced;
-  const Contacts contacts = find_contacts(body_, degrees, parameters_, !parameters_.plant_feet);
+      parameters_.plant_feet ? std::span<const double>(planted.degrees) : danced;
+  const Contacts contacts = parameters_.plant_feet
+                                ? planter_.contacts(body_, degrees, planted, parameters_, false)
+                                : find_contacts(body_, degrees, parameters_, true);
   const Support support = find_support(contacts, fps, parameters_);
 
   // Up and down: the lowest point on the floor, the velocity never jumping.

@@ -120,6 +120,11 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body)
     leg.shin_pitch_axis = rotation::rotate(leg.shin_rest, {1.0, 0.0, 0.0});
     leg.foot_pitch_axis = rotation::rotate(leg.foot_rest, {1.0, 0.0, 0.0});
   }
+  legs_from_ = body.bones.size();
+  for (const Leg& leg : legs_)
+    for (const std::size_t c :
+         {leg.thigh_pitch, leg.thigh_heading, leg.thigh_roll, leg.shin_pitch, leg.foot_pitch})
+      legs_from_ = std::min(legs_from_, *body.bone_index(body.channels[c].bone));
   if (!rotation::parse_order(body.rotation_mode, thigh_order_))
     throw InputError(kSource, "the channel map's rotation mode \"" + body.rotation_mode +
                                   "\" is not an Euler order");
@@ -137,17 +142,38 @@ LegPlanter::LegFrame LegPlanter::leg_frame(const Body::Pose& pose) const {
   return frame;
 }
 
-std::vector<double> LegPlanter::plant(std::span<const double> degrees, double fps,
+LegPlanter::Planted LegPlanter::plant(std::span<const double> degrees, double fps,
                                       const GroundingParameters& p) const {
-  // The danced dance is posed once: its contacts and the legs the solve reads.
-  std::vector<LegFrame> danced(degrees.size() / motion::kChannelCount);
+  // The danced dance is posed once: its contacts, the legs the solve reads and
+  // the turns of the bones the planting leaves alone.
+  const std::size_t frames = degrees.size() / motion::kChannelCount;
+  const std::size_t bones = body_.dancer_bone_count();
+  Planted planted;
+  planted.danced_turns.resize(frames * bones);
+  std::vector<LegFrame> danced(frames);
   const Contacts seen =
-      find_contacts(body_, degrees, p, false,
-                    [&](std::size_t f, const Body::Pose& pose) { danced[f] = leg_frame(pose); });
+      find_contacts(body_, degrees, p, false, [&](std::size_t f, const Body::Pose& pose) {
+        danced[f] = leg_frame(pose);
+        std::copy(pose.scratch.dancer_world.begin(), pose.scratch.dancer_world.end(),
+                  planted.danced_turns.begin() + static_cast<std::ptrdiff_t>(f * bones));
+      });
   // Twice: the second pass finds the stances on the first's planted dance,
   // where the feet that are held no longer dance under the floor.
   const std::vector<double> first = plant_once(degrees, danced, seen, fps, p);
-  return plant_once(degrees, danced, find_contacts(body_, first, p, false), fps, p);
+  planted.degrees = plant_once(degrees, danced, contacts(body_, first, planted, p, false), fps, p);
+  return planted;
+}
+
+Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
+                              const Planted& planted, const GroundingParameters& p,
+                              bool shifts) const {
+  if (!body.turns_dancer_like(body_)) return find_contacts(body, degrees, p, shifts);
+  const std::size_t bones = body_.dancer_bone_count();
+  const auto make = [&](std::size_t f, Body::Pose& pose) {
+    body.pose_from(degrees.data() + f * motion::kChannelCount, legs_from_,
+                   std::span(planted.danced_turns).subspan(f * bones, bones), pose);
+  };
+  return find_contacts(body, degrees.size() / motion::kChannelCount, make, p, shifts);
 }
 
 std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,

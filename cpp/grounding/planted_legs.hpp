@@ -23,11 +23,25 @@ class LegPlanter {
   // and roll).
   explicit LegPlanter(const motion::ChannelMap& body);
 
+  struct Planted {
+    std::vector<double> degrees;  // frames x 34, the legs planted
+    // The danced turns of the dancer's own bones (frames x bones, what a
+    // pose's scratch.dancer_world holds): the planted dance differs from the
+    // danced one only in the legs, so it is posed from these (contacts()).
+    std::vector<motion::Quaternion> danced_turns;
+  };
   // degrees: frames x 34 at `fps`; returns the dance with the legs planted,
   // for hips that stay above their spot across the floor (only their height
   // moves).
-  std::vector<double> plant(std::span<const double> degrees, double fps,
-                            const GroundingParameters& parameters) const;
+  Planted plant(std::span<const double> degrees, double fps,
+                const GroundingParameters& parameters) const;
+
+  // find_contacts(body, degrees, ...) of a dance that differs from the danced
+  // one of `planted` only in the legs' channels: only the legs are posed
+  // again, when `body` turns the dancer's bones like the planter's own body
+  // (the dancers' body mesh does); else every bone is.
+  Contacts contacts(const Body& body, std::span<const double> degrees, const Planted& planted,
+                    const GroundingParameters& parameters, bool shifts) const;
 
  private:
   // What the planting reads of the danced pose, posed once per frame.
@@ -59,6 +73,9 @@ class LegPlanter {
   Body body_;  // the dancer's rig, its bone ends as the points
   std::array<Leg, 2> legs_;
   std::array<std::size_t, 3> thigh_order_{};  // the channel map's Euler order (as axes)
+  // The first dancer bone whose turn the planting changes (the bones are
+  // listed parents first, so the legs' bones and all below them come after).
+  std::size_t legs_from_ = 0;
 };
 
 }  // namespace dancevo::grounding
