@@ -9,8 +9,21 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+// The least of n values, with four running minima so that the loop does not
+// wait on one (a minimum is the same in any order).
+double least_of(const double* z, std::size_t n) {
+  std::array<double, 4> low{kInfinity, kInfinity, kInfinity, kInfinity};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (std::size_t k = 0; k < 4; ++k) low[k] = std::min(low[k], z[i + k]);
+  for (; i < n; ++i) low[0] = std::min(low[0], z[i]);
+  return std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
+}
+
 // Heights of a group's points at a pose (3 multiply-adds each: only the
-// bottom row of the carrier's turn matters), and their minimum.
+// bottom row of the carrier's turn matters), and their minimum. The heights
+// first, then the minimum: the first loop vectorises, a minimum inside it
+// would not.
 double group_heights(const Body::Group& group, const Body::Pose& pose, double* z) {
   const auto& m = pose.matrices[group.carrier];
   const double base = pose.heads[group.carrier][2], mx = m[6], my = m[7], mz = m[8];
@@ -18,12 +31,8 @@ double group_heights(const Body::Group& group, const Body::Pose& pose, double* z
   const double* gy = group.y.data();
   const double* gz = group.z.data();
   const std::size_t n = group.x.size();
-  double lowest = kInfinity;
-  for (std::size_t i = 0; i < n; ++i) {
-    z[i] = base + mx * gx[i] + my * gy[i] + mz * gz[i];
-    lowest = std::min(lowest, z[i]);
-  }
-  return lowest;
+  for (std::size_t i = 0; i < n; ++i) z[i] = base + mx * gx[i] + my * gy[i] + mz * gz[i];
+  return least_of(z, n);
 }
 
 // The lowest the group's sphere reaches at a pose.

@@ -75,7 +75,10 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
 
   RootPath path;
   path.frames = frames;
-  path.degrees.assign(degrees.begin(), degrees.end());
+  if (parameters_.plant_feet)
+    path.degrees = std::move(planted.degrees);  // `degrees` is not read after this
+  else
+    path.degrees.assign(danced.begin(), danced.end());
   path.location.resize(3 * frames);
   path.translation.resize(3 * frames);
   path.support.assign(support.part.begin(), support.part.end());
