@@ -9,6 +9,7 @@ target_compile_definitions(motion_tests PRIVATE
 # Bone maps and retargeting onto other rigs: suites BoneMap* and Retarget*.
 dancevo_test(bake_tests
   LIBRARIES dancevo_motion dancevo_common nlohmann_json::nlohmann_json
-  SOURCES bone_map_test.cpp bone_map_root_test.cpp retarget_rest_test.cpp retarget_map_test.cpp retarget_keys_test.cpp)
+  SOURCES bone_map_test.cpp bone_map_root_test.cpp retarget_rest_test.cpp retarget_map_test.cpp retarget_keys_test.cpp
+    retarget_turns_from_test.cpp)
 target_compile_definitions(bake_tests PRIVATE
   DANCEVO_MOTION_SOURCE="${PROJECT_SOURCE_DIR}/cpp/motion")
