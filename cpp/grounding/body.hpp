@@ -52,8 +52,9 @@ class Body {
   void pose(const double* frame_degrees, Pose& pose) const;
   // The same for a frame that differs from one posed before only in the
   // channels of the dancer bones from `from_bone` on: `dancer_turns` are that
-  // pose's turns of the dancer's own bones (its scratch.dancer_world), and only
-  // the bones from `from_bone` on are turned again (the legs, for planted feet).
+  // pose's turns of the dancer's own bones before `from_bone` (the start of its
+  // scratch.dancer_world), and only the bones from `from_bone` on are turned
+  // again (the legs, for planted feet).
   void pose_from(const double* frame_degrees, std::size_t from_bone,
                  std::span<const motion::Quaternion> dancer_turns, Pose& pose) const;
   // How many turns of the dancer's own bones a pose holds, and whether

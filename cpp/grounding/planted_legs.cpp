@@ -147,15 +147,15 @@ LegPlanter::Planted LegPlanter::plant(std::span<const double> degrees, double fp
   // The danced dance is posed once: its contacts, the legs the solve reads and
   // the turns of the bones the planting leaves alone.
   const std::size_t frames = degrees.size() / motion::kChannelCount;
-  const std::size_t bones = body_.dancer_bone_count();
+  const std::size_t bones = legs_from_;  // the turns the planting leaves alone
   Planted planted;
   planted.danced_turns.resize(frames * bones);
   std::vector<LegFrame> danced(frames);
   const Contacts seen =
       find_contacts(body_, degrees, p, false, [&](std::size_t f, const Body::Pose& pose) {
         danced[f] = leg_frame(pose);
-        std::copy(pose.scratch.dancer_world.begin(), pose.scratch.dancer_world.end(),
-                  planted.danced_turns.begin() + static_cast<std::ptrdiff_t>(f * bones));
+        std::copy_n(pose.scratch.dancer_world.begin(), bones,
+                    planted.danced_turns.begin() + static_cast<std::ptrdiff_t>(f * bones));
       });
   // Twice: the second pass finds the stances on the first's planted dance,
   // where the feet that are held no longer dance under the floor.
@@ -168,7 +168,7 @@ Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
                               const Planted& planted, const GroundingParameters& p,
                               bool shifts) const {
   if (!body.turns_dancer_like(body_)) return find_contacts(body, degrees, p, shifts);
-  const std::size_t bones = body_.dancer_bone_count();
+  const std::size_t bones = legs_from_;
   const auto make = [&](std::size_t f, Body::Pose& pose) {
     body.pose_from(degrees.data() + f * motion::kChannelCount, legs_from_,
                    std::span(planted.danced_turns).subspan(f * bones, bones), pose);

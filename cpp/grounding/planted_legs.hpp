@@ -25,9 +25,10 @@ class LegPlanter {
 
   struct Planted {
     std::vector<double> degrees;  // frames x 34, the legs planted
-    // The danced turns of the dancer's own bones (frames x bones, what a
-    // pose's scratch.dancer_world holds): the planted dance differs from the
-    // danced one only in the legs, so it is posed from these (contacts()).
+    // The danced turns of the dancer's own bones before the legs (frames x
+    // those bones, the start of a pose's scratch.dancer_world): the planted
+    // dance differs from the danced one only in the legs, so it is posed from
+    // these (contacts()).
     std::vector<motion::Quaternion> danced_turns;
   };
   // degrees: frames x 34 at `fps`; returns the dance with the legs planted,

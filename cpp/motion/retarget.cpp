@@ -229,9 +229,10 @@ void Retargeter::world_turns_from(std::span<const double> frame_degrees, std::si
                                   std::span<const Quaternion> dancer_world,
                                   std::span<Quaternion> out, Scratch& scratch) const {
   if (frame_degrees.size() != kChannelCount || out.size() != targets_.size() ||
-      dancer_world.size() != dancer_rest_.size() || from_bone > dancer_rest_.size())
+      from_bone > dancer_rest_.size() || dancer_world.size() != from_bone)
     throw std::invalid_argument(
-        "world_turns_from: one frame of 34 angles, a turn per dancer bone and per bone");
+        "world_turns_from: one frame of 34 angles, a turn per dancer bone before from_bone and "
+        "per bone");
   scratch.dancer_world.assign(dancer_world.begin(), dancer_world.end());
   dancer_turns(frame_degrees.data(), scratch, from_bone);
   target_turns(scratch, out);

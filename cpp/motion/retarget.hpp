@@ -75,10 +75,10 @@ class Retargeter {
 
   // world_turns for a frame that differs from one turned before only in the
   // channels of the dancer bones from `from_bone` on (the channel map's order,
-  // parents first): `dancer_world` holds that frame's turn D_k of every dancer
-  // bone (what world_turns leaves in scratch.dancer_world), and only the bones
-  // from `from_bone` on are turned again. The grounding re-poses the legs alone
-  // this way, the upper body being as danced.
+  // parents first): `dancer_world` holds that frame's turns D_k of the dancer
+  // bones before `from_bone` (the start of what world_turns leaves in
+  // scratch.dancer_world), and only the bones from `from_bone` on are turned again. The grounding
+  // re-poses the legs alone this way, the upper body being as danced.
   void world_turns_from(std::span<const double> frame_degrees, std::size_t from_bone,
                         std::span<const Quaternion> dancer_world, std::span<Quaternion> out,
                         Scratch& scratch) const;

@@ -50,12 +50,13 @@ TEST(RetargetTurnsFrom, TurnsAsTheWholeFrameWhenOnlyTheLaterBonesDiffer) {
         ASSERT_EQ(dancer.size(), retargeter.dancer_bone_count());
         retargeter.world_turns(changed, whole, scratch);
         Retargeter::Scratch fresh;
-        retargeter.world_turns_from(changed, from, dancer, again, fresh);
+        const auto before = std::span(dancer).first(from);
+        retargeter.world_turns_from(changed, from, before, again, fresh);
         for (std::size_t t = 0; t < whole.size(); ++t)
           for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(again[t][i], whole[t][i]) << t;
         // The handed-in turns are used for the bones before `from`: wrong ones show.
         if (from > 0) {
-          std::vector<Quaternion> wrong = dancer;
+          std::vector<Quaternion> wrong(before.begin(), before.end());
           wrong[0] = {0.0, 1.0, 0.0, 0.0};
           retargeter.world_turns_from(changed, from, wrong, again, fresh);
           EXPECT_NE(again[0], whole[0]);
@@ -84,18 +85,23 @@ TEST(RetargetTurnsFrom, WrongSizesAreRefused) {
   const Retargeter retargeter(body(), dancer_map(), own.given, "test");
   const std::vector<double> frame(kChannelCount, 0.0);
   const std::vector<Quaternion> dancer(retargeter.dancer_bone_count(), {1, 0, 0, 0});
+  const auto none = std::span(dancer).first(0);
   std::vector<Quaternion> out(retargeter.bone_count());
   Retargeter::Scratch scratch;
   const std::vector<double> short_frame(kChannelCount - 1, 0.0);
-  EXPECT_THROW(retargeter.world_turns_from(short_frame, 0, dancer, out, scratch),
+  EXPECT_THROW(retargeter.world_turns_from(short_frame, 0, none, out, scratch),
                std::invalid_argument);
-  EXPECT_THROW(retargeter.world_turns_from(frame, 0, std::span(dancer).first(3), out, scratch),
+  // The turns handed in are those of the bones before from_bone, no more, no fewer.
+  EXPECT_THROW(retargeter.world_turns_from(frame, 2, std::span(dancer).first(3), out, scratch),
                std::invalid_argument);
+  EXPECT_THROW(retargeter.world_turns_from(frame, 0, dancer, out, scratch), std::invalid_argument);
   EXPECT_THROW(retargeter.world_turns_from(frame, dancer.size() + 1, dancer, out, scratch),
                std::invalid_argument);
   std::vector<Quaternion> short_out(retargeter.bone_count() - 1);
-  EXPECT_THROW(retargeter.world_turns_from(frame, 0, dancer, short_out, scratch),
+  EXPECT_THROW(retargeter.world_turns_from(frame, 0, none, short_out, scratch),
                std::invalid_argument);
+  EXPECT_NO_THROW(retargeter.world_turns_from(frame, 0, none, out, scratch));
+  EXPECT_NO_THROW(retargeter.world_turns_from(frame, dancer.size(), dancer, out, scratch));
 }
 
 }  // namespace
