@@ -68,7 +68,8 @@ Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& ma
   contacts.frames = frames;
   contacts.lowest.resize(frames);
   for (auto& part : contacts.part_lowest) part.resize(frames);
-  for (auto& shift : contacts.shift) shift.assign(2 * frames, 0.0);
+  if (shifts)
+    for (auto& shift : contacts.shift) shift.assign(2 * frames, 0.0);
   const int root_parent = body.root_parent_carrier();
   if (root_parent >= 0) contacts.root_parent_turn.resize(4 * frames);
 

@@ -25,7 +25,7 @@ struct Contacts {
   // Per frame and part, x then y: how far the part's contact patch (its
   // points within patch_height of its lowest, weighted toward the lowest)
   // moved since the previous frame, in metres; 0 at frame 0 and for a part
-  // not in contact.
+  // not in contact. Empty when the moves were not asked for (no shifts).
   std::array<std::vector<double>, 3> shift;
   // Per frame, the turn (w, x, y, z) of the bone the root's location axes
   // hang from (Body::root_parent_carrier); empty when there is none.
@@ -38,7 +38,7 @@ using PoseVisitor = std::function<void(std::size_t frame, const Body::Pose& pose
 using PoseMaker = std::function<void(std::size_t frame, Body::Pose& pose)>;
 
 // degrees: frames x 34 (the dancer's pose-bone angles, row-major). Without
-// `shifts` the patches' moves are left at 0 (they cost most of the time, and
+// `shifts` the patches' moves are left out (they cost most of the time, and
 // only a root that follows the supporting foot needs them). `visit`, when
 // given, sees each pose made: posing is most of the cost, so a caller that
 // reads the same poses for something else does it here instead of posing the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 
@@ -194,14 +195,16 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   };
 
   // Every foot's plants (where it came down, its lowest end on the floor, its
-  // direction kept) and how firmly it is held at each frame.
+  // direction kept), one per stance, and at each frame how firmly it is held
+  // and by which plant (read only where it is held at all).
   struct Plant {
     Vec3 ankle{}, pointing{};
   };
   std::array<std::vector<double>, 2> weight{std::vector<double>(frames, 0.0),
                                             std::vector<double>(frames, 0.0)};
-  std::array<std::vector<Plant>, 2> plant_of{std::vector<Plant>(frames),
-                                             std::vector<Plant>(frames)};
+  std::array<std::vector<Plant>, 2> plants;
+  std::array<std::vector<std::uint32_t>, 2> plant_at{std::vector<std::uint32_t>(frames, 0),
+                                                     std::vector<std::uint32_t>(frames, 0)};
   for (std::size_t side = 0; side < 2; ++side) {
     const Leg& leg = legs_[side];
     const auto runs =
@@ -210,8 +213,9 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       const auto [first, last] = runs[r];
       const Vec3 ankle = shifted(danced[first].ankle[side], first, 0.0);
       const Vec3 toe = plus(ankle, rotation::rotate(danced[first].foot[side], leg.foot_along));
-      const Plant plant{{ankle[0], ankle[1], body_.floor() + ankle[2] - std::min(ankle[2], toe[2])},
-                        rotation::rotate(danced[first].foot[side], leg.foot_direction)};
+      plants[side].push_back(
+          {{ankle[0], ankle[1], body_.floor() + ankle[2] - std::min(ankle[2], toe[2])},
+           rotation::rotate(danced[first].foot[side], leg.foot_direction)});
       const std::size_t end = std::min(frames, last + 1 + ease_out);
       const std::size_t stop = r + 1 < runs.size() ? std::min(end, runs[r + 1].first) : end;
       for (std::size_t f = first; f < stop; ++f) {
@@ -223,7 +227,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
         weight[side][f] =
             f <= last ? in
                       : 1.0 - static_cast<double>(f - last) / static_cast<double>(ease_out + 1);
-        plant_of[side][f] = plant;
+        plant_at[side][f] = static_cast<std::uint32_t>(r);
       }
     }
   }
@@ -242,7 +246,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       const Leg& leg = legs_[side];
       if (weight[side][f] >= 0.5) {
         const Vec3 hip = shifted(danced[f].hip[side], f, 0.0);
-        const Vec3& ankle = plant_of[side][f].ankle;
+        const Vec3& ankle = plants[side][plant_at[side][f]].ankle;
         const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
         const double sideways = std::hypot(ankle[0] - hip[0], ankle[1] - hip[1]);
         highest =
@@ -260,8 +264,9 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     const Leg& leg = legs_[side];
     for (std::size_t f = 0; f < frames; ++f) {
       if (weight[side][f] <= 0.0) continue;
-      const Vec3& planted = plant_of[side][f].ankle;
-      const Vec3& pointing = plant_of[side][f].pointing;
+      const Plant& plant = plants[side][plant_at[side][f]];
+      const Vec3& planted = plant.ankle;
+      const Vec3& pointing = plant.pointing;
       const double* row = degrees.data() + f * motion::kChannelCount;
       const Vec3 hip = shifted(danced[f].hip[side], f, height[f]);
       const Vec3 reach = minus(planted, hip);

@@ -73,7 +73,7 @@ Support find_support(const Contacts& contacts, double fps, const GroundingParame
       weight[part] = from[part] + (to - from[part]) * progress;
     }
     support.part[f] = next;
-    if (f == 0) continue;
+    if (f == 0 || contacts.shift[0].empty()) continue;  // no moves: wanted_move stays 0
     for (std::size_t d = 0; d < 2; ++d) {
       double move = 0.0;
       for (std::size_t part = 0; part < 3; ++part)
