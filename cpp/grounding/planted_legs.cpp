@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 
@@ -43,11 +44,6 @@ double angle_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
   const Vec3 pa = minus(a, scaled(axis, dot(a, axis))), pb = minus(b, scaled(axis, dot(b, axis)));
   if (length(pa) < 1e-9 || length(pb) < 1e-9) return 0.0;
   return std::atan2(dot(axis, cross(pa, pb)), dot(pa, pb));
-}
-
-// A bone's turn about its rest X by `radians` (its pitch), in world axes.
-Quaternion pitch_turn(const Quaternion& rest, double radians) {
-  return about(rotation::rotate(rest, {1.0, 0.0, 0.0}), radians);
 }
 
 std::size_t channel(const motion::ChannelMap& body, const std::string& name) {
@@ -121,41 +117,71 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body)
     leg.foot_along = minus(foot.tail, foot.head);
     leg.thigh_length = length(leg.thigh_to_shin);
     leg.shin_length = length(leg.shin_to_foot);
+    leg.foot_direction = scaled(leg.foot_along, 1.0 / length(leg.foot_along));
+    leg.shin_pitch_axis = rotation::rotate(leg.shin_rest, {1.0, 0.0, 0.0});
+    leg.foot_pitch_axis = rotation::rotate(leg.foot_rest, {1.0, 0.0, 0.0});
   }
+  legs_from_ = body.bones.size();
+  for (const Leg& leg : legs_)
+    for (const std::size_t c :
+         {leg.thigh_pitch, leg.thigh_heading, leg.thigh_roll, leg.shin_pitch, leg.foot_pitch})
+      legs_from_ = std::min(legs_from_, *body.bone_index(body.channels[c].bone));
+  if (!rotation::parse_order(body.rotation_mode, thigh_order_))
+    throw InputError(kSource, "the channel map's rotation mode \"" + body.rotation_mode +
+                                  "\" is not an Euler order");
 }
 
-std::vector<LegPlanter::LegFrame> LegPlanter::leg_frames(std::span<const double> degrees) const {
-  std::vector<LegFrame> frames(degrees.size() / motion::kChannelCount);
-  Body::Pose pose;
-  for (std::size_t f = 0; f < frames.size(); ++f) {
-    body_.pose(degrees.data() + f * motion::kChannelCount, pose);
-    LegFrame& frame = frames[f];
-    frame.hips = pose.turns[legs_[0].hips];
-    for (std::size_t side = 0; side < 2; ++side) {
-      frame.thigh[side] = pose.turns[legs_[side].thigh];
-      frame.foot[side] = pose.turns[legs_[side].foot];
-      frame.hip[side] = pose.heads[legs_[side].thigh];
-      frame.ankle[side] = pose.heads[legs_[side].foot];
-    }
+LegPlanter::LegFrame LegPlanter::leg_frame(const Body::Pose& pose) const {
+  LegFrame frame;
+  frame.hips = pose.turns[legs_[0].hips];
+  for (std::size_t side = 0; side < 2; ++side) {
+    frame.thigh[side] = pose.turns[legs_[side].thigh];
+    frame.foot[side] = pose.turns[legs_[side].foot];
+    frame.hip[side] = pose.heads[legs_[side].thigh];
+    frame.ankle[side] = pose.heads[legs_[side].foot];
   }
-  return frames;
+  return frame;
 }
 
-std::vector<double> LegPlanter::plant(std::span<const double> degrees, double fps,
+LegPlanter::Planted LegPlanter::plant(std::span<const double> degrees, double fps,
                                       const GroundingParameters& p) const {
-  const std::vector<LegFrame> danced = leg_frames(degrees);
+  // The danced dance is posed once: its contacts, the legs the solve reads and
+  // the turns of the bones the planting leaves alone.
+  const std::size_t frames = degrees.size() / motion::kChannelCount;
+  const std::size_t bones = legs_from_;  // the turns the planting leaves alone
+  Planted planted;
+  planted.danced_turns.resize(frames * bones);
+  std::vector<LegFrame> danced(frames);
+  const Contacts seen =
+      find_contacts(body_, degrees, p, false, [&](std::size_t f, const Body::Pose& pose) {
+        danced[f] = leg_frame(pose);
+        std::copy_n(pose.scratch.dancer_world.begin(), bones,
+                    planted.danced_turns.begin() + static_cast<std::ptrdiff_t>(f * bones));
+      });
   // Twice: the second pass finds the stances on the first's planted dance,
   // where the feet that are held no longer dance under the floor.
-  const std::vector<double> first = plant_once(degrees, danced, degrees, fps, p);
-  return plant_once(degrees, danced, first, fps, p);
+  const std::vector<double> first = plant_once(degrees, danced, seen, fps, p);
+  planted.degrees = plant_once(degrees, danced, contacts(body_, first, planted, p, false), fps, p);
+  return planted;
+}
+
+Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
+                              const Planted& planted, const GroundingParameters& p,
+                              bool shifts) const {
+  if (!body.turns_dancer_like(body_)) return find_contacts(body, degrees, p, shifts);
+  const std::size_t bones = legs_from_;
+  const auto make = [&](std::size_t f, Body::Pose& pose) {
+    body.pose_from(degrees.data() + f * motion::kChannelCount, legs_from_,
+                   std::span(planted.danced_turns).subspan(f * bones, bones), pose);
+  };
+  return find_contacts(body, degrees.size() / motion::kChannelCount, make, p, shifts);
 }
 
 std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
                                            const std::vector<LegFrame>& danced,
-                                           std::span<const double> seen, double fps,
+                                           const Contacts& contacts, double fps,
                                            const GroundingParameters& p) const {
   std::vector<double> out(degrees.begin(), degrees.end());
-  const Contacts contacts = find_contacts(body_, seen, p, false);
   const std::size_t frames = contacts.frames;
   if (frames == 0) return out;
   const auto count = [&](double seconds) {
@@ -169,14 +195,16 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   };
 
   // Every foot's plants (where it came down, its lowest end on the floor, its
-  // direction kept) and how firmly it is held at each frame.
+  // direction kept), one per stance, and at each frame how firmly it is held
+  // and by which plant (read only where it is held at all).
   struct Plant {
     Vec3 ankle{}, pointing{};
   };
   std::array<std::vector<double>, 2> weight{std::vector<double>(frames, 0.0),
                                             std::vector<double>(frames, 0.0)};
-  std::array<std::vector<Plant>, 2> plant_of{std::vector<Plant>(frames),
-                                             std::vector<Plant>(frames)};
+  std::array<std::vector<Plant>, 2> plants;
+  std::array<std::vector<std::uint32_t>, 2> plant_at{std::vector<std::uint32_t>(frames, 0),
+                                                     std::vector<std::uint32_t>(frames, 0)};
   for (std::size_t side = 0; side < 2; ++side) {
     const Leg& leg = legs_[side];
     const auto runs =
@@ -185,9 +213,9 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       const auto [first, last] = runs[r];
       const Vec3 ankle = shifted(danced[first].ankle[side], first, 0.0);
       const Vec3 toe = plus(ankle, rotation::rotate(danced[first].foot[side], leg.foot_along));
-      const Plant plant{{ankle[0], ankle[1], body_.floor() + ankle[2] - std::min(ankle[2], toe[2])},
-                        rotation::rotate(danced[first].foot[side],
-                                         scaled(leg.foot_along, 1.0 / length(leg.foot_along)))};
+      plants[side].push_back(
+          {{ankle[0], ankle[1], body_.floor() + ankle[2] - std::min(ankle[2], toe[2])},
+           rotation::rotate(danced[first].foot[side], leg.foot_direction)});
       const std::size_t end = std::min(frames, last + 1 + ease_out);
       const std::size_t stop = r + 1 < runs.size() ? std::min(end, runs[r + 1].first) : end;
       for (std::size_t f = first; f < stop; ++f) {
@@ -199,7 +227,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
         weight[side][f] =
             f <= last ? in
                       : 1.0 - static_cast<double>(f - last) / static_cast<double>(ease_out + 1);
-        plant_of[side][f] = plant;
+        plant_at[side][f] = static_cast<std::uint32_t>(r);
       }
     }
   }
@@ -218,7 +246,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       const Leg& leg = legs_[side];
       if (weight[side][f] >= 0.5) {
         const Vec3 hip = shifted(danced[f].hip[side], f, 0.0);
-        const Vec3& ankle = plant_of[side][f].ankle;
+        const Vec3& ankle = plants[side][plant_at[side][f]].ankle;
         const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
         const double sideways = std::hypot(ankle[0] - hip[0], ankle[1] - hip[1]);
         highest =
@@ -236,8 +264,9 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     const Leg& leg = legs_[side];
     for (std::size_t f = 0; f < frames; ++f) {
       if (weight[side][f] <= 0.0) continue;
-      const Vec3& planted = plant_of[side][f].ankle;
-      const Vec3& pointing = plant_of[side][f].pointing;
+      const Plant& plant = plants[side][plant_at[side][f]];
+      const Vec3& planted = plant.ankle;
+      const Vec3& pointing = plant.pointing;
       const double* row = degrees.data() + f * motion::kChannelCount;
       const Vec3 hip = shifted(danced[f].hip[side], f, height[f]);
       const Vec3 reach = minus(planted, hip);
@@ -254,35 +283,30 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       // The danced leg with that knee, swung about the hip onto the plant,
       // then twisted about the hip-to-plant line to keep the foot's direction.
       const Quaternion& thigh = danced[f].thigh[side];
-      const Quaternion shin = rotation::multiply(thigh, pitch_turn(leg.shin_rest, knee / kDegrees));
+      const Quaternion knee_turn = about(leg.shin_pitch_axis, knee / kDegrees);
+      const Quaternion shin = rotation::multiply(thigh, knee_turn);
       const Vec3 ankle_now = plus(plus(hip, rotation::rotate(thigh, leg.thigh_to_shin)),
                                   rotation::rotate(shin, leg.shin_to_foot));
       const Vec3 from = minus(ankle_now, hip);
       const Quaternion swing = rotation::between(scaled(from, 1.0 / length(from)), toward,
                                                  rotation::rotate(thigh, {1.0, 0.0, 0.0}));
       const double foot_danced = row[leg.foot_pitch] / kDegrees;
-      const Quaternion foot = rotation::multiply(shin, pitch_turn(leg.foot_rest, foot_danced));
-      const Vec3 swung_foot = rotation::rotate(
-          rotation::multiply(swing, foot), scaled(leg.foot_along, 1.0 / length(leg.foot_along)));
+      const Quaternion foot = rotation::multiply(shin, about(leg.foot_pitch_axis, foot_danced));
+      const Vec3 swung_foot = rotation::rotate(rotation::multiply(swing, foot), leg.foot_direction);
       const Quaternion turn =
           rotation::multiply(about(toward, angle_about(toward, swung_foot, pointing)), swing);
       const Quaternion new_thigh = rotation::multiply(turn, thigh);
-      const Quaternion new_shin =
-          rotation::multiply(new_thigh, pitch_turn(leg.shin_rest, knee / kDegrees));
+      const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
       // The ankle brings the foot's direction back (about the foot's own pitch axis).
-      const Vec3 foot_axis =
-          rotation::rotate(new_shin, rotation::rotate(leg.foot_rest, {1.0, 0.0, 0.0}));
-      const Vec3 foot_rest_direction =
-          rotation::rotate(new_shin, scaled(leg.foot_along, 1.0 / length(leg.foot_along)));
+      const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
+      const Vec3 foot_rest_direction = rotation::rotate(new_shin, leg.foot_direction);
       const double foot_pitch = angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees;
       // The thigh's angles: its turn relative to the hips, in its rest axes, as Euler YXZ.
       const Quaternion local = rotation::multiply(
           rotation::multiply(rotation::conjugate(leg.thigh_rest),
                              rotation::multiply(rotation::conjugate(danced[f].hips), new_thigh)),
           leg.thigh_rest);
-      std::array<std::size_t, 3> order{};
-      rotation::parse_order(map_.rotation_mode, order);
-      const Vec3 euler = rotation::euler_from_matrix(rotation::to_matrix(local), order);
+      const Vec3 euler = rotation::euler_from_matrix(rotation::to_matrix(local), thigh_order_);
       const std::pair<std::size_t, double> solved[] = {{leg.thigh_pitch, euler[0] * kDegrees},
                                                        {leg.thigh_heading, euler[1] * kDegrees},
                                                        {leg.thigh_roll, euler[2] * kDegrees},
