@@ -34,6 +34,18 @@ class TemporaryFolder(unittest.TestCase):
     def path(self, name):
         return os.path.join(self.folder, name)
 
+    def played_without_the_addon(self, blend, frames):
+        """What a Blender without the add-on reads from `blend` at `frames` (NO_ADDON_PLAYBACK's report),
+        after checking that it ran and did not load the add-on."""
+        out, still = self.path("poses.json"), self.path("still.png")
+        result = h.run_blender(NO_ADDON_PLAYBACK.format(frames=frames, out=out, still=still), blend=blend)
+        self.assertEqual(result.returncode, 0, result.stdout[-3000:] + result.stderr[-3000:])
+        with open(out) as handle:
+            report = json.load(handle)
+        self.assertFalse(report["addon_loaded"])
+        self.assertTrue(os.path.getsize(still) > 0)
+        return report
+
 
 def twin(song_json, motion="musical"):
     population = _core.Population.new_random(SEED, hearing=_core.hearing_preset("musical"), motion=motion)
@@ -188,15 +200,9 @@ class WithoutTheAddonTests(TemporaryFolder):
         keys = {rig.name: h.keying.read_keys(rig) for rig in h.dancer_rigs()}
         channels = h.channels.channel_targets(state.channel_map())
         frames = [1, 100, bpy.context.scene.frame_end]
-        out, still = self.path("poses.json"), self.path("still.png")
-        result = h.run_blender(NO_ADDON_PLAYBACK.format(frames=frames, out=out, still=still), blend=blend)
-        self.assertEqual(result.returncode, 0, result.stdout[-3000:] + result.stderr[-3000:])
-        with open(out) as handle:
-            report = json.load(handle)
-        self.assertFalse(report["addon_loaded"])
+        report = self.played_without_the_addon(blend, frames)
         self.assertEqual(report["drivers"], 0)
         self.assertEqual([f for f in report["handlers"] if "dance" in f.lower()], [])
-        self.assertTrue(os.path.getsize(still) > 0)
         for frame in frames:
             for name, rig_keys in keys.items():
                 pose = {row[0]: row[1:] for row in report["poses"][str(frame)][name]}
@@ -236,12 +242,7 @@ class BlendSizeTests(TemporaryFolder):
         self.assertLessEqual(size, self.LIMIT + self.ROOT_CURVES)
         expected = h.expected_keys(state.current(scene), _core.listen(song), 24.0)
         frames = [1, 3481, 6960]
-        out, still = self.path("poses.json"), self.path("still.png")
-        result = h.run_blender(NO_ADDON_PLAYBACK.format(frames=frames, out=out, still=still), blend=blend)
-        self.assertEqual(result.returncode, 0, result.stdout[-3000:] + result.stderr[-3000:])
-        with open(out) as handle:
-            report = json.load(handle)
-        self.assertFalse(report["addon_loaded"])
+        report = self.played_without_the_addon(blend, frames)
         channels = h.channels.channel_targets(state.channel_map())
         for frame in frames:
             for number in range(1, 6):

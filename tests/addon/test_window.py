@@ -20,7 +20,6 @@ exits non-zero on any failure.
 
 import json
 import os
-import subprocess
 import sys
 import unittest
 
@@ -260,16 +259,7 @@ class WindowTest(unittest.TestCase):
     """The whole window test as one unittest test, for blender_test_runner.py."""
 
     def test_dance_tab_and_breeding_tool(self):
-        if not os.environ.get("DISPLAY"):
-            self.skipTest("no X display (run under xvfb-run)")
-        command = [bpy.app.binary_path, "--factory-startup", "--python", os.path.abspath(__file__)]
-        result = subprocess.run(command, capture_output=True, text=True, timeout=600,
-                                env=dict(os.environ, DANCEVO_ADDON_DIR=ADDON_PATH))
-        print(result.stdout[-20000:])
-        if result.returncode != 0:
-            print(result.stderr[-5000:], file=sys.stderr)
-        lines = [line for line in result.stdout.splitlines() if line.endswith(" failed")]
-        self.assertEqual(result.returncode, 0, lines[-1:] or result.stderr[-2000:])
+        window_driver.run_window_script(self, __file__, ADDON_PATH, timeout=600)
 
 
 if __name__ == "__main__":  # the --python script itself: drive the window

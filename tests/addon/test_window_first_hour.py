@@ -27,7 +27,6 @@ DANCEVO_ARTIFACTS names another folder).
 
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -431,18 +430,8 @@ class FirstHourWindowTest(unittest.TestCase):
     """The whole window test as one unittest test, for blender_test_runner.py."""
 
     def test_what_an_animator_hit_in_the_first_hour(self):
-        if not os.environ.get("DISPLAY"):
-            self.skipTest("no X display (run under xvfb-run)")
-        command = [bpy.app.binary_path, "--factory-startup", "--python", os.path.abspath(__file__)]
-        result = subprocess.run(command, capture_output=True, text=True, timeout=840,
-                                env=dict(os.environ, DANCEVO_ADDON_DIR=ADDON_PATH))
-        print(result.stdout[-20000:])
-        if result.returncode != 0:
-            print(result.stderr[-5000:], file=sys.stderr)
-        lines = [line for line in result.stdout.splitlines() if line.endswith(" failed")]
-        self.assertEqual(result.returncode, 0, lines[-1:] or result.stderr[-2000:])
+        output = window_driver.run_window_script(self, __file__, ADDON_PATH, timeout=840)
         # An exception in an operator's callback (a dialog's cancel, a modal step) only reaches the console.
-        output = result.stdout + result.stderr
         self.assertNotIn("Traceback", output, output[output.find("Traceback"):][:3000])
 
 

@@ -158,3 +158,21 @@ def screenshot(window, path):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with bpy.context.temp_override(window=window, screen=window.screen):
         bpy.ops.screen.screenshot(filepath=path, check_existing=False)
+
+
+def run_window_script(test, script, addon_path, timeout):
+    """The unittest side of a window test: run `script` (the test file itself, as Blender's --python
+    script) in a real Blender window with the add-on at `addon_path`, print what it printed, and fail
+    `test` unless it exited 0; returns its stdout and stderr together."""
+    if not os.environ.get("DISPLAY"):
+        test.skipTest("no X display (run under xvfb-run)")
+    command = [bpy.app.binary_path, "--factory-startup", "--python", os.path.abspath(script)]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
+                            env=dict(os.environ, DANCEVO_ADDON_DIR=addon_path))
+    print(result.stdout[-20000:])
+    if result.returncode != 0:
+        print(result.stderr[-5000:], file=sys.stderr)
+    lines = [line for line in result.stdout.splitlines() if line.endswith(" failed")]
+    test.assertEqual(result.returncode, 0, lines[-1:] or result.stderr[-2000:])
+    return result.stdout + result.stderr
+
