@@ -21,10 +21,12 @@ import math
 import os
 import statistics
 import sys
-import time
 
 import bpy
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_script import script_arguments, timed  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 ACTION = "Bench Bake"
@@ -39,14 +41,7 @@ def arguments():
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--grounded", action="store_true",
                         help="bake with root motion (planted feet, location keys on the map's root bone)")
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    return parser.parse_args(argv)
-
-
-def timed(function):
-    start = time.perf_counter()
-    result = function()
-    return time.perf_counter() - start, result
+    return script_arguments(parser)
 
 
 def drop_action(target):

@@ -19,10 +19,12 @@ import os
 import statistics
 import subprocess
 import sys
-import time
 
 import bpy
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_script import script_arguments, timed  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 MEDIA = os.path.join(ROOT, "..", "shared", "media")
@@ -39,8 +41,7 @@ def arguments():
     parser.add_argument("--baseline-frames", type=int, default=600)
     parser.add_argument("--motion", choices=("MUSICAL", "PAPER"), default="MUSICAL",
                         help="the motion model of the population (MUSICAL dances grounded)")
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    return parser.parse_args(argv)
+    return script_arguments(parser)
 
 
 def make_song(path, seconds=240):
@@ -53,12 +54,6 @@ def make_song(path, seconds=240):
     subprocess.run(["ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-stream_loop", "-1", "-i", source,
                     "-t", str(seconds), "-ac", "1", partial], check=True)
     os.replace(partial, path)
-
-
-def timed(function):
-    start = time.perf_counter()
-    result = function()
-    return time.perf_counter() - start, result
 
 
 def main():

@@ -20,12 +20,12 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 
 import bpy
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_script import script_arguments, timed  # noqa: E402
 import blender_breed_bench  # noqa: E402  (make_song)
 
 AIM_PER_4_MINUTES = 0.3
@@ -40,14 +40,7 @@ def arguments():
     parser.add_argument("--clicks", type=int, default=7)
     parser.add_argument("--one", help="(internal) measure this song only, write JSON to --json")
     parser.add_argument("--json")
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    return parser.parse_args(argv)
-
-
-def timed(function):
-    start = time.perf_counter()
-    result = function()
-    return time.perf_counter() - start, result
+    return script_arguments(parser)
 
 
 def measure(options):

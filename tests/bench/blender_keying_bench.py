@@ -20,6 +20,9 @@ import time
 import bpy
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_script import script_arguments, timed  # noqa: E402
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "addon"))
 
@@ -32,8 +35,7 @@ def arguments():
     parser.add_argument("--frames", type=int, default=7200)
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--baseline-frames", type=int, default=600)
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    return parser.parse_args(argv)
+    return script_arguments(parser)
 
 
 def random_dances(rng, channel_map, rigs, frames):
@@ -47,12 +49,6 @@ def drop_actions(dancers):
         if action is not None:
             rig.animation_data.action = None
             bpy.data.actions.remove(action)
-
-
-def timed(function):
-    start = time.perf_counter()
-    result = function()
-    return time.perf_counter() - start, result
 
 
 def bench_bulk(scene, dancers, channel_map, frames, runs, rng):

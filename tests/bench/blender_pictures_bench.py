@@ -18,6 +18,9 @@ import tempfile
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_script import script_arguments  # noqa: E402
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
 
@@ -28,8 +31,7 @@ def arguments():
     parser.add_argument("--song", default=os.path.join(ROOT, "samples", "demo_dnb.wav"))
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--seconds", type=float, default=4.0)
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    return parser.parse_args(argv)
+    return script_arguments(parser)
 
 
 def summary(name, values, unit):
