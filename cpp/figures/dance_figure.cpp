@@ -114,11 +114,7 @@ Picture draw_dance_figure(const Rhythm& rhythm, std::span<const DancerTrace> dan
   const double height = kTop + rows * (kRowHeight + kRowGap) + 40;
   Canvas canvas(static_cast<int>(kWidth), static_cast<int>(height));
   cairo_t* cr = canvas.cr();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  draw_text(cr, kLeft, 24, title, 16);
+  start_page(cr, kLeft, title);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   draw_text(cr, kLeft, 42, "thin red lines: the beats", 11);
   double top = kTop;

@@ -124,11 +124,7 @@ Picture draw_figure2(const InputMatrix& pulses, const audio::PulseTraces& traces
   const double height = kTop + static_cast<double>(rows.size()) * row_height + 30;
   Canvas canvas(static_cast<int>(kWidth), static_cast<int>(height));
   cairo_t* cr = canvas.cr();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  draw_text(cr, kLeft, 24, title, 16);
+  start_page(cr, kLeft, title);
   double top = kTop + 10;
   for (const Row& row : rows) {
     const double bottom = draw_row(cr, top, row, pulses, stretch);

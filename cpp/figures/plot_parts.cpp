@@ -12,6 +12,14 @@ void draw_text(cairo_t* cr, double x, double y, const std::string& text, double 
   cairo_show_text(cr, text.c_str());
 }
 
+void start_page(cairo_t* cr, double left, const std::string& title) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  draw_text(cr, left, 24, title, 16);
+}
+
 void draw_time_axis(cairo_t* cr, double y, double left, double width, double t0, double t1) {
   const double span = std::max(t1 - t0, 1e-3);
   const double raw = span / 10;

@@ -116,6 +116,31 @@ inline FramePlace place_of(std::size_t f, const Timing& timing) {
   return {timing.steps, 0.0};
 }
 
+// Both models' walk through the song: each frame's place, the phases advanced
+// by whole steps up to it (load_increments(k) sets step k's increments), then
+// pose(place, row) writes the frame's angles from the phases at the start of
+// its step. phase[] always holds the phase at the start of the current step.
+// Forced inline, with its lambdas, so that each target clone of the renderers
+// (below) gets the pose loop in its own vector width, not the default build's.
+template <typename LoadIncrements, typename Pose>
+[[gnu::always_inline]] inline void walk_frames(const Timing& timing, ChannelState& state,
+                                               const LoadIncrements& load_increments,
+                                               const Pose& pose, double* degrees) {
+  const std::size_t channels = state.phase.size();
+  double* const phase = state.phase.data();
+  const double* const increment = state.increment.data();
+  std::size_t step = 0;
+  load_increments(step);
+  for (std::size_t f = 0; f < timing.frames; ++f) {
+    const FramePlace place = place_of(f, timing);
+    while (step < place.step) {
+      for (std::size_t c = 0; c < channels; ++c) phase[c] += increment[c];
+      load_increments(++step);
+    }
+    pose(place, degrees + f * channels);
+  }
+}
+
 DANCEVO_MOTION_WIDEST_VECTORS
 void render(const float* outputs, const Timing& timing, ChannelState& state, double* degrees) {
   const std::size_t channels = state.phase.size();
@@ -136,22 +161,17 @@ void render(const float* outputs, const Timing& timing, ChannelState& state, dou
       increment[c] = phase_rate(row[c]) * timing.step_scale;
   };
 
-  std::size_t step = 0;  // phase[] is the phase at the start of this step
-  load_increments(step);
-  for (std::size_t f = 0; f < timing.frames; ++f) {
-    const FramePlace place = place_of(f, timing);
-    while (step < place.step) {
-      for (std::size_t c = 0; c < channels; ++c) phase[c] += increment[c];
-      load_increments(++step);
-    }
-    const double within = place.within;
-    double* const row = degrees + f * channels;
-    for (std::size_t c = 0; c < channels; ++c) {
-      const double angle =
-          middle[c] + half_range[c] * detail::vectorizable_sine(phase[c] + within * increment[c]);
-      row[c] = std::min(std::max(angle, lowest[c]), highest[c]);
-    }
-  }
+  walk_frames(
+      timing, state, load_increments,
+      [&](const FramePlace& place, double* row) __attribute__((always_inline)) {
+        const double within = place.within;
+        for (std::size_t c = 0; c < channels; ++c) {
+          const double angle = middle[c] + half_range[c] * detail::vectorizable_sine(
+                                                               phase[c] + within * increment[c]);
+          row[c] = std::min(std::max(angle, lowest[c]), highest[c]);
+        }
+      },
+      degrees);
 }
 
 // The `musical` model (motion/musical_drive.hpp): the outputs, smoothed, scale
@@ -186,25 +206,20 @@ void render_musical(const float* outputs, const Timing& timing, const MusicalDri
     }
   };
 
-  std::size_t step = 0;
-  load_increments(step);
-  for (std::size_t f = 0; f < timing.frames; ++f) {
-    const FramePlace place = place_of(f, timing);
-    while (step < place.step) {
-      for (std::size_t c = 0; c < channels; ++c) phase[c] += increment[c];
-      load_increments(++step);
-    }
-    const double within = place.within;
-    const double reach =
-        drive.reach.empty() ? 1.0 : drive.reach[std::min(place.step, drive.reach.size() - 1)];
-    double* const row = degrees + f * channels;
-    for (std::size_t c = 0; c < channels; ++c) {
-      const double full =
-          middle[c] + half_range[c] * detail::vectorizable_sine(phase[c] + within * increment[c]);
-      const double angle = rest[c] + reach * (full - rest[c]);
-      row[c] = std::min(std::max(angle, lowest[c]), highest[c]);
-    }
-  }
+  walk_frames(
+      timing, state, load_increments,
+      [&](const FramePlace& place, double* row) __attribute__((always_inline)) {
+        const double within = place.within;
+        const double reach =
+            drive.reach.empty() ? 1.0 : drive.reach[std::min(place.step, drive.reach.size() - 1)];
+        for (std::size_t c = 0; c < channels; ++c) {
+          const double full = middle[c] + half_range[c] * detail::vectorizable_sine(
+                                                              phase[c] + within * increment[c]);
+          const double angle = rest[c] + reach * (full - rest[c]);
+          row[c] = std::min(std::max(angle, lowest[c]), highest[c]);
+        }
+      },
+      degrees);
 }
 
 }  // namespace
