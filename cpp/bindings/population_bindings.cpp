@@ -1,5 +1,6 @@
 // The population of five, as the add-on breeds it: every call is quick
-// (microseconds), so the GIL is kept; files travel as JSON text, which the
+// (microseconds), so the GIL is kept, but a mutate that chooses its variants
+// on the song (some 20 ms), which lets other threads run; files travel as JSON text, which the
 // add-on stores in the .blend. A thin adapter over cpp/breeding, which the
 // command line shares: the rules (what fits, how a population starts) live there.
 #include <pybind11/pybind11.h>
@@ -13,6 +14,7 @@
 #include "breeding/dancers.hpp"
 #include "breeding/fits.hpp"
 #include "breeding/generations.hpp"
+#include "breeding/mutate.hpp"
 #include "breeding/new_population.hpp"
 #include "breeding/summary.hpp"
 #include "formats/dancer_file.hpp"
@@ -195,16 +197,18 @@ The same seed and the same calls give the same dancers on any machine.)doc")
       .def(
           "mutate",
           [](PopulationFile& f, std::size_t dancer, std::optional<double> power,
-             std::optional<std::string> parts) {
-            const double p = power.value_or(f.population.parameters().mutation.power);
-            if (parts)
-              f.population.mutate(dancer, p, motion::part_channels(motion::humanoid_34(), *parts));
-            else
-              f.population.mutate(dancer, p);
+             std::optional<std::string> parts, const song::Heard* song) {
+            // With a song, 24 candidates dance its clips (some 20 ms): others may run.
+            std::optional<py::gil_scoped_release> release;
+            if (song) release.emplace();
+            breeding::mutate(f, {.pick = dancer, .power = power, .parts = parts, .song = song});
           },
           py::arg("dancer"), py::arg("power") = py::none(), py::arg("parts") = py::none(),
+          py::arg("song") = py::none(),
           "Keep dancer (0-4); the other four become its mutants. Power in [0, 1]. With parts "
-          "(e.g. \"arms,legs\"), only those body parts change; ValueError for an unknown part.")
+          "(e.g. \"arms,legs\"), only those body parts change; ValueError for an unknown part. "
+          "With song (the Song the population dances to), the four shown are the most different "
+          "of 24 candidates (variants worth looking at); without, four plain mutants.")
       .def(
           "graft",
           [](PopulationFile& f, std::size_t dancer, const std::string& parts) {

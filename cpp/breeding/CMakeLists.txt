@@ -3,5 +3,6 @@
 # song, loading and saving one dancer, walking the generation tree, and the
 # summary of the dancers. The `dancevo` command and the `_core` module are thin
 # adapters over it, so each rule lives here once.
-dancevo_library(breeding fits.cpp new_population.cpp dancers.cpp generations.cpp summary.cpp)
-target_link_libraries(dancevo_breeding PUBLIC dancevo_formats dancevo_song)
+dancevo_library(breeding fits.cpp new_population.cpp dancers.cpp generations.cpp summary.cpp
+                 variants.cpp mutate.cpp)
+target_link_libraries(dancevo_breeding PUBLIC dancevo_formats dancevo_song dancevo_measure)

@@ -10,6 +10,7 @@ dancevo_library(cli_commands
   beats_command.cpp
   eval_dance_command.cpp
   eval_mutation_command.cpp
+  song_for_file.cpp
   population_commands.cpp
   dancer_commands.cpp)
 target_link_libraries(dancevo_cli_commands PUBLIC dancevo_core CLI11::CLI11)

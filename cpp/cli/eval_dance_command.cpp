@@ -12,6 +12,7 @@
 #include "audio/onsets.hpp"
 #include "cli/commands.hpp"
 #include "cli/motion_options.hpp"
+#include "cli/song_for_file.hpp"
 #include "common/errors.hpp"
 #include "common/json_reader.hpp"
 #include "dance/choreographer.hpp"
@@ -86,14 +87,8 @@ void run(const EvalDanceOptions& o) {
   Cast cast = read_cast(o.dancers);
   cast.motion = o.motion.resolve(cast.motion);
   song::ListenOptions listen;
-  if (cast.kind == InputKind::audio)
-    listen.hearing = song::hearing_from_json(cast.hearing, o.dancers);
   if (o.silence_at) listen.silence = audio::SilenceSplice{*o.silence_at, o.silence_seconds};
-  const song::Heard heard = song::listen(o.song, listen);
-  if (heard.inputs.kind != cast.kind)
-    throw InputError(o.dancers, std::string("these dancers hear ") +
-                                    (cast.kind == InputKind::audio ? "audio" : "MIDI") +
-                                    " songs, but " + o.song.string() + " is not one");
+  const song::Heard heard = hear_for_file(o.dancers, cast.kind, cast.hearing, o.song, listen);
   const std::vector<double> beats = o.truth.empty() ? heard.rhythm.beats : truth_beats(o);
   const char* beat_source = !o.truth.empty()                                    ? "truth"
                             : heard.rhythm.beat_source == BeatSource::midi_grid ? "midi grid"

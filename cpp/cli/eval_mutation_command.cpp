@@ -9,13 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "breeding/variants.hpp"
 #include "cli/commands.hpp"
 #include "cli/motion_options.hpp"
+#include "cli/song_for_file.hpp"
 #include "common/errors.hpp"
 #include "formats/population_file.hpp"
 #include "measure/clips.hpp"
 #include "measure/mutation_distance.hpp"
-#include "song/hearing_json.hpp"
 #include "song/song.hpp"
 
 namespace dancevo::cli {
@@ -28,30 +29,41 @@ struct EvalMutationOptions {
   MotionOptions motion;
   measure::MutationMeasureOptions measure;
   bool json = false;
+  bool plain_only = false;
+  breeding::VariantOptions variants;
 };
+
+nlohmann::json finite(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
 
 void run(const EvalMutationOptions& o) {
   const auto file = formats::read_population_file(o.population);
   const motion::Motion motion = o.motion.resolve(file.motion);
-  song::ListenOptions listen;
-  if (file.population.kind() == InputKind::audio)
-    listen.hearing = song::hearing_from_json(file.hearing, o.population);
-  const song::Heard heard = song::listen(o.song, listen);
-  if (heard.inputs.kind != file.population.kind())
-    throw InputError(
-        o.population,
-        "this population hears " +
-            std::string(file.population.kind() == InputKind::audio ? "audio" : "MIDI") +
-            " songs, but " + o.song.string() + " is not one");
+  const song::Heard heard =
+      hear_for_file(o.population, file.population.kind(), file.hearing, o.song);
   std::vector<measure::Clip> clips;
   try {
     clips = measure::cut_clips(heard.inputs, heard.rhythm);
   } catch (const std::invalid_argument& error) {
     throw InputError(o.song, error.what());
   }
-  std::vector<measure::MutationMeasure> rows;
-  for (const double power : o.powers)
-    rows.push_back(measure::measure_mutation(file.population, clips, motion, power, o.measure));
+  // Each power twice: plain mutants, and the four a click shows (variants.hpp).
+  struct Row {
+    measure::MutationMeasure plain, shown;
+  };
+  measure::MutationMeasureOptions shown_options = o.measure;
+  shown_options.breed = [&clips, &motion, &o](neat::Population& p, std::size_t pick,
+                                              double power) -> const neat::Generation& {
+    return breeding::mutate_worth_looking(p, pick, power, {}, clips, motion, o.variants);
+  };
+  std::vector<Row> rows;
+  for (const double power : o.powers) {
+    Row row{measure::measure_mutation(file.population, clips, motion, power, o.measure), {}};
+    if (!o.plain_only)
+      row.shown = measure::measure_mutation(file.population, clips, motion, power, shown_options);
+    rows.push_back(row);
+  }
 
   const std::string model(motion::motion_model_name(motion.model));
   if (o.json) {
@@ -61,25 +73,49 @@ void run(const EvalMutationOptions& o) {
                           {"clips", clips.size()},
                           {"clip_seconds", measure::kClipSeconds},
                           {"powers", nlohmann::json::array()}};
-    for (const auto& r : rows)
-      out["powers"].push_back(
-          {{"power", r.power},
-           {"ratio", std::isfinite(r.ratio) ? nlohmann::json(r.ratio) : nlohmann::json(nullptr)},
-           {"variant_degrees", r.variant_difference},
-           {"unrelated_degrees", r.unrelated_difference},
-           {"variants", r.variants},
-           {"unrelated_pairs", r.unrelated_pairs}});
+    for (const auto& [r, shown] : rows) {
+      nlohmann::json power = {{"power", r.power},
+                              {"ratio", finite(r.ratio)},
+                              {"variant_degrees", r.variant_difference},
+                              {"sibling_degrees", r.sibling_difference},
+                              {"unrelated_degrees", r.unrelated_difference},
+                              {"variants", r.variants},
+                              {"unrelated_pairs", r.unrelated_pairs}};
+      if (!o.plain_only)
+        power["shown"] = {
+            {"ratio", finite(shown.ratio)},
+            {"variant_degrees", shown.variant_difference},
+            {"sibling_degrees", shown.sibling_difference},
+            {"sibling_gain", finite(shown.sibling_difference / r.sibling_difference)}};
+      out["powers"].push_back(power);
+    }
     std::cout << out.dump(2) << "\n";
     return;
   }
   std::printf("%s dancing %zu clips of %.0f s of %s, motion %s\n", o.population.string().c_str(),
               clips.size(), measure::kClipSeconds, o.song.string().c_str(), model.c_str());
-  std::printf("%6s %8s %12s %12s\n", "power", "ratio", "variant deg", "unrelated deg");
-  for (const auto& r : rows)
-    std::printf("%6.2f %8.3f %12.2f %12.2f\n", r.power, r.ratio, r.variant_difference,
-                r.unrelated_difference);
-  std::printf("ratio: variant vs parent over unrelated dancers (%zu variants, %zu pairs)\n",
-              rows.front().variants, rows.front().unrelated_pairs);
+  std::printf("%6s %8s %12s %12s %12s", "power", "ratio", "variant deg", "sibling deg",
+              "unrelated deg");
+  if (!o.plain_only)
+    std::printf(" | %8s %12s %12s %6s", "shown", "variant deg", "sibling deg", "gain");
+  std::printf("\n");
+  for (const auto& [r, shown] : rows) {
+    std::printf("%6.2f %8.3f %12.2f %12.2f %12.2f", r.power, r.ratio, r.variant_difference,
+                r.sibling_difference, r.unrelated_difference);
+    if (!o.plain_only)
+      std::printf(" | %8.3f %12.2f %12.2f %6.2f", shown.ratio, shown.variant_difference,
+                  shown.sibling_difference, shown.sibling_difference / r.sibling_difference);
+    std::printf("\n");
+  }
+  std::printf(
+      "ratio: variant vs parent over unrelated dancers (%zu variants, %zu pairs); sibling: "
+      "the four variants of a click against each other\n",
+      rows.front().plain.variants, rows.front().plain.unrelated_pairs);
+  if (!o.plain_only)
+    std::printf(
+        "shown: the four of %zu candidates a click shows (--plain: plain mutants only); "
+        "gain: shown sibling / plain sibling\n",
+        breeding::VariantOptions{}.candidates);
 }
 
 }  // namespace
@@ -105,6 +141,18 @@ void add_eval_mutation_command(CLI::App& app) {
   command->add_option("--seed", options->measure.unrelated_seed, "Seed of the unrelated dancers")
       ->capture_default_str();
   command->add_flag("--json", options->json, "Print the figures as JSON");
+  command
+      ->add_option("--candidates", options->variants.candidates,
+                   "Candidates a click draws to show four (to try other choices)")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1000));
+  command
+      ->add_option("--reach", options->variants.reach_quantile,
+                   "Quantile of the candidates' distances to the parent beyond which none is shown")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_flag("--plain", options->plain_only,
+                    "Measure plain mutants only, not also the four a click shows");
   command->callback([options] { run(*options); });
 }
 

@@ -1,4 +1,5 @@
-// dancevo population new|mutate|crossover|graft|show (mutate --parts: only some body parts):
+// dancevo population new|mutate|crossover|graft|show (mutate --parts: only some body parts;
+// --song: the four variants worth looking at, breeding/variants.hpp):
 // breeding from scripts, one population file in, one out. Dancers count 1 to 5, as the user sees
 // them. A thin adapter over cpp/breeding, which the Python module shares.
 #include <cstdio>
@@ -7,11 +8,14 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "breeding/mutate.hpp"
 #include "breeding/new_population.hpp"
 #include "breeding/summary.hpp"
+#include "breeding/variants.hpp"
 #include "cli/commands.hpp"
 #include "cli/hearing_options.hpp"
 #include "cli/motion_options.hpp"
+#include "cli/song_for_file.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
 #include "motion/body_parts.hpp"
@@ -34,7 +38,9 @@ struct BreedOptions {
   std::filesystem::path input, output;
   std::size_t pick = 0;  // 1..5
   std::optional<double> power;
-  std::optional<std::string> parts;  // "arms,legs": a parts-mutation
+  std::optional<std::string> parts;           // "arms,legs": a parts-mutation
+  std::optional<std::filesystem::path> song;  // the four variants worth looking at on it
+  bool plain = false;                         // plain mutants even with a song
 };
 
 struct ShowOptions {
@@ -87,19 +93,24 @@ void run_graft(const GraftOptions& o) {
 void run_breed(const BreedOptions& o, bool mutation) {
   auto file = formats::read_population_file(o.input);
   const std::size_t slot = o.pick - 1;
+  std::optional<song::Heard> heard;
+  if (mutation && o.song && !o.plain)
+    heard = hear_for_file(o.input, file.population.kind(), file.hearing, *o.song);
   if (mutation) {
-    const double power = o.power.value_or(file.population.parameters().mutation.power);
-    if (o.parts)
-      file.population.mutate(slot, power, motion::part_channels(motion::humanoid_34(), *o.parts));
-    else
-      file.population.mutate(slot, power);
+    breeding::mutate(
+        file,
+        {.pick = slot, .power = o.power, .parts = o.parts, .song = heard ? &*heard : nullptr});
   } else {
     file.population.crossover(slot);
   }
   formats::write_population_file(o.output, file);
   std::cout << o.output.string() << ": generation " << file.population.current_index() << " by "
             << (mutation ? "mutating" : "crossing over") << " dancer " << o.pick
-            << (o.parts ? " (" + *o.parts + ")" : std::string()) << "\n";
+            << (o.parts ? " (" + *o.parts + ")" : std::string())
+            << (heard ? ", the four most different of " +
+                            std::to_string(breeding::VariantOptions{}.candidates)
+                      : std::string(mutation ? ", plain mutants" : ""))
+            << "\n";
 }
 
 nlohmann::json describe(const formats::PopulationFile& file) {
@@ -186,6 +197,12 @@ void add_population_commands(CLI::App& app) {
       breed->add_option("--parts", options->parts,
                         "Change only these body parts, e.g. arms,legs (head, torso, arm.L, "
                         "arm.R, leg.L, leg.R, arms, legs, all); the rest dances as before");
+      breed
+          ->add_option("--song", options->song,
+                       "The song the population dances to: of many mutants, keep the four "
+                       "that differ most (without it: four plain mutants)")
+          ->check(CLI::ExistingFile);
+      breed->add_flag("--plain", options->plain, "Four plain random mutants, even with --song");
     }
     breed->add_option("-o,--output", options->output, "The population file to write")->required();
     breed->callback([options, mutation] { run_breed(*options, mutation); });

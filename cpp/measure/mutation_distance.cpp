@@ -94,20 +94,26 @@ MutationMeasure measure_mutation(const neat::Population& population, std::span<c
     parents.push_back(
         dance_clips(choreographer, breeder.dancer(slot).genome, clips, motion, options.fps));
   double variant_sum = 0.0;
+  double sibling_sum = 0.0;
   for (std::size_t round = 0; round < options.rounds; ++round) {
     for (std::size_t pick = 0; pick < neat::kPopulationSize; ++pick) {
       breeder.go_to(from);
-      const neat::Generation& children = breeder.mutate(pick, power);
+      const neat::Generation& children =
+          options.breed ? options.breed(breeder, pick, power) : breeder.mutate(pick, power);
+      std::vector<ClipDances> siblings;
       for (std::size_t slot = 0; slot < neat::kPopulationSize; ++slot) {
         if (slot == pick) continue;
-        variant_sum += clip_difference(
-            parents[pick],
+        siblings.push_back(
             dance_clips(choreographer, children.dancers[slot].genome, clips, motion, options.fps));
+        variant_sum += clip_difference(parents[pick], siblings.back());
         ++result.variants;
       }
+      sibling_sum += mean_pairwise(siblings);
     }
   }
   result.variant_difference = variant_sum / static_cast<double>(result.variants);
+  result.sibling_difference =
+      sibling_sum / static_cast<double>(options.rounds * neat::kPopulationSize);
 
   neat::Random random(options.unrelated_seed);
   std::vector<ClipDances> unrelated;

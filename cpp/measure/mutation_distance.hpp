@@ -17,6 +17,7 @@
 // weight range. 0 is a copy; 1 is as different as a new random dancer.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -51,6 +52,10 @@ struct MutationMeasureOptions {
   std::size_t unrelated_dancers = 12;
   std::uint64_t unrelated_seed = 1;
   double fps = 30.0;
+  // How the variants are bred (the population given is the measure's copy);
+  // empty: the population's own plain mutate(pick, power). The command line
+  // passes breeding::mutate_worth_looking here to measure what a click shows.
+  std::function<const neat::Generation&(neat::Population&, std::size_t pick, double power)> breed;
 };
 
 struct MutationMeasure {
@@ -58,6 +63,9 @@ struct MutationMeasure {
   double variant_difference = 0.0;    // degrees, mean over variant-parent pairs
   double unrelated_difference = 0.0;  // degrees, mean over pairs of unrelated dancers
   double ratio = 0.0;                 // variant_difference / unrelated_difference
+  // How much the four variants of one click differ from each other: the mean
+  // over the six pairs of each click, then over the clicks (degrees).
+  double sibling_difference = 0.0;
   std::size_t variants = 0;
   std::size_t unrelated_pairs = 0;
 };

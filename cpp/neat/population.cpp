@@ -25,6 +25,20 @@ void check_pick(std::size_t pick) {
   }
 }
 
+// What a VariantChooser returned must name four distinct candidates.
+void check_choice(std::span<const std::size_t> shown, std::size_t candidates) {
+  std::vector<bool> taken(candidates, false);
+  bool fine = shown.size() == kPopulationSize - 1;
+  for (const std::size_t k : shown) {
+    fine = fine && k < candidates && !taken[k];
+    if (k < candidates) taken[k] = true;
+  }
+  if (!fine)
+    throw std::invalid_argument("the variant choice must name " +
+                                std::to_string(kPopulationSize - 1) + " distinct candidates of " +
+                                std::to_string(candidates));
+}
+
 Genome mutant_of(const Genome& parent, InnovationHistory& history, Random& random,
                  const MutationParameters& parameters, const MutationScope* scope = nullptr) {
   Genome child = parent;
@@ -250,23 +264,58 @@ const Generation& Population::mutate(std::size_t pick) {
 }
 
 const Generation& Population::mutate(std::size_t pick, double power) {
-  return mutate_scoped(pick, power, nullptr);
+  const std::array<const MutationScope*, kPopulationSize - 1> whole{};
+  return mutate_scoped(pick, power, whole, nullptr);
 }
 
 const Generation& Population::mutate(std::size_t pick, double power,
                                      std::span<const std::size_t> outputs) {
   check_pick(pick);
   if (outputs.empty()) throw std::invalid_argument("a parts-mutation needs at least one output");
-  const MutationScope scope = scope_of_outputs(current().dancers[pick].genome, outputs);
+  const auto scope = scope_of(pick, outputs);
+  std::array<const MutationScope*, kPopulationSize - 1> scopes{};
+  scopes.fill(scope ? &*scope : nullptr);
+  return mutate_scoped(pick, power, scopes, nullptr);
+}
+
+const Generation& Population::mutate_choosing(std::size_t pick, double power,
+                                              std::span<const std::vector<std::size_t>> candidates,
+                                              const VariantChooser& choose) {
+  check_pick(pick);
+  if (candidates.size() < kPopulationSize - 1)
+    throw std::invalid_argument("at least " + std::to_string(kPopulationSize - 1) +
+                                " candidates are needed");
+  // One scope per distinct list of outputs (a scope walks the whole network).
+  std::map<std::vector<std::size_t>, std::optional<MutationScope>> distinct;
+  for (const auto& outputs : candidates)
+    if (!outputs.empty() && !distinct.contains(outputs))
+      distinct.emplace(outputs, scope_of(pick, outputs));
+  std::vector<const MutationScope*> scopes;
+  scopes.reserve(candidates.size());
+  for (const auto& outputs : candidates) {
+    const auto found = distinct.find(outputs);
+    scopes.push_back(found == distinct.end() || !found->second ? nullptr : &*found->second);
+  }
+  return mutate_scoped(pick, power, scopes, &choose);
+}
+
+std::optional<MutationScope> Population::scope_of(std::size_t pick,
+                                                  std::span<const std::size_t> outputs) const {
   std::vector<bool> chosen(shape_.outputs, false);
-  for (const std::size_t output : outputs) chosen[output] = true;
+  for (const std::size_t output : outputs) {
+    if (output >= shape_.outputs)
+      throw std::out_of_range("output " + std::to_string(output) + " is outside 0.." +
+                              std::to_string(shape_.outputs - 1));
+    chosen[output] = true;
+  }
   // Every output chosen is a whole-body mutation, drawn exactly as one.
-  const bool whole = std::find(chosen.begin(), chosen.end(), false) == chosen.end();
-  return mutate_scoped(pick, power, whole ? nullptr : &scope);
+  if (std::find(chosen.begin(), chosen.end(), false) == chosen.end()) return std::nullopt;
+  return scope_of_outputs(current().dancers[pick].genome, outputs);
 }
 
 const Generation& Population::mutate_scoped(std::size_t pick, double power,
-                                            const MutationScope* scope) {
+                                            std::span<const MutationScope* const> scopes,
+                                            const VariantChooser* choose) {
   check_pick(pick);
   if (!(power >= 0.0 && power <= 1.0)) {
     throw std::invalid_argument("mutation power must be between 0 and 1");
@@ -276,9 +325,19 @@ const Generation& Population::mutate_scoped(std::size_t pick, double power,
   Generation next = begin_child(Breeding::mutation, pick);
   const Genome& picked = current().dancers[pick].genome;
   next.power = power;
+  // Drawn in slot order, so that four candidates taken as they come are
+  // exactly the mutants a plain mutate() makes.
+  std::vector<Genome> drawn;
+  drawn.reserve(scopes.size());
+  for (const MutationScope* scope : scopes)
+    drawn.push_back(mutant_of(picked, history_, random_, mutation, scope));
+  std::vector<std::size_t> shown(kPopulationSize - 1);
+  for (std::size_t k = 0; k < shown.size(); ++k) shown[k] = k;
+  if (choose) shown = (*choose)(picked, drawn);
+  check_choice(shown, drawn.size());
+  auto variant = shown.begin();
   for (std::size_t slot = 0; slot < kPopulationSize; ++slot) {
-    next.dancers[slot].genome =
-        slot == pick ? picked : mutant_of(picked, history_, random_, mutation, scope);
+    next.dancers[slot].genome = slot == pick ? picked : std::move(drawn[*variant++]);
     next.dancers[slot].parents = {SlotRef{current_, pick}};
   }
   return append(std::move(next));

@@ -18,6 +18,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -142,6 +143,23 @@ class Population {
   // for an output outside the shape, as mutate() for the pick and the power.
   const Generation& mutate(std::size_t pick, double power, std::span<const std::size_t> outputs);
 
+  // Names the kPopulationSize - 1 variants to show, as distinct indices into
+  // the candidates, in the order they fill the free slots.
+  using VariantChooser = std::function<std::vector<std::size_t>(
+      const Genome& parent, std::span<const Genome> candidates)>;
+
+  // mutate() with a choice: draws one mutant of the pick per entry of
+  // `candidates`, one after the other with this population's generator exactly
+  // as mutate() draws its four, and keeps the four `choose` names (the breeding
+  // layer's variants.hpp chooses the four that differ most). Each entry is the
+  // outputs that candidate may change: empty for the whole body, otherwise a
+  // parts-mutation as above. With 4 empty entries and choose() = {0, 1, 2, 3}
+  // this is mutate() exactly. Throws as mutate(), and std::invalid_argument
+  // for fewer than 4 candidates or a choice that is not 4 distinct candidates.
+  const Generation& mutate_choosing(std::size_t pick, double power,
+                                    std::span<const std::vector<std::size_t>> candidates,
+                                    const VariantChooser& choose);
+
   // The picked dancer stays; every other slot gets the child of the picked
   // dancer (the chosen parent) and that slot's dancer.
   const Generation& crossover(std::size_t pick);
@@ -171,7 +189,14 @@ class Population {
  private:
   Population(InputKind kind, const GenomeShape& shape, const NeatParameters& parameters,
              std::uint64_t seed);
-  const Generation& mutate_scoped(std::size_t pick, double power, const MutationScope* scope);
+  // Scope of a parts-mutation of `outputs` (none: every output, the whole body).
+  std::optional<MutationScope> scope_of(std::size_t pick,
+                                        std::span<const std::size_t> outputs) const;
+  // Draws one mutant per scope (null: the whole body) and keeps the four
+  // `choose` names (null: the first four).
+  const Generation& mutate_scoped(std::size_t pick, double power,
+                                  std::span<const MutationScope* const> scopes,
+                                  const VariantChooser* choose);
   // A new generation bred from the current one (its dancers still to fill).
   Generation begin_child(Breeding breeding, std::size_t pick);
   const Generation& append(Generation generation);

@@ -1,10 +1,12 @@
 """The figures of issue 11 for `paper` against `musical`, on every song in ../shared/media.
 
     python3 tests/bench/dance_figures.py [--dancevo build/cpp/cli/dancevo] [--media ../shared/media]
-                                         [--seed 2024] [--json OUT.json]
+                                         [--seed 2024] [--plain] [--json OUT.json]
 
-For each kind of song (audio, MIDI) it breeds the dancers an animator has after a minute: a new
-population (--seed), then four mutations at power 0.6 keeping dancers 1, 2, 3 and 4 in turn. Each
+For each song it breeds the dancers an animator has after a minute with it: a new population of the
+song's kind (--seed), then four mutations at power 0.6 keeping dancers 1, 2, 3 and 4 in turn, each
+showing the four variants worth looking at on that song as a click in the add-on does (`population
+mutate --song`; --plain: four plain mutants, as before issue 16's choice). Each
 song is danced twice per model with `dancevo eval-dance --motion MODEL`: once as it is (loudness r,
 beat modulation and its control, mean speed, variety) and, for audio songs, once with 20 s of digital
 silence spliced in at a third of its length (the silence ratio). Beats come from the song's truth CSV
@@ -28,11 +30,13 @@ def run(args):
     return subprocess.run(args, check=True, capture_output=True, text=True).stdout
 
 
-def breed(dancevo, kind, seed, folder):
-    path = os.path.join(folder, f"{kind}.json")
+def breed(dancevo, kind, seed, folder, song, plain):
+    path = os.path.join(folder, os.path.basename(song) + ".json")
     run([dancevo, "population", "new", "--seed", str(seed), "--kind", kind, "-o", path])
+    chosen = [] if plain else ["--song", song]
     for pick in (1, 2, 3, 4):
-        run([dancevo, "population", "mutate", path, "--pick", str(pick), "--power", "0.6", "-o", path])
+        run([dancevo, "population", "mutate", path, "--pick", str(pick), "--power", "0.6", *chosen,
+             "-o", path])
     return path
 
 
@@ -70,6 +74,7 @@ def main():
     parser.add_argument("--dancevo", default=os.path.join(ROOT, "build", "cpp", "cli", "dancevo"))
     parser.add_argument("--media", default=os.path.join(ROOT, "..", "shared", "media"))
     parser.add_argument("--seed", type=int, default=2024)
+    parser.add_argument("--plain", action="store_true", help="breed with plain mutants")
     parser.add_argument("--json", help="also write every figure here")
     args = parser.parse_args()
     songs = sorted(os.path.join(args.media, f) for f in os.listdir(args.media)
@@ -78,15 +83,15 @@ def main():
         sys.exit(f"dance_figures: no songs in {args.media}")
     table = []
     with tempfile.TemporaryDirectory() as folder:
-        populations = {kind: breed(args.dancevo, kind, args.seed, folder) for kind in ("audio", "midi")}
         for song in songs:
             kind = "midi" if song.endswith(".mid") else "audio"
+            population = breed(args.dancevo, kind, args.seed, folder, song, args.plain)
             truth = truth_of(args.media, song)
             for model in ("paper", "musical"):
-                row = figures(args.dancevo, populations[kind], song, model, truth)
+                row = figures(args.dancevo, population, song, model, truth)
                 if kind == "audio":
                     third = seconds_of(args.dancevo, song) / 3
-                    row["silence_ratio"] = figures(args.dancevo, populations[kind], song, model, truth,
+                    row["silence_ratio"] = figures(args.dancevo, population, song, model, truth,
                                                    third)["silence_ratio"]
                 row.update(song=os.path.basename(song), model=model)
                 table.append(row)

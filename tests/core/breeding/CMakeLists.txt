@@ -5,4 +5,5 @@ dancevo_test(breeding_tests LIBRARIES dancevo_breeding SOURCES
   dancers_test.cpp
   generations_test.cpp
   summary_test.cpp
+  variants_test.cpp
 )

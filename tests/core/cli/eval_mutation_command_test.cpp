@@ -33,7 +33,7 @@ TEST_F(EvalMutationCommand, ASongOfAnotherKindIsRefusedNamingTheFile) {
   const auto run =
       dancevo({"eval-mutation", path("pop.json"), (kSamples / "demo_dnb.mid").string()});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.output.find("pop.json: this population hears audio songs"), std::string::npos)
+  EXPECT_NE(run.output.find("pop.json: these dancers hear audio songs"), std::string::npos)
       << run.output;
   EXPECT_NE(dancevo({"eval-mutation", path("pop.json"), (kSamples / "demo_dnb.wav").string(),
                      "--power", "1.5"})

@@ -29,6 +29,13 @@ neat::Population population(const neat::NeatParameters& parameters = {}) {
                                   parameters);
 }
 
+MutationMeasureOptions options(std::size_t rounds, std::size_t unrelated_dancers) {
+  MutationMeasureOptions o;
+  o.rounds = rounds;
+  o.unrelated_dancers = unrelated_dancers;
+  return o;
+}
+
 const motion::Motion kPaper = motion::motion_with_defaults(motion::MotionModel::paper);
 
 TEST(ClipDifference, IsZeroForTheSameDanceAndTheMeanAbsoluteDifferenceOtherwise) {
@@ -63,7 +70,7 @@ TEST(MeasureMutation, CopiesMeasureZero) {
   still.mutation.add_connection_probability = 0.0;
   still.mutation.toggle_enable_probability = 0.0;
   const auto clips = cut_clips(made_up_song(), Rhythm{});
-  const auto m = measure_mutation(population(still), clips, kPaper, 0.0, {.rounds = 1});
+  const auto m = measure_mutation(population(still), clips, kPaper, 0.0, options(1, 12));
   EXPECT_EQ(m.variant_difference, 0.0);
   EXPECT_EQ(m.ratio, 0.0);
   EXPECT_EQ(m.variants, 20u);
@@ -87,9 +94,8 @@ TEST(MeasureMutation, RefusesWrongArguments) {
   const auto clips = cut_clips(made_up_song(), Rhythm{});
   const auto pop = population();
   EXPECT_THROW(measure_mutation(pop, clips, kPaper, 1.5), std::invalid_argument);
-  EXPECT_THROW(measure_mutation(pop, clips, kPaper, 0.5, {.rounds = 0}), std::invalid_argument);
-  EXPECT_THROW(measure_mutation(pop, clips, kPaper, 0.5, {.unrelated_dancers = 1}),
-               std::invalid_argument);
+  EXPECT_THROW(measure_mutation(pop, clips, kPaper, 0.5, options(0, 12)), std::invalid_argument);
+  EXPECT_THROW(measure_mutation(pop, clips, kPaper, 0.5, options(4, 1)), std::invalid_argument);
   EXPECT_THROW(measure_mutation(pop, {}, kPaper, 0.5), std::invalid_argument);
   InputMatrix audio_shaped = made_up_song();
   audio_shaped.names.push_back("extra");

@@ -1,0 +1,68 @@
+#pragma once
+// Variants worth looking at (issue 16): a mutate click shows only four
+// variants, so each should show something new. A mutate draws many candidates
+// at the chosen power and shows the four that differ most from each other and
+// from the parent. How, and why, in README.md ("Variants worth looking at").
+//
+// The distance of two dancers is the clip measure (measure/mutation_distance.hpp):
+// each dances the song's clips from the rest pose, and the distance is the mean
+// absolute joint-angle difference in degrees. Of the candidates, the four shown
+// are the set S that maximises the sum of the distances over every pair of
+// S + {parent}:
+//
+//   eligible = candidates whose distance to the parent is > 0 (a copy wastes
+//              a slot) and at most the `reach_quantile` quantile of the
+//              candidates' distances to the parent
+//   shown    = argmax over 4-sets S of eligible of
+//              sum_{a in S} d(a, parent) + sum_{a < b in S} d(a, b)
+//
+// (every 4-set is tried: 10,626 of 24 candidates, cheap beside the dancing;
+// ties go to the set found first, candidates in the order drawn). Fewer than
+// four eligible: every candidate is eligible.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "measure/clips.hpp"
+#include "motion/motion_model.hpp"
+#include "neat/population.hpp"
+
+namespace dancevo::breeding {
+
+struct VariantOptions {
+  std::size_t candidates = 24;  // drawn per click
+  // Candidates farther from the parent than this quantile of the candidates'
+  // distances are not shown (1: none is left out). At 1 the shown four stay
+  // within the calibrated bands of their power (README.md measures it), so
+  // nothing is left out by default; the option lets `dancevo eval-mutation
+  // --reach` try tighter choices.
+  double reach_quantile = 1.0;
+  double fps = 30.0;  // the clips' frame rate for the distances
+};
+
+// The choice above on a distance matrix of the parent (row and column 0) and
+// the candidates (1..n): returns `count` distinct candidate indices (0-based,
+// into the candidates), ascending. Throws std::invalid_argument for a matrix
+// that is not square, a quantile outside [0, 1] or fewer candidates than `count`.
+std::vector<std::size_t> most_different_variants(std::span<const double> distances,
+                                                 std::size_t size, std::size_t count,
+                                                 double reach_quantile);
+
+// A mutate of `pick` at `power` that shows the four variants worth looking at
+// on `clips` (measure::cut_clips of the song the population dances to) with
+// `motion`; `outputs` empty for the whole body, else a parts-mutation
+// (neat::Population::mutate). Draws from the population's generator, so the
+// same seed, calls and song give the same population. Throws as
+// Population::mutate_choosing, and std::invalid_argument for no clips or
+// clips of another kind of song.
+const neat::Generation& mutate_worth_looking(neat::Population& population, std::size_t pick,
+                                             double power, std::span<const std::size_t> outputs,
+                                             std::span<const measure::Clip> clips,
+                                             const motion::Motion& motion,
+                                             const VariantOptions& options = {});
+
+// The clips a population's choice is made on: measure::cut_clips of the song,
+// or the whole song as one clip when it is shorter than the clips.
+std::vector<measure::Clip> choice_clips(const InputMatrix& inputs, const Rhythm& rhythm);
+
+}  // namespace dancevo::breeding

@@ -1,0 +1,68 @@
+"""Issue 16's figures for the variants a mutate click shows, on every song in ../shared/media.
+
+    python3 tests/bench/variant_figures.py [--dancevo build/cpp/cli/dancevo] [--media ../shared/media]
+                                           [--seeds 1 2 3 4 5] [--power 0.1 0.5 1.0] [--json OUT.json]
+
+For each song and seed, a new population of the song's kind (`dancevo population new --seed S`) is
+measured by `dancevo eval-mutation --rounds 1` (the clip measure: eight 3-second clips; five picks,
+four variants each, against twelve unrelated dancers): the ratio of plain mutants and of the four a
+click shows (the most different of 24), and how much the shown four differ from each other against
+four plain mutants (the gain; aim >= 1.5 at the default power). Prints medians over the seeds.
+"""
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def run(args):
+    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--dancevo", default=os.path.join(ROOT, "build", "cpp", "cli", "dancevo"))
+    parser.add_argument("--media", default=os.path.join(ROOT, "..", "shared", "media"))
+    parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
+    parser.add_argument("--power", type=float, nargs="+", default=[0.1, 0.5, 1.0])
+    parser.add_argument("--json", help="also write every figure here")
+    args = parser.parse_args()
+    songs = sorted(os.path.join(args.media, f) for f in os.listdir(args.media)
+                   if f.endswith((".ogg", ".flac", ".mp3", ".wav", ".mid")))
+    if not songs:
+        sys.exit(f"variant_figures: no songs in {args.media}")
+    rows = []
+    with tempfile.TemporaryDirectory() as folder:
+        for song in songs:
+            kind = "midi" if song.endswith(".mid") else "audio"
+            for seed in args.seeds:
+                path = os.path.join(folder, f"{kind}{seed}.json")
+                if not os.path.exists(path):
+                    run([args.dancevo, "population", "new", "--seed", str(seed), "--kind", kind, "-o", path])
+                out = json.loads(run([args.dancevo, "eval-mutation", path, song, "--rounds", "1", "--json",
+                                      "--power", *map(str, args.power)]))
+                for p in out["powers"]:
+                    rows.append({"song": os.path.basename(song), "seed": seed, "power": p["power"],
+                                 "plain": p["ratio"], "shown": p["shown"]["ratio"],
+                                 "gain": p["shown"]["sibling_gain"]})
+            print(f"{os.path.basename(song)} done", file=sys.stderr, flush=True)
+    if args.json:
+        with open(args.json, "w") as out:
+            json.dump(rows, out, indent=2)
+    print("| song | power | plain ratio | shown ratio | shown siblings / plain siblings |")
+    print("|---|---|---|---|---|")
+    for song in sorted({r["song"] for r in rows}):
+        for power in args.power:
+            group = [r for r in rows if r["song"] == song and r["power"] == power]
+            med = {key: statistics.median(r[key] for r in group) for key in ("plain", "shown", "gain")}
+            print(f"| {song} | {power:.2f} | {med['plain']:.3f} | {med['shown']:.3f} | {med['gain']:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
