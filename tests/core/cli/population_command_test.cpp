@@ -271,5 +271,36 @@ TEST_F(PopulationCommand, FoundersOfAnotherKindOrTooManyAreRefused) {
   EXPECT_FALSE(std::filesystem::exists(path("out.json")));
 }
 
+TEST_F(PopulationCommand, MutateOnASongShowsTheMostDifferentOfManyAndPlainDoesNot) {
+  const std::string song = (kSamples / "demo_dnb.mid").string();
+  ASSERT_EQ(dancevo({"population", "new", "--seed", "5", "--kind", "midi", "-o", path("p.json")})
+                .exit_code,
+            0);
+  const auto chosen = dancevo({"population", "mutate", path("p.json"), "--pick", "1", "--song",
+                               song, "-o", path("chosen.json")});
+  ASSERT_EQ(chosen.exit_code, 0) << chosen.output;
+  EXPECT_NE(chosen.output.find("the four most different of 24"), std::string::npos);
+  const auto plain = dancevo({"population", "mutate", path("p.json"), "--pick", "1", "--song", song,
+                              "--plain", "-o", path("plain.json")});
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_NE(plain.output.find("plain mutants"), std::string::npos);
+  ASSERT_EQ(
+      dancevo({"population", "mutate", path("p.json"), "--pick", "1", "-o", path("bare.json")})
+          .exit_code,
+      0);
+  EXPECT_EQ(show(path("plain.json")), show(path("bare.json")));
+  EXPECT_EQ(read(path("plain.json")), read(path("bare.json")));
+  EXPECT_NE(read(path("chosen.json")), read(path("plain.json")));
+  // The kept dancer is the same in both.
+  EXPECT_EQ(show(path("chosen.json"))["dancers"][0], show(path("plain.json"))["dancers"][0]);
+
+  // An audio population and a MIDI song: the population file is named.
+  ASSERT_EQ(dancevo({"population", "new", "--seed", "5", "-o", path("a.json")}).exit_code, 0);
+  expect_error(dancevo({"population", "mutate", path("a.json"), "--pick", "1", "--song", song, "-o",
+                        path("out.json")}),
+               "a.json: these dancers hear audio songs, but");
+  EXPECT_FALSE(std::filesystem::exists(path("out.json")));
+}
+
 }  // namespace
 }  // namespace dancevo::cli
