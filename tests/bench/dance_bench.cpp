@@ -2,12 +2,14 @@
 // song (10,336 steps) and turned into 30 fps joint angles, buffers reused as
 // the add-on reuses them between clicks; with the `paper` model and with the
 // `musical` one (its drive computed from the song's rhythm in every click, as
-// the add-on does).
+// the add-on does). And the choice of the variants a mutate click shows (24
+// candidates dancing the song's eight 3-second clips), beside a plain mutate.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
+#include "breeding/variants.hpp"
 #include "dance/choreographer.hpp"
 #include "motion/builtin_channel_maps.hpp"
 #include "motion/channel_map.hpp"
@@ -73,7 +75,37 @@ void BM_FiveMusicalDancersHeardAndPerformed(benchmark::State& state) {
   }
 }
 
+// One mutate click's breeding (the dancing of the new generation is the
+// benchmark above): 0 plain, 1 the four most different of 24 on the song.
+void BM_MutateClick(benchmark::State& state) {
+  const InputMatrix song = four_minute_song();
+  const Rhythm rhythm = four_minute_rhythm(song.values.size() / 16);
+  const motion::Motion motion = motion::default_motion();
+  auto population = neat::Population::random(InputKind::audio, {16, motion::kChannelCount}, 1);
+  for (int i = 0; i < 20; ++i) population.mutate(static_cast<std::size_t>(i % 5), 0.5);
+  const std::size_t from = population.current_index();
+  const bool choose = state.range(0) == 1;
+  for (auto _ : state) {
+    population.go_to(from);
+    if (choose) {
+      const auto clips =
+          breeding::choice_clips(song, rhythm);  // cut in every click, as the add-on does
+      benchmark::DoNotOptimize(
+          &breeding::mutate_worth_looking(population, 0, 0.5, {}, clips, motion));
+    } else {
+      benchmark::DoNotOptimize(&population.mutate(0, 0.5));
+    }
+  }
+}
+
 }  // namespace
+
+BENCHMARK(BM_MutateClick)
+    ->ArgName("choose")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK(BM_FiveMusicalDancersHeardAndPerformed)
     ->Arg(0)
