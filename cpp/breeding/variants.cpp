@@ -71,6 +71,10 @@ std::vector<std::size_t> most_different_variants(std::span<const double> distanc
   return best;
 }
 
+double reach_quantile_of(const motion::Motion& motion) noexcept {
+  return motion.model == motion::MotionModel::paper ? 0.8 : 1.0;
+}
+
 std::vector<measure::Clip> choice_clips(const InputMatrix& inputs, const Rhythm& rhythm) {
   const double clips_last = measure::kClipSeconds;
   if (inputs.seconds() >= clips_last) return measure::cut_clips(inputs, rhythm);
@@ -100,7 +104,7 @@ const neat::Generation& mutate_worth_looking(neat::Population& population, std::
         distances[i * size + j] = distances[j * size + i] =
             measure::clip_difference(dances[i], dances[j]);
     return most_different_variants(distances, size, neat::kPopulationSize - 1,
-                                   options.reach_quantile);
+                                   options.reach_quantile.value_or(reach_quantile_of(motion)));
   };
   // Every candidate changes what the click asked for (its parts, or all).
   const std::vector<std::vector<std::size_t>> candidates(

@@ -20,6 +20,7 @@
 // ties go to the set found first, candidates in the order drawn). Fewer than
 // four eligible: every candidate is eligible.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -32,13 +33,17 @@ namespace dancevo::breeding {
 struct VariantOptions {
   std::size_t candidates = 24;  // drawn per click
   // Candidates farther from the parent than this quantile of the candidates'
-  // distances are not shown (1: none is left out). At 1 the shown four stay
-  // within the calibrated bands of their power (README.md measures it), so
-  // nothing is left out by default; the option lets `dancevo eval-mutation
-  // --reach` try tighter choices.
-  double reach_quantile = 1.0;
+  // distances are not shown; none: the motion model's (reach_quantile_of).
+  std::optional<double> reach_quantile;
   double fps = 30.0;  // the clips' frame rate for the distances
 };
+
+// How many of the candidates may be shown, so that the shown four stay within
+// the calibrated bands of their power (neat/NEAT.md, "Mutation power"; README.md
+// measures it): every one (1) for `musical` dancers; for `paper` dancers, whose
+// plain mutants already sit near the top of the band at the default power (the
+// same weight step moves them about a third more), the nearest four fifths (0.8).
+double reach_quantile_of(const motion::Motion& motion) noexcept;
 
 // The choice above on a distance matrix of the parent (row and column 0) and
 // the candidates (1..n): returns `count` distinct candidate indices (0-based,

@@ -1,7 +1,8 @@
 """Issue 16's figures for the variants a mutate click shows, on every song in ../shared/media.
 
     python3 tests/bench/variant_figures.py [--dancevo build/cpp/cli/dancevo] [--media ../shared/media]
-                                           [--seeds 1 2 3 4 5] [--power 0.1 0.5 1.0] [--json OUT.json]
+                                           [--seeds 1 2 3 4 5] [--power 0.1 0.5 1.0] [--motion paper]
+                                           [--reach Q] [--json OUT.json]
 
 For each song and seed, a new population of the song's kind (`dancevo population new --seed S`) is
 measured by `dancevo eval-mutation --rounds 1` (the clip measure: eight 3-second clips; five picks,
@@ -31,6 +32,8 @@ def main():
     parser.add_argument("--media", default=os.path.join(ROOT, "..", "shared", "media"))
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
     parser.add_argument("--power", type=float, nargs="+", default=[0.1, 0.5, 1.0])
+    parser.add_argument("--motion", choices=("musical", "paper"), help="dance with this model (default: the file's)")
+    parser.add_argument("--reach", type=float, help="eval-mutation --reach: try another choice")
     parser.add_argument("--json", help="also write every figure here")
     args = parser.parse_args()
     songs = sorted(os.path.join(args.media, f) for f in os.listdir(args.media)
@@ -45,8 +48,11 @@ def main():
                 path = os.path.join(folder, f"{kind}{seed}.json")
                 if not os.path.exists(path):
                     run([args.dancevo, "population", "new", "--seed", str(seed), "--kind", kind, "-o", path])
+                motion = ["--motion", args.motion] if args.motion else []
+                if args.reach is not None:
+                    motion += ["--reach", str(args.reach)]
                 out = json.loads(run([args.dancevo, "eval-mutation", path, song, "--rounds", "1", "--json",
-                                      "--power", *map(str, args.power)]))
+                                      *motion, "--power", *map(str, args.power)]))
                 for p in out["powers"]:
                     rows.append({"song": os.path.basename(song), "seed": seed, "power": p["power"],
                                  "plain": p["ratio"], "shown": p["shown"]["ratio"],
