@@ -94,8 +94,10 @@ void append_generation(const std::vector<neat::Generation>& generations,
                                    {"breeding", breeding_name(generation.breeding)},
                                    {"pick", optional_to_json(generation.pick)},
                                    {"power", optional_to_json(generation.power)}};
-  // Only grafts name outputs, so other generations read as they always did.
-  if (generation.breeding == neat::Breeding::graft) fields["outputs"] = generation.outputs;
+  // Only grafts and parts-mutations name outputs, so other generations read as
+  // they always did.
+  if (generation.breeding == neat::Breeding::graft || !generation.outputs.empty())
+    fields["outputs"] = generation.outputs;
   out.push_back('{');
   bool first = true;
   for (auto it = fields.begin(); it != fields.end(); ++it) {
@@ -190,11 +192,14 @@ class GenerationsReader {
     if (!pick.json().is_null()) g.pick = pick.unsigned_integer(neat::kPopulationSize - 1);
     const JsonReader power = reader.field("power");
     if (!power.json().is_null()) g.power = power.finite_number();
-    if (g.breeding == neat::Breeding::graft) {
-      const JsonReader outputs = reader.field("outputs");
-      for (std::size_t i = 0; i < outputs.array_size(); ++i)
-        g.outputs.push_back(outputs.element(i).unsigned_integer(1u << 30));
-    }
+    // Grafts name their outputs; parts-mutations do from version 5.
+    std::optional<JsonReader> outputs;
+    if (g.breeding == neat::Breeding::graft)
+      outputs = reader.field("outputs");
+    else if (g.breeding == neat::Breeding::mutation && version_ >= 5)
+      outputs = reader.optional_field("outputs");
+    for (std::size_t i = 0; outputs && i < outputs->array_size(); ++i)
+      g.outputs.push_back(outputs->element(i).unsigned_integer(1u << 30));
     const JsonReader dancers = reader.field("dancers");
     if (dancers.array_size() != neat::kPopulationSize) {
       dancers.fail("must list exactly " + std::to_string(neat::kPopulationSize) + " dancers");

@@ -19,8 +19,10 @@ inline constexpr std::string_view kPopulationFormat = "dance-evolution/populatio
 // "motion" (formats/motion_json.hpp), version 4 graft generations (breeding
 // "graft" with their "outputs"); versions 1 (one object per gene) and 2 are
 // still read, and dance the paper model as they always did; version 3 files
-// read exactly as before (they hold no graft).
-inline constexpr int kPopulationVersion = 4;
+// read exactly as before (they hold no graft); version 5 names the outputs of
+// parts-mutations too (a mutation of some body parts), and version 4 files
+// read exactly as before (their mutations name none).
+inline constexpr int kPopulationVersion = 5;
 
 struct PopulationFile {
   neat::Population population;

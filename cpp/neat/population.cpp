@@ -25,6 +25,16 @@ void check_pick(std::size_t pick) {
   }
 }
 
+using Outputs = std::vector<std::size_t>;
+
+// Outputs sorted, each once: how a generation records them.
+Outputs ascending(std::span<const std::size_t> outputs) {
+  Outputs sorted(outputs.begin(), outputs.end());
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  return sorted;
+}
+
 // What a VariantChooser returned must name four distinct candidates.
 void check_choice(std::span<const std::size_t> shown, std::size_t candidates) {
   std::vector<bool> taken(candidates, false);
@@ -101,15 +111,18 @@ std::optional<std::string> find_generation_problem(const PopulationState& state,
     return here + "power must be between 0 and 1";
   }
   const bool graft = generation.breeding == Breeding::graft;
+  const bool mutation = generation.breeding == Breeding::mutation;
   if (graft && generation.outputs.empty()) return here + "a graft names the outputs it grafted";
-  if (!graft && !generation.outputs.empty()) return here + "only a graft names grafted outputs";
+  if (!graft && !mutation && !generation.outputs.empty())
+    return here + "only a graft or a parts-mutation names outputs";
   for (std::size_t i = 0; i < generation.outputs.size(); ++i) {
     if (generation.outputs[i] >= state.shape.outputs ||
         (i > 0 && generation.outputs[i] <= generation.outputs[i - 1])) {
-      return here + "grafted outputs must be ascending outputs 0.." +
-             to_string(state.shape.outputs - 1);
+      return here + "outputs must be ascending outputs 0.." + to_string(state.shape.outputs - 1);
     }
   }
+  if (mutation && generation.outputs.size() == state.shape.outputs)
+    return here + "a mutation of every output names none";
   for (std::size_t s = 0; s < kPopulationSize; ++s) {
     const Dancer& dancer = generation.dancers[s];
     if (const auto problem = find_genome_problem(dancer.genome)) return place(g, s) + *problem;
@@ -265,7 +278,7 @@ const Generation& Population::mutate(std::size_t pick) {
 
 const Generation& Population::mutate(std::size_t pick, double power) {
   const std::array<const MutationScope*, kPopulationSize - 1> whole{};
-  return mutate_scoped(pick, power, whole, nullptr);
+  return mutate_scoped(pick, power, whole, nullptr, {});
 }
 
 const Generation& Population::mutate(std::size_t pick, double power,
@@ -275,7 +288,7 @@ const Generation& Population::mutate(std::size_t pick, double power,
   const auto scope = scope_of(pick, outputs);
   std::array<const MutationScope*, kPopulationSize - 1> scopes{};
   scopes.fill(scope ? &*scope : nullptr);
-  return mutate_scoped(pick, power, scopes, nullptr);
+  return mutate_scoped(pick, power, scopes, nullptr, scope ? ascending(outputs) : Outputs{});
 }
 
 const Generation& Population::mutate_choosing(std::size_t pick, double power,
@@ -296,7 +309,12 @@ const Generation& Population::mutate_choosing(std::size_t pick, double power,
     const auto found = distinct.find(outputs);
     scopes.push_back(found == distinct.end() || !found->second ? nullptr : &*found->second);
   }
-  return mutate_scoped(pick, power, scopes, &choose);
+  // The generation records what its candidates changed when they all changed
+  // the same parts (a click's parts); candidates of different parts record none.
+  const bool same = std::all_of(candidates.begin(), candidates.end(),
+                                [&](const auto& o) { return o == candidates.front(); });
+  return mutate_scoped(pick, power, scopes, &choose,
+                       same && scopes.front() ? ascending(candidates.front()) : Outputs{});
 }
 
 std::optional<MutationScope> Population::scope_of(std::size_t pick,
@@ -315,7 +333,8 @@ std::optional<MutationScope> Population::scope_of(std::size_t pick,
 
 const Generation& Population::mutate_scoped(std::size_t pick, double power,
                                             std::span<const MutationScope* const> scopes,
-                                            const VariantChooser* choose) {
+                                            const VariantChooser* choose,
+                                            std::vector<std::size_t> changed_outputs) {
   check_pick(pick);
   if (!(power >= 0.0 && power <= 1.0)) {
     throw std::invalid_argument("mutation power must be between 0 and 1");
@@ -325,6 +344,7 @@ const Generation& Population::mutate_scoped(std::size_t pick, double power,
   Generation next = begin_child(Breeding::mutation, pick);
   const Genome& picked = current().dancers[pick].genome;
   next.power = power;
+  next.outputs = std::move(changed_outputs);
   // Drawn in slot order, so that four candidates taken as they come are
   // exactly the mutants a plain mutate() makes.
   std::vector<Genome> drawn;
@@ -362,9 +382,7 @@ const Generation& Population::crossover(std::size_t pick) {
 const Generation& Population::graft(std::size_t pick, std::span<const std::size_t> outputs) {
   check_pick(pick);
   if (outputs.empty()) throw std::invalid_argument("a graft needs at least one output");
-  std::vector<std::size_t> sorted(outputs.begin(), outputs.end());
-  std::sort(sorted.begin(), sorted.end());
-  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  const Outputs sorted = ascending(outputs);
   if (sorted.back() >= shape_.outputs)
     throw std::out_of_range("output " + std::to_string(sorted.back()) + " is outside 0.." +
                             std::to_string(shape_.outputs - 1));

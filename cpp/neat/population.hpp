@@ -65,7 +65,9 @@ struct Generation {
   Breeding breeding = Breeding::random;
   std::optional<std::size_t> pick;  // the slot picked in the parent
   std::optional<double> power;      // the mutation power used, when mutants were made
-  // A graft's grafted outputs (0-based, ascending); empty for every other kind.
+  // A graft's grafted outputs, or the outputs a parts-mutation changed
+  // (0-based, ascending); empty for every other generation, and for a
+  // mutation of the whole body.
   std::vector<std::size_t> outputs;
   std::array<Dancer, kPopulationSize> dancers;
   friend bool operator==(const Generation&, const Generation&) = default;
@@ -196,7 +198,8 @@ class Population {
   // `choose` names (null: the first four).
   const Generation& mutate_scoped(std::size_t pick, double power,
                                   std::span<const MutationScope* const> scopes,
-                                  const VariantChooser* choose);
+                                  const VariantChooser* choose,
+                                  std::vector<std::size_t> changed_outputs);
   // A new generation bred from the current one (its dancers still to fill).
   Generation begin_child(Breeding breeding, std::size_t pick);
   const Generation& append(Generation generation);

@@ -114,11 +114,11 @@ std::size_t row_lines(const std::string& text) {
   return rows;
 }
 
-TEST(PopulationFile, WritesVersion4TablesOneRowPerLineAndKeptDancersOnce) {
+TEST(PopulationFile, WritesVersion5TablesOneRowPerLineAndKeptDancersOnce) {
   const PopulationFile original = sample();
   const std::string text = format_population(original);
   const json document = json::parse(text);
-  EXPECT_EQ(document["version"], 4);
+  EXPECT_EQ(document["version"], 5);
   const auto& generations = original.population.generations();
   std::size_t expected_rows = 0;
   for (std::size_t g = 0; g < generations.size(); ++g) {
@@ -188,27 +188,50 @@ TEST(PopulationFile, ReadsTheCommittedVersion1Sample) {
   EXPECT_EQ(file.song["title"], "sample");
 }
 
-// The same population saved by versions 1, 2, 3 and 4 (each made from the one
+// The same population saved by versions 1 to 5 (each made from the one
 // before); reading them must give the same population, dancing the paper model
-// as it always did, and writing any gives the committed version 4 text, so a
+// as it always did, and writing any gives the committed version 5 text, so a
 // change of the writer shows here.
-TEST(PopulationFile, Versions1To3MigrateToTheCommittedVersion4Sample) {
+TEST(PopulationFile, Versions1To4MigrateToTheCommittedVersion5Sample) {
   const PopulationFile v1 = read_population_file(sample_path("midi_population_v1.json"));
   const PopulationFile v2 = read_population_file(sample_path("midi_population_v2.json"));
   const PopulationFile v3 = read_population_file(sample_path("midi_population_v3.json"));
-  const PopulationFile v4 = read_population_file(sample_path("midi_population.json"));
-  EXPECT_TRUE(v1.population == v2.population);
-  EXPECT_TRUE(v1.population == v3.population);
-  EXPECT_TRUE(v1.population == v4.population);
-  EXPECT_EQ(v4.motion, motion::Motion{});
-  EXPECT_EQ(format_population(v3), read_text_file(sample_path("midi_population.json")));
+  const PopulationFile v4 = read_population_file(sample_path("midi_population_v4.json"));
+  const PopulationFile v5 = read_population_file(sample_path("midi_population.json"));
+  const std::string committed = read_text_file(sample_path("midi_population.json"));
+  for (const PopulationFile* older : {&v1, &v2, &v3, &v4}) {
+    EXPECT_TRUE(older->population == v5.population);
+    EXPECT_EQ(older->motion, motion::Motion{});
+    EXPECT_EQ(format_population(*older), committed);
+  }
+  EXPECT_EQ(v5.motion, motion::Motion{});
   EXPECT_EQ(v1.song, v2.song);
   EXPECT_EQ(v1.hearing, v2.hearing);
-  EXPECT_EQ(v1.motion, motion::Motion{});
-  EXPECT_EQ(v2.motion, motion::Motion{});
-  EXPECT_EQ(v3.motion, motion::Motion{});
-  EXPECT_EQ(format_population(v1), read_text_file(sample_path("midi_population.json")));
-  EXPECT_EQ(format_population(v2), read_text_file(sample_path("midi_population.json")));
+}
+
+// A parts-mutation names the outputs it changed (version 5) and reads back as
+// bred; a version 4 file cannot say it, so its mutations name none.
+TEST(PopulationFile, APartsMutationKeepsItsOutputs) {
+  PopulationFile file = sample();
+  const std::vector<std::size_t> arms{3, 1, 2};
+  file.population.mutate(0, 0.5, arms);
+  const auto& bred = file.population.current();
+  EXPECT_EQ(bred.outputs, (std::vector<std::size_t>{1, 2, 3}));
+  const std::string text = format_population(file);
+  const PopulationFile read = parse_population(text);
+  EXPECT_TRUE(read.population == file.population);
+  json document = json::parse(text);
+  const std::size_t last = file.population.current_index();
+  EXPECT_EQ(document["generations"][last]["outputs"], json::array({1, 2, 3}));
+  EXPECT_FALSE(document["generations"][0].contains("outputs"));
+  document["version"] = 4;
+  const PopulationFile v4 = parse_population(document.dump());
+  EXPECT_TRUE(v4.population.current().outputs.empty());
+  // A mutation of the whole body names none, given every output or none.
+  std::vector<std::size_t> every(file.population.shape().outputs);
+  for (std::size_t k = 0; k < every.size(); ++k) every[k] = k;
+  EXPECT_TRUE(file.population.mutate(1, 0.5, every).outputs.empty());
+  EXPECT_TRUE(file.population.mutate(1, 0.5).outputs.empty());
 }
 
 TEST(PopulationFile, KeepsItsMotionModelAndEveryMusicalParameter) {
@@ -284,8 +307,8 @@ json& connection_rows(json& d, std::size_t g, std::size_t s) {
 TEST(BadPopulationFile, HeaderProblems) {
   EXPECT_PROBLEM(problem_after([](json& d) { d["format"] = "dance-evolution/dancer"; }),
                  "expected \"dance-evolution/population\"");
-  EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 5; }),
-                 "version: version 5 is newer than this program supports (up to 4)");
+  EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 6; }),
+                 "version: version 6 is newer than this program supports (up to 5)");
   EXPECT_PROBLEM(problem_after([](json& d) { d["version"] = 0; }), "version: must be 1 or more");
   EXPECT_PROBLEM(problem_after([](json& d) { d["inputs"]["count"] = 16; }), "wrong input count 16");
   EXPECT_PROBLEM(problem_after([](json& d) { d.erase("song"); }), "missing field \"song\"");

@@ -132,7 +132,7 @@ TEST(PopulationGraft, IsAGenerationLikeAnyOther) {
   state.generations[from + 1].outputs = {13, 12};
   EXPECT_THROW(Population{state}, std::invalid_argument);
   state.generations[from + 1].outputs = {12};
-  state.generations[from + 1].breeding = Breeding::mutation;
+  state.generations[from + 1].breeding = Breeding::crossover;  // names no outputs
   EXPECT_THROW(Population{state}, std::invalid_argument);
   EXPECT_THROW(population.graft(5, std::vector<std::size_t>{1}), std::out_of_range);
   EXPECT_THROW(population.graft(0, std::vector<std::size_t>{}), std::invalid_argument);
