@@ -2,7 +2,7 @@
 
 Dancers are numbered 0 to 4 here; the add-on shows 1 to 5.
 """
-from typing import Callable, Optional
+from typing import Any, Callable, Dict, List, Optional
 import numpy as np
 
 __version__: str
@@ -67,6 +67,7 @@ class Population:
     @staticmethod
     def from_json(text: str, name: str = "<memory>") -> "Population": ...
     def to_json(self) -> str: ...
+    def lineage(self) -> List[Dict[str, Any]]: ...   # per generation: generation, parent, breeding, pick, power, parts, children
     def mutate(self, dancer: int, power: Optional[float] = None, parts: Optional[str] = None,
                song: Optional[Song] = None) -> None: ...   # parts: "arms,legs"; song: the four most different of 24
     def graft(self, dancer: int, parts: str) -> None: ...   # the others take dancer's parts

@@ -71,6 +71,23 @@ CheckedDancer check_dancer(const std::string& text, const std::string& name,
   return checked;
 }
 
+py::list lineage_of(const neat::Population& population) {
+  py::list generations;
+  std::size_t index = 0;
+  for (const auto& g : breeding::lineage(population, motion::humanoid_34())) {
+    py::dict d;
+    d["generation"] = index++;
+    d["parent"] = g.parent;
+    d["breeding"] = std::string(formats::breeding_name(g.breeding));
+    d["pick"] = g.pick;
+    d["power"] = g.power;
+    d["parts"] = g.parts;
+    d["children"] = g.children;
+    generations.append(d);
+  }
+  return generations;
+}
+
 py::list summary(const neat::Population& population) {
   py::list dancers;
   for (const auto& dancer : breeding::summarize(population)) {
@@ -252,6 +269,12 @@ The same seed and the same calls give the same dancers on any machine.)doc")
             return formats::format_dancer(breeding::dancer_file_of(f, dancer, name));
           },
           py::arg("dancer"), py::arg("name"), "A dancer file's text for dancer (0-4).")
+      .def(
+          "lineage", [](const PopulationFile& f) { return lineage_of(f.population); },
+          "Every generation, in creation order: a dict of generation, parent (None for the "
+          "first), breeding ('random', 'founders', 'mutation', 'crossover', 'loaded', 'graft'), "
+          "pick (0-4 or None), power (or None), parts (e.g. 'arms' for a graft or a "
+          "parts-mutation, '' otherwise) and children (generations bred from it, oldest first).")
       .def(
           "summary", [](const PopulationFile& f) { return summary(f.population); },
           "Per dancer: nodes, connections, enabled_connections, parents [(generation, dancer)].")

@@ -1,10 +1,14 @@
 #pragma once
 // What each dancer of the current generation is made of and where it comes
-// from, for `dancevo population show` and the add-on's panel.
+// from, and the tree of every generation, for `dancevo population show` and
+// the add-on's panel.
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "motion/channel_map.hpp"
 #include "neat/population.hpp"
 
 namespace dancevo::breeding {
@@ -19,5 +23,23 @@ struct DancerSummary {
 
 // The current generation's dancers, slot 0 first.
 std::array<DancerSummary, neat::kPopulationSize> summarize(const neat::Population& population);
+
+// One generation as the lineage shows it: how it was bred, from which, and what
+// was bred from it.
+struct GenerationSummary {
+  std::optional<std::size_t> parent;
+  neat::Breeding breeding = neat::Breeding::random;
+  std::optional<std::size_t> pick;  // 0-based
+  std::optional<double> power;
+  // The body parts a graft or parts-mutation took or changed
+  // (motion::part_names of its outputs, e.g. "arms"); "" for the others.
+  std::string parts;
+  std::vector<std::size_t> children;  // generations bred from it, oldest first
+  friend bool operator==(const GenerationSummary&, const GenerationSummary&) = default;
+};
+
+// Every generation, in creation order (parents before children).
+std::vector<GenerationSummary> lineage(const neat::Population& population,
+                                       const motion::ChannelMap& map);
 
 }  // namespace dancevo::breeding

@@ -127,12 +127,23 @@ nlohmann::json describe(const formats::PopulationFile& file) {
                        {"enabled_connections", summary[slot].enabled_connections},
                        {"parents", parents}});
   }
+  nlohmann::json lineage = nlohmann::json::array();
+  for (const auto& g : breeding::lineage(population, motion::humanoid_34())) {
+    nlohmann::json entry = {{"breeding", std::string(formats::breeding_name(g.breeding))},
+                            {"parent", g.parent ? nlohmann::json(*g.parent) : nlohmann::json()},
+                            {"pick", g.pick ? nlohmann::json(*g.pick + 1) : nlohmann::json()},
+                            {"power", g.power ? nlohmann::json(*g.power) : nlohmann::json()},
+                            {"children", g.children}};
+    if (!g.parts.empty()) entry["parts"] = g.parts;
+    lineage.push_back(entry);
+  }
   return {{"kind", formats::input_kind_name(population.kind())},
           {"motion", std::string(motion::motion_model_name(file.motion.model))},
           {"grounded", file.motion.grounded},
           {"generation", population.current_index()},
           {"generations", population.generation_count()},
-          {"dancers", dancers}};
+          {"dancers", dancers},
+          {"lineage", lineage}};
 }
 
 void run_show(const ShowOptions& o) {

@@ -35,12 +35,16 @@ constexpr std::array<std::pair<neat::Breeding, std::string_view>, 6> kBreedingNa
     {neat::Breeding::graft, "graft"},
 }};
 
-std::string_view breeding_name(neat::Breeding breeding) {
+}  // namespace
+
+std::string_view breeding_name(neat::Breeding breeding) noexcept {
   for (const auto& [b, name] : kBreedingNames) {
     if (b == breeding) return name;
   }
   return "mutation";
 }
+
+namespace {
 
 // Grafts came with version 4.
 neat::Breeding breeding_from(const JsonReader& reader, int version) {

@@ -24,6 +24,9 @@ inline constexpr std::string_view kPopulationFormat = "dance-evolution/populatio
 // read exactly as before (their mutations name none).
 inline constexpr int kPopulationVersion = 5;
 
+// How a generation was bred, as files name it ("random", "mutation", "graft", ...).
+std::string_view breeding_name(neat::Breeding breeding) noexcept;
+
 struct PopulationFile {
   neat::Population population;
   std::string channel_map{motion::kDefaultChannelMapName};

@@ -84,4 +84,40 @@ std::vector<std::size_t> part_channels(const ChannelMap& map, std::string_view p
   return channels;
 }
 
+std::string part_names(const ChannelMap& map, std::span<const std::size_t> channels) {
+  std::vector<bool> held(map.channels.size(), false);
+  for (const std::size_t c : channels)
+    if (c < held.size()) held[c] = true;
+  std::vector<std::string_view> whole;
+  for (const auto& part : kParts) {
+    bool any = false, all = true;
+    for (std::size_t c = 0; c < map.channels.size(); ++c) {
+      if (part_of_bone(map.channels[c].bone) != &part) continue;
+      any = true;
+      all = all && held[c];
+    }
+    if (any && all) whole.push_back(part.name);
+  }
+  if (whole.size() == kParts.size()) return "all";
+  const auto has = [&](std::string_view name) {
+    return std::find(whole.begin(), whole.end(), name) != whole.end();
+  };
+  std::string names;
+  const auto add = [&](std::string_view name) {
+    if (!names.empty()) names.push_back(',');
+    names.append(name);
+  };
+  for (const auto& part : kParts) {
+    const std::string_view name = part.name;
+    if (!has(name)) continue;
+    if (name == "arm.L" && has("arm.R"))
+      add("arms");
+    else if (name == "leg.L" && has("leg.R"))
+      add("legs");
+    else if (!((name == "arm.R" && has("arm.L")) || (name == "leg.R" && has("leg.L"))))
+      add(name);
+  }
+  return names;
+}
+
 }  // namespace dancevo::motion

@@ -41,4 +41,11 @@ std::vector<std::string_view> body_part_names();
 // a bone of no part.
 std::vector<std::size_t> part_channels(const ChannelMap& map, std::string_view parts);
 
+// The inverse, for showing what a generation changed: the parts whose channels
+// `channels` holds, as part_channels reads them ("arms,leg.L"; a pair of arms
+// or legs as its group, every part as "all"), in the order of body_parts(). A
+// part only some of whose channels are held is not named; "" when none is
+// whole. Channels outside the map are ignored.
+std::string part_names(const ChannelMap& map, std::span<const std::size_t> channels);
+
 }  // namespace dancevo::motion

@@ -113,6 +113,14 @@ TEST_F(PopulationCommand, APartsMutationChangesOnlyThoseParts) {
                             "arms", "--power", "1", "-o", path("next.json")});
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("by mutating dancer 2 (arms)"), std::string::npos) << run.output;
+  // The lineage says what each generation changed.
+  const auto lineage = show(path("next.json"))["lineage"];
+  ASSERT_EQ(lineage.size(), 2u);
+  EXPECT_EQ(lineage[1]["breeding"], "mutation");
+  EXPECT_EQ(lineage[1]["parts"], "arms");
+  EXPECT_EQ(lineage[1]["pick"], 2);
+  EXPECT_EQ(lineage[0]["children"], nlohmann::json::array({1}));
+  EXPECT_FALSE(lineage[0].contains("parts"));
   std::vector<std::vector<std::vector<std::string>>> dances;
   for (const char* pick : {"2", "4"}) {
     ASSERT_EQ(

@@ -55,5 +55,19 @@ TEST(MotionBodyParts, UnknownOrEmptyNamesAreRefused) {
   EXPECT_THROW(part_channels(odd, "arms"), std::invalid_argument);
 }
 
+TEST(MotionBodyParts, PartNamesReadBackWhatPartChannelsGave) {
+  const auto& map = humanoid_34();
+  for (const char* parts :
+       {"arms", "legs", "head", "torso,arm.L", "head,legs", "arm.R,leg.L", "all"})
+    EXPECT_EQ(part_names(map, part_channels(map, parts)), parts);
+  EXPECT_EQ(part_names(map, part_channels(map, "arm.L,arm.R")), "arms");
+  EXPECT_EQ(part_names(map, part_channels(map, "head,torso,arms,legs")), "all");
+  EXPECT_EQ(part_names(map, {}), "");
+  // A part not held whole is not named.
+  auto arms = part_channels(map, "arms");
+  arms.pop_back();
+  EXPECT_EQ(part_names(map, arms), "arm.L");
+}
+
 }  // namespace
 }  // namespace dancevo::motion
