@@ -72,7 +72,7 @@ std::vector<std::size_t> most_different_variants(std::span<const double> distanc
 }
 
 double reach_quantile_of(const motion::Motion& motion) noexcept {
-  return motion.model == motion::MotionModel::paper ? 0.8 : 1.0;
+  return motion.model == motion::MotionModel::paper ? 0.7 : 1.0;
 }
 
 std::vector<measure::Clip> choice_clips(const InputMatrix& inputs, const Rhythm& rhythm) {

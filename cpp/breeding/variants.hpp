@@ -42,7 +42,7 @@ struct VariantOptions {
 // the calibrated bands of their power (neat/NEAT.md, "Mutation power"; README.md
 // measures it): every one (1) for `musical` dancers; for `paper` dancers, whose
 // plain mutants already sit near the top of the band at the default power (the
-// same weight step moves them about a third more), the nearest four fifths (0.8).
+// same weight step moves them about a third more), the nearest 70% (0.7).
 double reach_quantile_of(const motion::Motion& motion) noexcept;
 
 // The choice above on a distance matrix of the parent (row and column 0) and

@@ -149,7 +149,7 @@ void add_eval_mutation_command(CLI::App& app) {
   command
       ->add_option("--reach", options->variants.reach_quantile,
                    "Quantile of the candidates' distances to the parent beyond which none is shown "
-                   "(default: 1 for musical dancers, 0.8 for paper ones)")
+                   "(default: 1 for musical dancers, 0.7 for paper ones)")
       ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--plain", options->plain_only,
                     "Measure plain mutants only, not also the four a click shows");

@@ -2,7 +2,8 @@
 // "Mutation power"): by the clip measure, a variant differs from its parent by
 // 0.02-0.12 of what unrelated dancers do at power 0.1, 0.15-0.35 at 0.5 and
 // 0.45-0.80 at 1.0, for both motion models, on the songs of ../shared/media
-// (skipped where they are absent).
+// (skipped where they are absent); and so do the four variants a click shows
+// (breeding/variants.hpp), which differ more from each other than plain mutants.
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -11,6 +12,7 @@
 #include <tuple>
 
 #include "breeding/new_population.hpp"
+#include "breeding/variants.hpp"
 #include "measure/mutation_distance.hpp"
 #include "song/song.hpp"
 
@@ -44,6 +46,32 @@ TEST_P(MutationCalibration, VariantsStayWithinTheBandsOfEachPower) {
     EXPECT_LE(m.ratio, band.high) << "power " << band.power;
     EXPECT_GT(m.ratio, previous) << "power " << band.power;
     previous = m.ratio;
+  }
+}
+
+TEST_P(MutationCalibration, ShownVariantsStayWithinTheBandsAndDifferMoreFromEachOther) {
+  const auto [name, model] = GetParam();
+  const auto song = kMedia / name;
+  if (!std::filesystem::exists(song)) GTEST_SKIP() << "no shared media at " << kMedia;
+  const InputKind kind = song::is_midi_file(song) ? InputKind::midi : InputKind::audio;
+  const auto file = breeding::new_population(
+      {.seed = 16, .kind = kind, .motion = motion::motion_with_defaults(model)});
+  const auto heard = song::listen(song);
+  const auto clips = cut_clips(heard.inputs, heard.rhythm);
+  MutationMeasureOptions shown;
+  shown.breed = [&](neat::Population& p, std::size_t pick,
+                    double power) -> const neat::Generation& {
+    return breeding::mutate_worth_looking(p, pick, power, {}, clips, file.motion);
+  };
+  for (const Band& band : kBands) {
+    const auto plain = measure_mutation(file.population, clips, file.motion, band.power);
+    const auto m = measure_mutation(file.population, clips, file.motion, band.power, shown);
+    RecordProperty("shown_ratio_at_" + std::to_string(band.power), std::to_string(m.ratio));
+    RecordProperty("sibling_gain_at_" + std::to_string(band.power),
+                   std::to_string(m.sibling_difference / plain.sibling_difference));
+    EXPECT_GE(m.ratio, band.low) << "power " << band.power;
+    EXPECT_LE(m.ratio, band.high) << "power " << band.power;
+    EXPECT_GT(m.sibling_difference, plain.sibling_difference) << "power " << band.power;
   }
 }
 
