@@ -14,20 +14,15 @@ when there is one (NAME.truth.csv; the renders share their MIDI file's), else fr
 figure is the median over the five dancers; variety is the population's. Prints a Markdown table.
 """
 
-import argparse
 import json
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+from media_figures import kind_of, parser_for, run, songs_in
+
 FIGURES = ("silence_ratio", "loudness_r", "beat_modulation", "beat_control", "mean_speed")
-
-
-def run(args):
-    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
 
 
 def breed(dancevo, kind, seed, folder, song, plain):
@@ -70,21 +65,16 @@ def figures(dancevo, population, song, model, truth, silence_at=None):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--dancevo", default=os.path.join(ROOT, "build", "cpp", "cli", "dancevo"))
-    parser.add_argument("--media", default=os.path.join(ROOT, "..", "shared", "media"))
+    parser = parser_for(__doc__)
     parser.add_argument("--seed", type=int, default=2024)
     parser.add_argument("--plain", action="store_true", help="breed with plain mutants")
     parser.add_argument("--json", help="also write every figure here")
     args = parser.parse_args()
-    songs = sorted(os.path.join(args.media, f) for f in os.listdir(args.media)
-                   if f.endswith((".ogg", ".flac", ".mp3", ".wav", ".mid")))
-    if not songs:
-        sys.exit(f"dance_figures: no songs in {args.media}")
+    songs = songs_in(args.media, "dance_figures")
     table = []
     with tempfile.TemporaryDirectory() as folder:
         for song in songs:
-            kind = "midi" if song.endswith(".mid") else "audio"
+            kind = kind_of(song)
             population = breed(args.dancevo, kind, args.seed, folder, song, args.plain)
             truth = truth_of(args.media, song)
             for model in ("paper", "musical"):

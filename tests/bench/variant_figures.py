@@ -11,39 +11,27 @@ click shows (the most different of 24), and how much the shown four differ from 
 four plain mutants (the gain; aim >= 1.5 at the default power). Prints medians over the seeds.
 """
 
-import argparse
 import json
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-
-
-def run(args):
-    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
-
+from media_figures import kind_of, parser_for, run, songs_in
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--dancevo", default=os.path.join(ROOT, "build", "cpp", "cli", "dancevo"))
-    parser.add_argument("--media", default=os.path.join(ROOT, "..", "shared", "media"))
+    parser = parser_for(__doc__)
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
     parser.add_argument("--power", type=float, nargs="+", default=[0.1, 0.5, 1.0])
     parser.add_argument("--motion", choices=("musical", "paper"), help="dance with this model (default: the file's)")
     parser.add_argument("--reach", type=float, help="eval-mutation --reach: try another choice")
     parser.add_argument("--json", help="also write every figure here")
     args = parser.parse_args()
-    songs = sorted(os.path.join(args.media, f) for f in os.listdir(args.media)
-                   if f.endswith((".ogg", ".flac", ".mp3", ".wav", ".mid")))
-    if not songs:
-        sys.exit(f"variant_figures: no songs in {args.media}")
+    songs = songs_in(args.media, "variant_figures")
     rows = []
     with tempfile.TemporaryDirectory() as folder:
         for song in songs:
-            kind = "midi" if song.endswith(".mid") else "audio"
+            kind = kind_of(song)
             for seed in args.seeds:
                 path = os.path.join(folder, f"{kind}{seed}.json")
                 if not os.path.exists(path):

@@ -8,8 +8,10 @@
 
 #include <cctype>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "breeding/new_population.hpp"
 #include "breeding/variants.hpp"
@@ -29,15 +31,27 @@ constexpr Band kBands[] = {{0.1, 0.02, 0.12}, {0.5, 0.15, 0.35}, {1.0, 0.45, 0.8
 using Case = std::tuple<const char*, motion::MotionModel>;
 class MutationCalibration : public ::testing::TestWithParam<Case> {};
 
-TEST_P(MutationCalibration, VariantsStayWithinTheBandsOfEachPower) {
-  const auto [name, model] = GetParam();
+// A new population of the song's kind with the case's motion model, and the
+// song's clips; nullopt when the shared media are absent.
+struct Setting {
+  formats::PopulationFile file;
+  std::vector<Clip> clips;
+};
+std::optional<Setting> setting_of(const Case& test) {
+  const auto [name, model] = test;
   const auto song = kMedia / name;
-  if (!std::filesystem::exists(song)) GTEST_SKIP() << "no shared media at " << kMedia;
+  if (!std::filesystem::exists(song)) return std::nullopt;
   const InputKind kind = song::is_midi_file(song) ? InputKind::midi : InputKind::audio;
-  const auto file = breeding::new_population(
-      {.seed = 16, .kind = kind, .motion = motion::motion_with_defaults(model)});
   const auto heard = song::listen(song);
-  const auto clips = cut_clips(heard.inputs, heard.rhythm);
+  return Setting{breeding::new_population(
+                     {.seed = 16, .kind = kind, .motion = motion::motion_with_defaults(model)}),
+                 cut_clips(heard.inputs, heard.rhythm)};
+}
+
+TEST_P(MutationCalibration, VariantsStayWithinTheBandsOfEachPower) {
+  const auto setting = setting_of(GetParam());
+  if (!setting) GTEST_SKIP() << "no shared media at " << kMedia;
+  const auto& [file, clips] = *setting;
   double previous = 0.0;
   for (const Band& band : kBands) {
     const auto m = measure_mutation(file.population, clips, file.motion, band.power);
@@ -50,14 +64,9 @@ TEST_P(MutationCalibration, VariantsStayWithinTheBandsOfEachPower) {
 }
 
 TEST_P(MutationCalibration, ShownVariantsStayWithinTheBandsAndDifferMoreFromEachOther) {
-  const auto [name, model] = GetParam();
-  const auto song = kMedia / name;
-  if (!std::filesystem::exists(song)) GTEST_SKIP() << "no shared media at " << kMedia;
-  const InputKind kind = song::is_midi_file(song) ? InputKind::midi : InputKind::audio;
-  const auto file = breeding::new_population(
-      {.seed = 16, .kind = kind, .motion = motion::motion_with_defaults(model)});
-  const auto heard = song::listen(song);
-  const auto clips = cut_clips(heard.inputs, heard.rhythm);
+  const auto setting = setting_of(GetParam());
+  if (!setting) GTEST_SKIP() << "no shared media at " << kMedia;
+  const auto& [file, clips] = *setting;
   MutationMeasureOptions shown;
   shown.breed = [&](neat::Population& p, std::size_t pick,
                     double power) -> const neat::Generation& {
