@@ -177,14 +177,32 @@ class BreedingTests(unittest.TestCase):
         np.testing.assert_array_equal(keys_after[2], keys_before[2])
         for slot in (0, 1, 3, 4):
             self.assertFalse(np.array_equal(keys_after[slot], keys_before[slot]), slot)
-        self.twin.mutate(2, 0.5)
+        self.twin.mutate(2, 0.5, song=self.song)
         self.check_keys_match_twin()
         self.assertEqual((h.settings().generation, h.settings().generation_count), (1, 2))
+
+    def test_mutate_shows_the_four_most_different_unless_plain_mutants_are_asked_for(self):
+        # The default click: four of 24 candidates chosen on the song, as the core chooses them.
+        self.assertEqual(bpy.ops.dancevo.mutate(dancer=2, power=0.5), {'FINISHED'})
+        plain = _core.Population.from_json(self.twin.to_json())
+        self.twin.mutate(1, 0.5, song=self.song)
+        plain.mutate(1, 0.5)
+        self.assertNotEqual(self.twin, plain)
+        self.check_keys_match_twin()
+        # The checkbox, and the operator's own switch, give plain random mutants.
+        h.settings().plain_mutants = True
+        self.assertEqual(bpy.ops.dancevo.mutate(dancer=3, power=0.5), {'FINISHED'})
+        self.twin.mutate(2, 0.5)
+        self.check_keys_match_twin()
+        h.settings().plain_mutants = False
+        self.assertEqual(bpy.ops.dancevo.mutate(dancer=4, power=0.5, plain=True), {'FINISHED'})
+        self.twin.mutate(3, 0.5)
+        self.check_keys_match_twin()
 
     def test_mutate_without_power_uses_the_slider(self):
         h.settings().mutation_power = 0.2
         self.assertEqual(bpy.ops.dancevo.mutate(dancer=5), {'FINISHED'})
-        self.twin.mutate(4, 0.2)
+        self.twin.mutate(4, 0.2, song=self.song)
         self.check_keys_match_twin()
 
     def test_the_redo_panel_shows_the_power_used_and_the_next_click_takes_the_slider_again(self):
@@ -196,12 +214,12 @@ class BreedingTests(unittest.TestCase):
         last = bpy.context.window_manager.operators[-1]
         self.assertEqual(last.bl_idname, "DANCEVO_OT_mutate")
         self.assertAlmostEqual(last.properties.power, 1.0, places=6)
-        self.twin.mutate(1, 1.0)
+        self.twin.mutate(1, 1.0, song=self.song)
         self.check_keys_match_twin()
         h.settings().mutation_power = 0.25  # not remembered from the last call: the slider again
         self.assertEqual(bpy.ops.dancevo.mutate('EXEC_DEFAULT', True, dancer=4), {'FINISHED'})
         self.assertAlmostEqual(bpy.context.window_manager.operators[-1].properties.power, 0.25, places=6)
-        self.twin.mutate(3, 0.25)
+        self.twin.mutate(3, 0.25, song=self.song)
         self.check_keys_match_twin()
 
     def test_the_redo_panel_shows_the_seed_used(self):
@@ -254,10 +272,10 @@ class BreedingTests(unittest.TestCase):
         bpy.ops.dancevo.crossover(dancer=4)
         bpy.ops.dancevo.generation_back()
         bpy.ops.dancevo.mutate(dancer=5, power=0.9)
-        self.twin.mutate(1, 0.3)
+        self.twin.mutate(1, 0.3, song=self.song)
         self.twin.crossover(3)
         self.twin.back()
-        self.twin.mutate(4, 0.9)
+        self.twin.mutate(4, 0.9, song=self.song)
         self.check_keys_match_twin()
         self.assertEqual(h.settings().generation_count, 4)
 

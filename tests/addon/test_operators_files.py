@@ -82,8 +82,8 @@ class ReopenTests(TemporaryFolder):
         self.blend = self.path("bred.blend")
         bpy.ops.wm.save_as_mainfile(filepath=self.blend)
         self.twin = twin(state.current(self.scene).song, self.MOTION.lower())
-        self.twin.mutate(1, 0.4)
         self.song = _core.listen(h.SONG)
+        self.twin.mutate(1, 0.4, song=self.song)
 
     def test_quit_reopen_and_go_on_breeding_gives_the_same_dancers(self):
         out = self.path("continued.json")
@@ -92,7 +92,7 @@ class ReopenTests(TemporaryFolder):
         self.assertEqual(result.returncode, 0, result.stdout[-3000:] + result.stderr[-3000:])
         with open(out) as handle:
             continued = json.load(handle)
-        self.twin.mutate(3, 0.7)
+        self.twin.mutate(3, 0.7, song=self.song)
         self.twin.crossover(0)
         self.assertEqual(continued["population"], self.twin.to_json())
         np.testing.assert_allclose(np.array(continued["keys"]),
@@ -105,7 +105,7 @@ class ReopenTests(TemporaryFolder):
         self.assertEqual(state.current(scene), self.twin)
         self.assertEqual((h.settings().generation, h.settings().generation_count), (1, 2))
         self.assertEqual(bpy.ops.dancevo.mutate(dancer=5, power=0.25), {'FINISHED'})
-        self.twin.mutate(4, 0.25)
+        self.twin.mutate(4, 0.25, song=self.song)
         self.assertEqual(state.current(scene), self.twin)
         np.testing.assert_allclose(h.all_keys(), h.expected_keys(self.twin, self.song, h.scene_fps()), atol=1e-9)
 
@@ -297,7 +297,8 @@ class DancerFileTests(TemporaryFolder):
         self.assertEqual(result, {'FINISHED'})
         population = state.current(self.scene)
         self.assertEqual((population.generation, population.generation_count), (0, 1))
-        self.assertEqual([h.genome(population, 0), h.genome(population, 1)], genomes)
+        self.assertEqual([h.network(h.genome(population, 0)), h.network(h.genome(population, 1))],
+                         [h.network(g) for g in genomes])
         expected = _core.Population.from_dancers(5, [open(p).read() for p in paths], paths)
         expected.song = population.song
         self.assertEqual(population, expected)
@@ -309,7 +310,7 @@ class DancerFileTests(TemporaryFolder):
         result = bpy.ops.dancevo.new_population_from_dancers(directory=self.folder, files=[{"name": "x.json"}],
                                                              seed=2, song=h.SONG)
         self.assertEqual(result, {'FINISHED'})
-        self.assertEqual(h.genome(state.current(self.scene), 0), h.genome(self.population, 1))
+        self.assertEqual(h.network(h.genome(state.current(self.scene), 0)), h.network(h.genome(self.population, 1)))
 
     def write(self, name, text):
         path = self.path(name)
@@ -362,13 +363,9 @@ class DancerFileTests(TemporaryFolder):
         population = state.current(self.scene)
         self.assertEqual((population.generation, population.generation_count), (2, 3))
 
-        def shape(genome):  # the population may renumber innovations; the network stays the same
-            return genome["nodes"], sorted((c["source"], c["target"], c["weight"], c["enabled"])
-                                           for c in genome["connections"])
-
         with open(path) as handle:
             saved = json.load(handle)["genome"]
-        self.assertEqual(shape(h.genome(population, 3)), shape(saved))
+        self.assertEqual(h.network(h.genome(population, 3)), h.network(saved))
         for slot in (0, 1, 2, 4):
             self.assertEqual(h.genome(population, slot), before[slot], slot)
         with open(path) as handle:

@@ -74,6 +74,19 @@ def genome(population, slot):
     return json.loads(population.dancer_json(slot, "probe"))["genome"]
 
 
+def network(genome_json):
+    """A genome as the network it is, whatever its numbering: a population renumbers a saved dancer's
+    hidden nodes and innovations into its own history when it takes the dancer in (founders, Load), so
+    hidden nodes are named by their order and innovation numbers are left out."""
+    hidden = [n["id"] for n in genome_json["nodes"] if n["kind"] == "hidden"]
+    name = {node: f"h{rank}" for rank, node in enumerate(sorted(hidden))}
+    name.update({n["id"]: str(n["id"]) for n in genome_json["nodes"] if n["kind"] != "hidden"})
+    nodes = [(n["kind"], name.get(n["id"], n["id"])) for n in genome_json["nodes"]]
+    links = sorted((name.get(c["source"], c["source"]), name.get(c["target"], c["target"]), c["weight"],
+                    c["enabled"]) for c in genome_json["connections"])
+    return nodes, links
+
+
 def weights(genome_json):
     return {c["innovation"]: c["weight"] for c in genome_json["connections"]}
 

@@ -95,10 +95,14 @@ def main():
 
     performer, dancers, body = state.choreographer(), rigs.find_dancers(), state.channel_map()
     buffer = performer.perform(population, song, options.fps)
-    parts = {"perform": [], "ground": [], "write": [], "store": [], "hear (cached)": [], "breed": []}
+    parts = {"perform": [], "ground": [], "write": [], "store": [], "hear (cached)": [], "mutate (plain)": [],
+             "mutate (four of 24)": [], "breed": []}
     for click in range(options.clicks):
         parts["breed"].append(timed(lambda: state.breed(scene, lambda p: p.mutate(click % 5, 0.5)))[0])
         population = state.current(scene)
+        trial = core.require().Population.from_json(population.to_json())  # the mutates alone, on a copy
+        parts["mutate (plain)"].append(timed(lambda: trial.mutate(click % 5, 0.5))[0])
+        parts["mutate (four of 24)"].append(timed(lambda: trial.mutate(click % 5, 0.5, song=song))[0])
         parts["hear (cached)"].append(timed(lambda: state.heard_song(scene, population))[0])
         parts["perform"].append(timed(lambda: performer.perform(population, song, options.fps, out=buffer))[0])
         root, keyed, locations = None, buffer, None

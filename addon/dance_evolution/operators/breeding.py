@@ -1,7 +1,7 @@
 """Breeding, as in the paper: pick a dancer to mutate or cross over; walk back and forward."""
 
 import bpy
-from bpy.props import FloatProperty
+from bpy.props import BoolProperty, FloatProperty
 
 from .. import state
 from . import common
@@ -17,6 +17,9 @@ class DANCEVO_OT_mutate(common.NeedsPopulation, bpy.types.Operator):
     power: FloatProperty(name="Power", description="How far the mutants move from it (0 to 1); not set: "
                                                     "the Mutation Power slider",
                          default=0.5, min=0.0, max=1.0, subtype='FACTOR', options={'SKIP_SAVE'})
+    plain: BoolProperty(name="Plain Mutants", description="Four random mutants, not the four most different "
+                                                          "of 24; not set: the Plain Mutants checkbox",
+                        default=False, options={'SKIP_SAVE'})
 
     def _execute(self, context):
         # The power used is written back, so that the redo panel shows it and a redo breeds with it
@@ -25,10 +28,19 @@ class DANCEVO_OT_mutate(common.NeedsPopulation, bpy.types.Operator):
         # Blender keeps float properties as float32 (0.3 becomes 0.30000001192...); six decimals give
         # back the value typed or scripted, so mutate(power=0.3) breeds what the core's mutate(k, 0.3) does.
         power = round(power, 6)
+        plain = common.resolved(self, "plain", common.settings(context).plain_mutants)
         slot = self.dancer - 1
-        state.breed(context.scene, lambda population: population.mutate(slot, power))
+        scene = context.scene
+
+        def mutate(population):
+            # On the song, the core shows the four of 24 candidates that differ most (variants.hpp).
+            song = None if plain else state.heard_song(scene, population)
+            population.mutate(slot, power, song=song)
+
+        state.breed(scene, mutate)
+        shown = "four plain mutants" if plain else "the four most different of 24 mutants"
         self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: dancer {self.dancer} "
-                              f"kept, four mutants (power {power:.2f})")
+                              f"kept, {shown} (power {power:.2f})")
         return {'FINISHED'}
 
 

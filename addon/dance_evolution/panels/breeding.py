@@ -28,6 +28,7 @@ class DANCEVO_PT_breeding(DanceTabPanel, bpy.types.Panel):
         row.operator("dancevo.breed_tool", text="Breeding… Esc stops" if running else "Breed in Viewport",
                      icon='RESTRICT_SELECT_OFF', depress=running)  # ours: always registered with the panels
         layout.prop(props, "mutation_power", slider=True)
+        layout.prop(props, "plain_mutants")
 
         column = layout.column(align=True)
         label = column.row()

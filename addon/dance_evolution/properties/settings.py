@@ -58,6 +58,12 @@ class DanceEvolutionSettings(bpy.types.PropertyGroup):
         description="How far the mutants of a picked dancer move from it: 0 a little, 1 a lot",
         default=0.5, min=0.0, max=1.0, subtype='FACTOR',  # FACTOR: drawn as a slider
     )
+    plain_mutants: BoolProperty(
+        name="Plain Mutants",
+        description="Mutate shows four random mutants instead of the four most different of 24 candidates "
+                    "(each danced on the song's clips: the variants worth looking at)",
+        default=False,
+    )
     motion_model: EnumProperty(
         name="Motion",
         description="How a new population's dancers move (a population keeps its model; a saved dancer "
