@@ -98,7 +98,7 @@ def main():
     parts = {"perform": [], "ground": [], "write": [], "store": [], "hear (cached)": [], "mutate (plain)": [],
              "mutate (four of 24)": [], "breed": []}
     for click in range(options.clicks):
-        parts["breed"].append(timed(lambda: state.breed(scene, lambda p: p.mutate(click % 5, 0.5)))[0])
+        parts["breed"].append(timed(lambda: state.breed(scene, lambda p: p.mutate(click % 5, 0.5, song=song)))[0])
         population = state.current(scene)
         trial = core.require().Population.from_json(population.to_json())  # the mutates alone, on a copy
         parts["mutate (plain)"].append(timed(lambda: trial.mutate(click % 5, 0.5))[0])
@@ -134,6 +134,8 @@ def main():
         ("  state.breed alone (no operator, no undo)", "5 rigs, whole song", statistics.median(parts["breed"]),
          None),
         ("  part: song from the cache", "", statistics.median(parts["hear (cached)"]), None),
+        ("  part: mutate, the four of 24 on the song", "", statistics.median(parts["mutate (four of 24)"]), None),
+        ("    (a plain mutate)", "", statistics.median(parts["mutate (plain)"]), None),
         ("  part: core perform (out=buffer)", "5 rigs, whole song", statistics.median(parts["perform"]), None),
     ] + ([("  part: core grounding (planted feet, root)", "5 rigs, whole song",
            statistics.median(parts["ground"]), None)] if grounded else []) + [
