@@ -34,22 +34,41 @@ void Choreographer::perform_into(std::span<const neat::Genome> dancers, const In
                                 std::to_string(dancers.size() * frames_per_dancer * channels));
   if (outputs_.size() < dancers.size()) outputs_.resize(dancers.size());
   std::vector<std::span<const float>> outputs;
-  for (std::size_t d = 0; d < dancers.size(); ++d) {
-    const neat::Network network(dancers[d]);
-    if (network.output_count() != channels)
-      throw std::invalid_argument("dancer " + std::to_string(d + 1) + " drives " +
-                                  std::to_string(network.output_count()) +
-                                  " joints, the body has " + std::to_string(channels));
-    if (network.input_count() != song.channels())
-      throw std::invalid_argument("dancer " + std::to_string(d + 1) + " hears " +
-                                  std::to_string(network.input_count()) +
-                                  " inputs, the song gives " + std::to_string(song.channels()));
-    outputs_[d].resize(song.steps() * channels);
-    neat::evaluate_into(network, song, outputs_[d]);
-    outputs.emplace_back(outputs_[d]);
-  }
+  for (std::size_t d = 0; d < dancers.size(); ++d)
+    outputs.push_back(hear(neat::Network(dancers[d]), d, song));
   motion::perform_all_into(outputs, song.steps(), song.step_seconds, fps, map_, motion, rhythm,
                            degrees);
+}
+
+std::span<const float> Choreographer::hear(const neat::Network& network, std::size_t slot,
+                                           const InputMatrix& song) {
+  const std::size_t channels = map_.channels.size();
+  if (network.output_count() != channels)
+    throw std::invalid_argument("dancer " + std::to_string(slot + 1) + " drives " +
+                                std::to_string(network.output_count()) + " joints, the body has " +
+                                std::to_string(channels));
+  if (network.input_count() != song.channels())
+    throw std::invalid_argument("dancer " + std::to_string(slot + 1) + " hears " +
+                                std::to_string(network.input_count()) + " inputs, the song gives " +
+                                std::to_string(song.channels()));
+  if (outputs_.size() <= slot) outputs_.resize(slot + 1);
+  outputs_[slot].resize(song.steps() * channels);
+  neat::evaluate_into(network, song, outputs_[slot]);
+  return outputs_[slot];
+}
+
+motion::Performance Choreographer::perform(const neat::Network& network, const InputMatrix& song,
+                                           const Rhythm& rhythm, const motion::Motion& motion,
+                                           double fps) {
+  motion::Performance result;
+  result.frames = frames(song, fps);
+  result.channels = map_.channels.size();
+  result.fps = fps;
+  result.degrees.resize(result.frames * result.channels);
+  const std::span<const float> outputs = hear(network, 0, song);
+  motion::perform_all_into(std::span<const std::span<const float>>(&outputs, 1), song.steps(),
+                           song.step_seconds, fps, map_, motion, rhythm, result.degrees);
+  return result;
 }
 
 motion::Performance Choreographer::perform(const neat::Genome& dancer, const InputMatrix& song,

@@ -12,6 +12,7 @@
 #include "motion/motion_model.hpp"
 #include "motion/perform.hpp"
 #include "neat/genome.hpp"
+#include "neat/network.hpp"
 
 namespace dancevo::dance {
 
@@ -38,9 +39,20 @@ class Choreographer {
   motion::Performance perform(const neat::Genome& dancer, const InputMatrix& song,
                               const Rhythm& rhythm, const motion::Motion& motion, double fps);
 
+  // One network built once (neat::Network of a genome) dancing one song: for
+  // callers that dance the same dancer to many short songs (the clips of
+  // measure/), where building the network would cost more than hearing.
+  // Throws as perform().
+  motion::Performance perform(const neat::Network& network, const InputMatrix& song,
+                              const Rhythm& rhythm, const motion::Motion& motion, double fps);
+
   const motion::ChannelMap& channel_map() const noexcept { return map_; }
 
  private:
+  // The checks and evaluation of one dancer into outputs_[slot].
+  std::span<const float> hear(const neat::Network& network, std::size_t slot,
+                              const InputMatrix& song);
+
   motion::ChannelMap map_;
   std::vector<std::vector<float>> outputs_;  // one steps x 34 buffer per dancer, reused
 };

@@ -33,8 +33,9 @@ ClipDances dance_clips(dance::Choreographer& choreographer, const neat::Genome& 
                        std::span<const Clip> clips, const motion::Motion& motion, double fps) {
   ClipDances dances;
   dances.reserve(clips.size());
+  const neat::Network network(dancer);  // built once for every clip
   for (const Clip& clip : clips)
-    dances.push_back(choreographer.perform(dancer, clip.inputs, clip.rhythm, motion, fps));
+    dances.push_back(choreographer.perform(network, clip.inputs, clip.rhythm, motion, fps));
   return dances;
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -155,13 +156,19 @@ TEST(MutateWorthLooking, ShowsVariantsMoreUnlikeEachOtherThanPlainMutants) {
   measure::MutationMeasureOptions options;
   options.rounds = 1;
   const auto plain = measure::measure_mutation(population, clips, kPaper, 0.5, options);
-  options.breed = [&clips](neat::Population& p, std::size_t pick,
-                           double power) -> const neat::Generation& {
-    return mutate_worth_looking(p, pick, power, {}, clips, kPaper);
+  // reach: every candidate may be shown, or (paper's default) the nearest 70%.
+  const auto shown_with = [&](std::optional<double> reach) {
+    options.breed = [&clips, reach](neat::Population& p, std::size_t pick,
+                                    double power) -> const neat::Generation& {
+      return mutate_worth_looking(p, pick, power, {}, clips, kPaper, {.reach_quantile = reach});
+    };
+    return measure::measure_mutation(population, clips, kPaper, 0.5, options);
   };
-  const auto shown = measure::measure_mutation(population, clips, kPaper, 0.5, options);
-  EXPECT_GT(shown.sibling_difference, 1.1 * plain.sibling_difference);
-  EXPECT_GT(shown.variant_difference, plain.variant_difference);
+  const auto every = shown_with(1.0), nearer = shown_with(std::nullopt);
+  EXPECT_GT(every.sibling_difference, 1.1 * plain.sibling_difference);
+  EXPECT_GT(every.variant_difference, plain.variant_difference);
+  EXPECT_GT(nearer.sibling_difference, plain.sibling_difference);
+  EXPECT_LT(nearer.variant_difference, every.variant_difference);  // the farthest left out
 }
 
 TEST(MutateRequest, PlainWithoutASongAndRefusesASongOfTheOtherKind) {
