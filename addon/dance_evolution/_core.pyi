@@ -99,6 +99,8 @@ def check_dancer(text: str, name: str = "<memory>", population: Optional[Populat
 
 CHANNEL_COUNT: int            # the body's channels (34): the last axis of every dance array
 def channel_map_json() -> str: ...
+def part_channels(parts: str) -> List[int]: ...   # "arms,leg.L" -> its channels, ascending
+def part_names(channels: List[int]) -> str: ...   # the inverse: "arms", "all", "" 
 
 class Choreographer:
     def __init__(self) -> None: ...

@@ -8,6 +8,7 @@
 #include "breeding/fits.hpp"
 #include "dance/choreographer.hpp"
 #include "formats/population_file.hpp"
+#include "motion/body_parts.hpp"
 #include "motion/builtin_channel_maps.hpp"
 #include "motion/channel_map.hpp"
 #include "song/song.hpp"
@@ -42,6 +43,20 @@ void bind_dance(py::module_& m) {
   m.def(
       "channel_map_json", [] { return std::string(motion::humanoid_34_json()); },
       "The built-in body (bones, axes, limits of its CHANNEL_COUNT channels) as JSON text.");
+  m.def(
+      "part_channels",
+      [](const std::string& parts) { return motion::part_channels(motion::humanoid_34(), parts); },
+      py::arg("parts"),
+      "The channels (network outputs) of body parts such as \"arms,leg.L\" (head, torso, arm.L, "
+      "arm.R, leg.L, leg.R, arms, legs, all), ascending; ValueError naming an unknown part.");
+  m.def(
+      "part_names",
+      [](const std::vector<std::size_t>& channels) {
+        return motion::part_names(motion::humanoid_34(), channels);
+      },
+      py::arg("channels"),
+      "The parts whose channels these are, as part_channels reads them (\"arms\", \"all\"); "
+      "\"\" when no part is whole.");
 
   py::class_<dance::Choreographer>(
       m, "Choreographer",

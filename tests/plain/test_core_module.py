@@ -107,6 +107,14 @@ class CoreModuleTests(unittest.TestCase):
         population.mutate(1, power=1.0, parts="arms")
         mutated = _core.Choreographer().perform(population, song, 24.0)
         arms = list(range(12, 24))
+        self.assertEqual(_core.part_channels("arms"), arms)
+        self.assertEqual(_core.part_names(arms), "arms")
+        with self.assertRaises(ValueError):
+            _core.part_channels("wings")
+        lineage = population.lineage()
+        self.assertEqual([g["breeding"] for g in lineage], ["random", "mutation"])
+        self.assertEqual((lineage[1]["parent"], lineage[1]["pick"], lineage[1]["parts"]), (0, 1, "arms"))
+        self.assertEqual(lineage[0]["children"], [1])
         others = [c for c in range(before.shape[2]) if c not in arms]
         np.testing.assert_array_equal(mutated[:, :, others], np.repeat(before[1:2, :, others], 5, axis=0))
         self.assertFalse(np.array_equal(mutated[0, :, arms], before[1, :, arms]))
@@ -115,6 +123,7 @@ class CoreModuleTests(unittest.TestCase):
         legs = list(range(24, 34))
         np.testing.assert_array_equal(grafted[0, :, legs], mutated[3, :, legs])
         np.testing.assert_array_equal(grafted[0, :, :24], mutated[0, :, :24])
+        self.assertEqual(population.lineage()[2]["parts"], "legs")
         with self.assertRaises(ValueError):
             population.graft(0, "wings")
 
