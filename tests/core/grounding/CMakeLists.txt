@@ -3,3 +3,8 @@
 dancevo_test(grounding_tests
   LIBRARIES dancevo_grounding dancevo_motion nlohmann_json::nlohmann_json
   SOURCES envelope_test.cpp grounder_test.cpp grounder_errors_test.cpp figures_test.cpp)
+# The figures on real dances of the shared songs (hearing, breeding and the
+# musical model make them).
+dancevo_test(grounding_song_tests
+  LIBRARIES dancevo_core
+  SOURCES songs_test.cpp)

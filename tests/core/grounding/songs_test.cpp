@@ -1,0 +1,95 @@
+// The grounding on real dances (issue 12's setting, through the core): five
+// `musical` dancers of a fresh population bred four times, a minute of each
+// song of ../shared/media at 30 fps, grounded on the dancer's body mesh and, as
+// a bake onto a rig of bone ends would be, on the ends of the bones. Prints the
+// figures of every dancer (GROUNDING.md's Measured tables come from here) and
+// asserts the aims the grounding meets; skipped when the media are absent.
+//
+//   build/tests/core/grounding/grounding_song_tests --gtest_filter='*Songs*'
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dance/choreographer.hpp"
+#include "formats/input_kinds.hpp"
+#include "grounding/grounder.hpp"
+#include "grounding_rigs.hpp"
+#include "motion/motion_model.hpp"
+#include "neat/population.hpp"
+#include "song/song.hpp"
+
+namespace dancevo::grounding {
+namespace {
+
+using namespace rigs;
+
+constexpr double kFps = 30.0;
+constexpr std::size_t kFrames = 1 + 60 * 30;  // a minute, as the Blender test
+// Issue 12's aims.
+constexpr double kAimOnFloor = 0.98, kAimDeepest = 0.01, kAimSlide = 0.05, kAimSpeedChange = 0.5;
+
+std::vector<std::vector<double>> musical_dances(const std::filesystem::path& song) {
+  const song::Heard heard = song::listen(song);
+  auto population =
+      neat::Population::random(heard.inputs.kind, formats::dancer_shape(heard.inputs.kind), 1);
+  for (std::size_t k = 0; k < 4; ++k) population.mutate(k % 5, 0.5);
+  dance::Choreographer choreographer(body());
+  std::vector<std::vector<double>> dances;
+  for (std::size_t d = 0; d < 5; ++d) {
+    auto degrees = choreographer
+                       .perform(population.dancer(d).genome, heard.inputs, heard.rhythm,
+                                motion::default_motion(), kFps)
+                       .degrees;
+    degrees.resize(std::min(degrees.size(), kFrames * motion::kChannelCount));
+    dances.push_back(std::move(degrees));
+  }
+  return dances;
+}
+
+struct Range {
+  double low = 1e300, high = -1e300;
+  void add(double v) { low = std::min(low, v), high = std::max(high, v); }
+};
+
+void measure(const std::string& song) {
+  const std::filesystem::path path = std::filesystem::path(DANCEVO_SHARED_MEDIA) / song;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path;
+  const RestSkeleton skeleton = dancer_skeleton(body());
+  const Grounder mesh(body(), dancer_map(), skeleton, dancer_mesh(skeleton), 0.0, "dancer");
+  const Grounder bones(body(), dancer_map(), skeleton, {}, std::nullopt, "bone ends");
+  Range floor, slide, deepest, jump, rig_floor, rig_slide;
+  for (const auto& degrees : musical_dances(path)) {
+    const FloorFigures f = figures_of(mesh, degrees, mesh.ground(degrees, kFps), kFps);
+    // A rig's bone-end soles count as on the floor within -1..+3 cm of their rest height.
+    const FloorFigures r = figures_of(bones, degrees, bones.ground(degrees, kFps), kFps, 0.03);
+    std::printf(
+        "%s: on the floor %.1f%%, median height %.1f cm, deepest %.2f cm, slide %.3f m/s, "
+        "root speed change %.2f m/s; bone ends: on the floor %.1f%%, slide %.3f m/s\n",
+        song.c_str(), 100 * f.on_floor, 100 * f.median_height, 100 * f.deepest, f.median_slide,
+        f.largest_speed_change, 100 * r.on_floor, r.median_slide);
+    floor.add(f.on_floor), slide.add(f.median_slide), deepest.add(f.deepest);
+    jump.add(std::max(f.largest_speed_change, r.largest_speed_change));
+    rig_floor.add(r.on_floor), rig_slide.add(r.median_slide);
+    EXPECT_LE(std::max(f.deepest, r.deepest), kAimDeepest);
+    EXPECT_LT(std::max(f.largest_speed_change, r.largest_speed_change), kAimSpeedChange);
+  }
+  std::printf(
+      "%s, five dancers: on the floor %.0f-%.0f%% (aim %.0f%%), slide %.3f-%.3f m/s (aim "
+      "%.2f), deepest %.2f cm, speed change %.2f m/s; bone ends on the floor %.0f-%.0f%%, "
+      "slide %.3f-%.3f m/s\n",
+      song.c_str(), 100 * floor.low, 100 * floor.high, 100 * kAimOnFloor, slide.low, slide.high,
+      kAimSlide, 100 * deepest.high, jump.high, 100 * rig_floor.low, 100 * rig_floor.high,
+      rig_slide.low, rig_slide.high);
+}
+
+TEST(GroundingSongs, Chipdisko) { measure("supertux_chipdisko.ogg"); }
+TEST(GroundingSongs, MidnightSnowRunRendered) { measure("midnight_snow_run.render.flac"); }
+TEST(GroundingSongs, SkydiveMidi) { measure("ttsong_iii_imuh3.mid"); }
+TEST(GroundingSongs, AmenLoop) { measure("sonicpi_loop_amen_full.flac"); }
+
+}  // namespace
+}  // namespace dancevo::grounding
