@@ -329,4 +329,13 @@ void Body::world_points(const Pose& pose, const Vec3& translation, std::span<dou
   }
 }
 
+bool Body::same_bones(const Body& other) const noexcept {
+  if (!turns_dancer_like(other) || carriers_.size() != other.carriers_.size()) return false;
+  for (std::size_t c = 0; c < carriers_.size(); ++c)
+    if (carriers_[c].parent != other.carriers_[c].parent ||
+        carriers_[c].rest_head != other.carriers_[c].rest_head)
+      return false;
+  return true;
+}
+
 }  // namespace dancevo::grounding

@@ -63,6 +63,9 @@ class Body {
   bool turns_dancer_like(const Body& other) const noexcept {
     return retargeter_.turns_dancer_like(other.retargeter_);
   }
+  // Whether `other` also has the same carriers at the same rest places, so
+  // that its poses' turns and heads are this one's (only its points differ).
+  bool same_bones(const Body& other) const noexcept;
 
   // The point groups: points of one part carried by one bone, as offsets from
   // the carrier's rest head, with a sphere around them (for pruning).

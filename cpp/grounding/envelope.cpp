@@ -106,6 +106,13 @@ void bounded_bend_above(std::span<const double> g, double a, std::span<double> o
   std::copy(z.begin(), z.end(), out.begin());
 }
 
+void bounded_bend_below(std::span<const double> g, double a, std::span<double> out) {
+  std::vector<double> negated(g.size());
+  for (std::size_t f = 0; f < g.size(); ++f) negated[f] = -g[f];
+  bounded_bend_above(negated, a, out);
+  for (double& z : out) z = -z;
+}
+
 void limit_changes(std::span<const double> v, std::size_t dims, double a, std::span<double> out) {
   if (dims == 0 || v.size() % dims != 0 || out.size() != v.size())
     throw std::invalid_argument("limit_changes: v must be frames x dims, out the same");

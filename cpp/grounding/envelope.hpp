@@ -13,6 +13,8 @@ namespace dancevo::grounding {
 // (GROUNDING.md, "Up and down"). `out` has g's size; std::invalid_argument
 // otherwise or for a < 0.
 void bounded_bend_above(std::span<const double> g, double a, std::span<double> out);
+// The mirror: z <= g, every second difference in [-a, a] (the same done on -g).
+void bounded_bend_below(std::span<const double> g, double a, std::span<double> out);
 
 // Velocities (frames x dims, row-major) whose change from one frame to the
 // next is at most `a` in length: the forward and the backward rate limiter,

@@ -55,7 +55,7 @@ Grounder::Grounder(const motion::ChannelMap& body, const motion::BoneMap& map,
 RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   const std::size_t frames = checked_frames(danced, fps);
   LegPlanter::Planted planted;
-  if (parameters_.plant_feet) planted = planter_.plant(danced, fps, parameters_);
+  if (parameters_.plant_feet) planted = planter_.plant(body_, danced, fps, parameters_);
   std::span<const double> degrees =
       parameters_.plant_feet ? std::span<const double>(planted.degrees) : danced;
   const Contacts contacts = parameters_.plant_feet

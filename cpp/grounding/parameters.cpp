@@ -22,6 +22,8 @@ std::optional<std::string> find_grounding_problem(const GroundingParameters& p) 
       {"lane_radius", p.lane_radius},
       {"max_pull_speed", p.max_pull_speed},
       {"pull_acceleration", p.pull_acceleration},
+      {"swing_clearance", p.swing_clearance},
+      {"deepest_crouch", p.deepest_crouch},
   };
   for (const auto& [name, value] : not_negative)
     if (!(std::isfinite(value) && value >= 0.0))

@@ -45,6 +45,15 @@ struct GroundingParameters {
   // The hips stay low enough that a held leg reaches its plant at this share
   // of its full length (a little bend left at the knee).
   double planted_reach = 0.995;
+  // The hips come down at most this far below their danced height for a held
+  // leg to reach its plant; a plant that needs more is let go of (the foot
+  // steps anew).
+  double deepest_crouch = 0.15;
+  // A foot not held stays this far above the floor while the other foot
+  // carries the weight (its leg bends it out; on the floor when neither is
+  // held): clear of the contact figures' 2 cm, so that it neither scuffs the
+  // floor nor counts as a sliding contact.
+  double swing_clearance = 0.03;
 
   friend bool operator==(const GroundingParameters&, const GroundingParameters&) = default;
 };

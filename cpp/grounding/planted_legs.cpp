@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -143,8 +144,13 @@ LegPlanter::LegFrame LegPlanter::leg_frame(const Body::Pose& pose) const {
   return frame;
 }
 
-LegPlanter::Planted LegPlanter::plant(std::span<const double> degrees, double fps,
+LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> degrees, double fps,
                                       const GroundingParameters& p) const {
+  // The plants and the floor are seen on the grounded body's own points (the
+  // dancer's mesh) when its bones are the planter's, so that a held foot's
+  // lowest point is where the grounding will find it; else on the bone ends.
+  const Body& eye = body_.same_bones(seen) ? seen : body_;
+  const Soles soles = soles_of(eye);
   // The danced dance is posed once: its contacts, the legs the solve reads and
   // the turns of the bones the planting leaves alone.
   const std::size_t frames = degrees.size() / motion::kChannelCount;
@@ -152,17 +158,39 @@ LegPlanter::Planted LegPlanter::plant(std::span<const double> degrees, double fp
   Planted planted;
   planted.danced_turns.resize(frames * bones);
   std::vector<LegFrame> danced(frames);
-  const Contacts seen =
-      find_contacts(body_, degrees, p, false, [&](std::size_t f, const Body::Pose& pose) {
+  const Contacts contacts_danced =
+      find_contacts(eye, degrees, p, false, [&](std::size_t f, const Body::Pose& pose) {
         danced[f] = leg_frame(pose);
         std::copy_n(pose.scratch.dancer_world.begin(), bones,
                     planted.danced_turns.begin() + static_cast<std::ptrdiff_t>(f * bones));
       });
   // Twice: the second pass finds the stances on the first's planted dance,
   // where the feet that are held no longer dance under the floor.
-  const std::vector<double> first = plant_once(degrees, danced, seen, fps, p);
-  planted.degrees = plant_once(degrees, danced, contacts(body_, first, planted, p, false), fps, p);
+  const std::vector<double> first =
+      plant_once(degrees, danced, contacts_danced, eye.floor(), soles, fps, p);
+  planted.degrees = plant_once(degrees, danced, contacts(eye, first, planted, p, false),
+                               eye.floor(), soles, fps, p);
   return planted;
+}
+
+LegPlanter::Soles LegPlanter::soles_of(const Body& body) const {
+  Soles soles;
+  for (const Body::Group& group : body.groups())
+    for (std::size_t side = 0; side < 2; ++side)
+      if (static_cast<std::size_t>(group.part) == side && group.carrier == legs_[side].foot)
+        for (std::size_t i = 0; i < group.x.size(); ++i)
+          soles.offsets[side].push_back({group.x[i], group.y[i], group.z[i]});
+  for (std::size_t side = 0; side < 2; ++side)
+    if (soles.offsets[side].empty())
+      soles.offsets[side] = {{0.0, 0.0, 0.0}, legs_[side].foot_along};
+  return soles;
+}
+
+double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const {
+  const auto m = rotation::to_matrix(foot);
+  double low = INFINITY;
+  for (const Vec3& o : offsets[side]) low = std::min(low, m[6] * o[0] + m[7] * o[1] + m[8] * o[2]);
+  return low;
 }
 
 Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
@@ -177,9 +205,113 @@ Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
   return find_contacts(body, degrees.size() / motion::kChannelCount, make, p, shifts);
 }
 
+bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion& hips,
+                       const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
+                       LegPose& out) const {
+  const Vec3 reach = minus(ankle, hip);
+  const double distance = length(reach);
+  if (distance < 1e-6) return false;
+  const Vec3 toward = scaled(reach, 1.0 / distance);
+  // The knee from the distance (law of cosines), within its limits.
+  const double l1 = leg.thigh_length, l2 = leg.shin_length;
+  const auto& knee_channel = map_.channels[leg.shin_pitch];
+  const double cosine =
+      std::clamp((distance * distance - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
+  const double knee =
+      std::clamp(std::acos(cosine) * kDegrees, knee_channel.min_degrees, knee_channel.max_degrees);
+  // The danced leg with that knee, swung about the hip onto the target, then
+  // twisted about the hip-to-target line to keep the foot's direction.
+  const Quaternion knee_turn = about(leg.shin_pitch_axis, knee / kDegrees);
+  const Quaternion shin = rotation::multiply(thigh, knee_turn);
+  const Vec3 ankle_now = plus(plus(hip, rotation::rotate(thigh, leg.thigh_to_shin)),
+                              rotation::rotate(shin, leg.shin_to_foot));
+  const Vec3 from = minus(ankle_now, hip);
+  const Quaternion swing = rotation::between(scaled(from, 1.0 / length(from)), toward,
+                                             rotation::rotate(thigh, {1.0, 0.0, 0.0}));
+  const double foot_danced = row[leg.foot_pitch] / kDegrees;
+  const Quaternion foot = rotation::multiply(shin, about(leg.foot_pitch_axis, foot_danced));
+  const Vec3 swung_foot = rotation::rotate(rotation::multiply(swing, foot), leg.foot_direction);
+  // Every turn of the thigh about the hip-to-target line keeps the ankle on
+  // the target; the one wanted keeps the foot's direction. Where that one
+  // takes the thigh past its limits (clamping its angles would move the
+  // ankle off the target), the nearest turn about the line within them is
+  // taken instead, the foot's direction then kept as nearly as it can be.
+  const Quaternion to_thigh =
+      rotation::multiply(rotation::conjugate(leg.thigh_rest), rotation::conjugate(hips));
+  const auto thigh_euler = [&](double twist, Quaternion& new_thigh) {
+    new_thigh = rotation::multiply(rotation::multiply(about(toward, twist), swing), thigh);
+    const Quaternion local =
+        rotation::multiply(rotation::multiply(to_thigh, new_thigh), leg.thigh_rest);
+    return rotation::euler_from_matrix(rotation::to_matrix(local), thigh_order_);
+  };
+  const auto excess = [&](const Vec3& euler) {
+    double over = 0.0;
+    const std::size_t channels[] = {leg.thigh_pitch, leg.thigh_heading, leg.thigh_roll};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto& limits = map_.channels[channels[k]];
+      const double angle = euler[k] * kDegrees;
+      over += std::max(0.0, angle - limits.max_degrees) + std::max(0.0, limits.min_degrees - angle);
+    }
+    return over;
+  };
+  const double wanted_twist = angle_about(toward, swung_foot, pointing);
+  Quaternion new_thigh{};
+  Vec3 euler = thigh_euler(wanted_twist, new_thigh);
+  if (excess(euler) > 0.0) {
+    // Outward from the wanted twist in steps, both ways, then halving the
+    // step between the last turn past the limits and the first within them.
+    constexpr double kStep = 10.0 / kDegrees;
+    double best = wanted_twist, least = excess(euler);
+    for (int k = 1; k <= 18 && least > 0.0; ++k)
+      for (const double sign : {1.0, -1.0}) {
+        const double twist = wanted_twist + sign * kStep * k;
+        const double over = excess(thigh_euler(twist, new_thigh));
+        if (over < least) least = over, best = twist;
+        if (over == 0.0) {
+          double inside = twist, outside = twist - sign * kStep;
+          for (int halving = 0; halving < 4; ++halving) {
+            const double middle = 0.5 * (inside + outside);
+            (excess(thigh_euler(middle, new_thigh)) == 0.0 ? inside : outside) = middle;
+          }
+          best = inside;
+          break;
+        }
+      }
+    euler = thigh_euler(best, new_thigh);
+  }
+  const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
+  // The ankle brings the foot's direction back (about the foot's own pitch axis).
+  const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
+  const Vec3 foot_rest_direction = rotation::rotate(new_shin, leg.foot_direction);
+  const double foot_pitch = angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees;
+  out.angles = {{{leg.thigh_pitch, euler[0] * kDegrees},
+                 {leg.thigh_heading, euler[1] * kDegrees},
+                 {leg.thigh_roll, euler[2] * kDegrees},
+                 {leg.shin_pitch, knee},
+                 {leg.foot_pitch, foot_pitch}}};
+  for (auto& [c, angle] : out.angles)
+    angle = std::clamp(angle, map_.channels[c].min_degrees, map_.channels[c].max_degrees);
+  // Where the clamped angles put the foot (the limits may keep it short).
+  const std::array<double, 3> clamped{out.angles[0].second / kDegrees,
+                                      out.angles[1].second / kDegrees,
+                                      out.angles[2].second / kDegrees};
+  const Quaternion thigh_now = rotation::multiply(
+      rotation::multiply(hips, leg.thigh_rest),
+      rotation::multiply(motion::quaternion_from_euler(clamped, map_.rotation_mode),
+                         rotation::conjugate(leg.thigh_rest)));
+  const Quaternion shin_now =
+      rotation::multiply(thigh_now, about(leg.shin_pitch_axis, out.angles[3].second / kDegrees));
+  out.foot =
+      rotation::multiply(shin_now, about(leg.foot_pitch_axis, out.angles[4].second / kDegrees));
+  out.ankle = plus(plus(hip, rotation::rotate(thigh_now, leg.thigh_to_shin)),
+                   rotation::rotate(shin_now, leg.shin_to_foot));
+  return true;
+}
+
 std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
                                            const std::vector<LegFrame>& danced,
-                                           const Contacts& contacts, double fps,
+                                           const Contacts& contacts, double floor,
+                                           const Soles& soles, double fps,
                                            const GroundingParameters& p) const {
   std::vector<double> out(degrees.begin(), degrees.end());
   const std::size_t frames = contacts.frames;
@@ -194,11 +326,37 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     return Vec3{v[0], v[1], v[2] + up};
   };
 
-  // Every foot's plants (where it came down, its lowest end on the floor, its
-  // direction kept), one per stance, and at each frame how firmly it is held
-  // and by which plant (read only where it is held at all).
+  // The hips' height as danced: the lowest point on the floor, smoothed.
+  const double a = p.max_vertical_acceleration / (fps * fps);
+  std::vector<double> wanted(frames), height(frames);
+  for (std::size_t f = 0; f < frames; ++f) wanted[f] = floor - contacts.lowest[f];
+  bounded_bend_above(wanted, a, height);
+
+  // Every foot's plants (where it came down, its lowest point on the floor,
+  // its direction kept), one per stance, and at each frame how firmly it is
+  // held and by which plant (read only where it is held at all).
   struct Plant {
     Vec3 ankle{}, pointing{};
+  };
+  const auto plant_of = [&](std::size_t side, std::size_t f) {
+    const Vec3& ankle = danced[f].ankle[side];
+    const Quaternion& foot = danced[f].foot[side];
+    return Plant{{ankle[0], ankle[1], floor - soles.lowest(side, foot)},
+                 rotation::rotate(foot, legs_[side].foot_direction)};
+  };
+  // The highest the hips may be at frame f for the leg to reach `plant`, and
+  // whether it reaches it without the hips crouching deeper than
+  // deepest_crouch below their danced height.
+  const auto highest_for = [&](std::size_t side, const Plant& plant, std::size_t f) {
+    const Leg& leg = legs_[side];
+    const Vec3& hip = danced[f].hip[side];
+    const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
+    const double sideways = std::hypot(plant.ankle[0] - hip[0], plant.ankle[1] - hip[1]);
+    if (sideways >= reach) return -std::numeric_limits<double>::infinity();
+    return plant.ankle[2] - hip[2] + std::sqrt(reach * reach - sideways * sideways);
+  };
+  const auto reaches = [&](std::size_t side, const Plant& plant, std::size_t f) {
+    return highest_for(side, plant, f) >= height[f] - p.deepest_crouch;
   };
   std::array<std::vector<double>, 2> weight{std::vector<double>(frames, 0.0),
                                             std::vector<double>(frames, 0.0)};
@@ -206,16 +364,22 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   std::array<std::vector<std::uint32_t>, 2> plant_at{std::vector<std::uint32_t>(frames, 0),
                                                      std::vector<std::uint32_t>(frames, 0)};
   for (std::size_t side = 0; side < 2; ++side) {
-    const Leg& leg = legs_[side];
-    const auto runs =
-        stances(contacts, side, p.contact_band, count(p.shortest_stance_seconds), ease_out);
+    // A stance whose plant the leg can no longer reach lets go of it there,
+    // and the foot comes down anew once it has let go (it steps again).
+    std::vector<std::pair<std::size_t, std::size_t>> runs;
+    for (auto [first, last] :
+         stances(contacts, side, p.contact_band, count(p.shortest_stance_seconds), ease_out)) {
+      while (first <= last) {
+        const Plant plant = plant_of(side, first);
+        std::size_t end = first;
+        while (end < last && reaches(side, plant, end + 1)) ++end;
+        runs.emplace_back(first, end);
+        plants[side].push_back(plant);
+        first = end + 1 + ease_out;
+      }
+    }
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const auto [first, last] = runs[r];
-      const Vec3 ankle = shifted(danced[first].ankle[side], first, 0.0);
-      const Vec3 toe = plus(ankle, rotation::rotate(danced[first].foot[side], leg.foot_along));
-      plants[side].push_back(
-          {{ankle[0], ankle[1], body_.floor() + ankle[2] - std::min(ankle[2], toe[2])},
-           rotation::rotate(danced[first].foot[side], leg.foot_direction)});
       const std::size_t end = std::min(frames, last + 1 + ease_out);
       const std::size_t stop = r + 1 < runs.size() ? std::min(end, runs[r + 1].first) : end;
       for (std::size_t f = first; f < stop; ++f) {
@@ -232,91 +396,63 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     }
   }
 
-  // The hips' height: as danced (the lowest point on the floor) where the
-  // held legs reach their plants from there, lower where they would not,
-  // never so low that a foot not held goes into the floor; then its velocity
-  // kept from jumping (GROUNDING.md, "Planted feet").
-  std::vector<double> wanted(frames), height(frames);
-  for (std::size_t f = 0; f < frames; ++f) wanted[f] = body_.floor() - contacts.lowest[f];
-  bounded_bend_above(wanted, p.max_vertical_acceleration / (fps * fps), height);
-  std::vector<double> capped(frames);
+  // The hips come down where a held leg would not reach its plant from
+  // there; then the highest path below that whose velocity never jumps, so
+  // that the held legs always reach (GROUNDING.md, "Planted feet"). A foot
+  // not held never pushes the hips up: its leg bends out of the floor instead
+  // (below).
   for (std::size_t f = 0; f < frames; ++f) {
-    double highest = INFINITY, lowest = -INFINITY;
+    double highest = INFINITY;
     for (std::size_t side = 0; side < 2; ++side) {
-      const Leg& leg = legs_[side];
-      if (weight[side][f] >= 0.5) {
-        const Vec3 hip = shifted(danced[f].hip[side], f, 0.0);
-        const Vec3& ankle = plants[side][plant_at[side][f]].ankle;
-        const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
-        const double sideways = std::hypot(ankle[0] - hip[0], ankle[1] - hip[1]);
-        highest =
-            std::min(highest, ankle[2] - hip[2] +
-                                  std::sqrt(std::max(0.0, reach * reach - sideways * sideways)));
-      } else {
-        lowest = std::max(lowest, body_.floor() - contacts.part_lowest[side][f]);
-      }
+      if (weight[side][f] < 0.5) continue;
+      const Plant& plant = plants[side][plant_at[side][f]];
+      // A plant let go of that is out of reach does not pull the hips down.
+      if (reaches(side, plant, f)) highest = std::min(highest, highest_for(side, plant, f));
     }
-    capped[f] = std::max(lowest, std::min(height[f], highest));
+    wanted[f] = std::min(height[f], highest);
   }
-  bounded_bend_above(capped, p.max_vertical_acceleration / (fps * fps), height);
+  bounded_bend_below(wanted, a, height);
 
   for (std::size_t side = 0; side < 2; ++side) {
     const Leg& leg = legs_[side];
     for (std::size_t f = 0; f < frames; ++f) {
-      if (weight[side][f] <= 0.0) continue;
-      const Plant& plant = plants[side][plant_at[side][f]];
-      const Vec3& planted = plant.ankle;
-      const Vec3& pointing = plant.pointing;
+      const double held = weight[side][f];
       const double* row = degrees.data() + f * motion::kChannelCount;
       const Vec3 hip = shifted(danced[f].hip[side], f, height[f]);
-      const Vec3 reach = minus(planted, hip);
-      const double distance = length(reach);
-      if (distance < 1e-6) continue;
-      const Vec3 toward = scaled(reach, 1.0 / distance);
-      // The knee from the distance (law of cosines), within its limits.
-      const double l1 = leg.thigh_length, l2 = leg.shin_length;
-      const auto& knee_channel = map_.channels[leg.shin_pitch];
-      const double cosine =
-          std::clamp((distance * distance - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
-      const double knee = std::clamp(std::acos(cosine) * kDegrees, knee_channel.min_degrees,
-                                     knee_channel.max_degrees);
-      // The danced leg with that knee, swung about the hip onto the plant,
-      // then twisted about the hip-to-plant line to keep the foot's direction.
-      const Quaternion& thigh = danced[f].thigh[side];
-      const Quaternion knee_turn = about(leg.shin_pitch_axis, knee / kDegrees);
-      const Quaternion shin = rotation::multiply(thigh, knee_turn);
-      const Vec3 ankle_now = plus(plus(hip, rotation::rotate(thigh, leg.thigh_to_shin)),
-                                  rotation::rotate(shin, leg.shin_to_foot));
-      const Vec3 from = minus(ankle_now, hip);
-      const Quaternion swing = rotation::between(scaled(from, 1.0 / length(from)), toward,
-                                                 rotation::rotate(thigh, {1.0, 0.0, 0.0}));
-      const double foot_danced = row[leg.foot_pitch] / kDegrees;
-      const Quaternion foot = rotation::multiply(shin, about(leg.foot_pitch_axis, foot_danced));
-      const Vec3 swung_foot = rotation::rotate(rotation::multiply(swing, foot), leg.foot_direction);
-      const Quaternion turn =
-          rotation::multiply(about(toward, angle_about(toward, swung_foot, pointing)), swing);
-      const Quaternion new_thigh = rotation::multiply(turn, thigh);
-      const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
-      // The ankle brings the foot's direction back (about the foot's own pitch axis).
-      const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
-      const Vec3 foot_rest_direction = rotation::rotate(new_shin, leg.foot_direction);
-      const double foot_pitch = angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees;
-      // The thigh's angles: its turn relative to the hips, in its rest axes, as Euler YXZ.
-      const Quaternion local = rotation::multiply(
-          rotation::multiply(rotation::conjugate(leg.thigh_rest),
-                             rotation::multiply(rotation::conjugate(danced[f].hips), new_thigh)),
-          leg.thigh_rest);
-      const Vec3 euler = rotation::euler_from_matrix(rotation::to_matrix(local), thigh_order_);
-      const std::pair<std::size_t, double> solved[] = {{leg.thigh_pitch, euler[0] * kDegrees},
-                                                       {leg.thigh_heading, euler[1] * kDegrees},
-                                                       {leg.thigh_roll, euler[2] * kDegrees},
-                                                       {leg.shin_pitch, knee},
-                                                       {leg.foot_pitch, foot_pitch}};
+      // The share of the leg not held dances as danced, but never into the
+      // floor: where its lowest end would go below it (or below the swing
+      // clearance, while the other foot carries the weight) the ankle is
+      // lifted straight up, the foot keeping its danced direction.
+      LegPose swung{}, planted{};
+      bool lifted = false;
+      if (held < 1.0) {
+        const Vec3 ankle = shifted(danced[f].ankle[side], f, height[f]);
+        const Quaternion& foot = danced[f].foot[side];
+        const double other = std::clamp(2.0 * weight[1 - side][f], 0.0, 1.0);
+        const double above = floor + p.swing_clearance * other;
+        double lift = above - (ankle[2] + soles.lowest(side, foot));
+        // Lifted until the clamped angles clear it too (a limit can keep the
+        // foot short of where it was sent: it is sent higher).
+        const Vec3 pointing = rotation::rotate(foot, leg.foot_direction);
+        for (int round = 0; lift > 0.0 && round < 3; ++round) {
+          if (!solve(leg, danced[f].thigh[side], danced[f].hips, row, hip,
+                     {ankle[0], ankle[1], ankle[2] + lift}, pointing, swung))
+            break;
+          lifted = true;
+          const double short_by = above - (swung.ankle[2] + soles.lowest(side, swung.foot));
+          if (short_by < 1e-4) break;
+          lift += short_by;
+        }
+      }
+      const bool holding = held > 0.0 && solve(leg, danced[f].thigh[side], danced[f].hips, row, hip,
+                                               plants[side][plant_at[side][f]].ankle,
+                                               plants[side][plant_at[side][f]].pointing, planted);
+      if (!lifted && !holding) continue;
       double* target = out.data() + f * motion::kChannelCount;
-      for (const auto& [c, angle] : solved) {
-        const auto& limits = map_.channels[c];
-        const double clamped = std::clamp(angle, limits.min_degrees, limits.max_degrees);
-        target[c] = row[c] + weight[side][f] * (clamped - row[c]);
+      for (std::size_t k = 0; k < planted.angles.size(); ++k) {
+        const std::size_t c = lifted ? swung.angles[k].first : planted.angles[k].first;
+        const double free = lifted ? swung.angles[k].second : row[c];
+        target[c] = holding ? free + held * (planted.angles[k].second - free) : free;
       }
     }
   }

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "grounding/body.hpp"
@@ -34,7 +35,10 @@ class LegPlanter {
   // degrees: frames x 34 at `fps`; returns the dance with the legs planted,
   // for hips that stay above their spot across the floor (only their height
   // moves).
-  Planted plant(std::span<const double> degrees, double fps,
+  // `seen` is the body being grounded: its points are the ones planted on the
+  // floor when its bones are the planter's (Body::same_bones), else the
+  // planter's own bone ends are.
+  Planted plant(const Body& seen, std::span<const double> degrees, double fps,
                 const GroundingParameters& parameters) const;
 
   // find_contacts(body, degrees, ...) of a dance that differs from the danced
@@ -55,9 +59,36 @@ class LegPlanter {
 
   // One pass: the stances and the hips' height found on `seen` (the contacts
   // of a dance), the legs of `degrees` (posed in `frames`) planted by them.
+  // The points of each foot that can touch the floor, as offsets from the
+  // foot bone's rest head (its sole points carried by the foot bone).
+  struct Soles {
+    std::array<std::vector<Vec3>, 2> offsets;
+    // The lowest of them below the ankle when the foot is turned by `foot`.
+    double lowest(std::size_t side, const motion::Quaternion& foot) const;
+  };
+  Soles soles_of(const Body& body) const;
+
   std::vector<double> plant_once(std::span<const double> degrees,
                                  const std::vector<LegFrame>& frames, const Contacts& seen,
-                                 double fps, const GroundingParameters& parameters) const;
+                                 double floor, const Soles& soles, double fps,
+                                 const GroundingParameters& parameters) const;
+
+  struct Leg;
+  // A leg's five angles (channel, degrees: thigh pitch, heading, roll, knee,
+  // ankle), each within its channel's limits.
+  using LegAngles = std::array<std::pair<std::size_t, double>, 5>;
+  struct LegPose {
+    LegAngles angles{};
+    Vec3 ankle{};               // where they put the ankle
+    motion::Quaternion foot{};  // and the foot's turn from rest
+  };
+  // The angles that put the leg's ankle at `ankle` with its foot along
+  // `pointing`, the hip joint at `hip`, from the danced thigh turn `thigh`
+  // (hips turned by `hips`, the danced angles `row`); false when the ankle is
+  // at the hip (GROUNDING.md, "The leg solve").
+  bool solve(const Leg& leg, const motion::Quaternion& thigh, const motion::Quaternion& hips,
+             const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
+             LegPose& out) const;
 
   struct Leg {
     std::size_t thigh = 0, shin = 0, foot = 0;  // carriers of body_ (the map's target bones)
