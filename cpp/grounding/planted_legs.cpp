@@ -331,6 +331,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   std::vector<double> wanted(frames), height(frames);
   for (std::size_t f = 0; f < frames; ++f) wanted[f] = floor - contacts.lowest[f];
   bounded_bend_above(wanted, a, height);
+  const std::vector<double> z0(height);
 
   // Every foot's plants (where it came down, its lowest point on the floor,
   // its direction kept), one per stance, and at each frame how firmly it is
@@ -356,7 +357,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     return plant.ankle[2] - hip[2] + std::sqrt(reach * reach - sideways * sideways);
   };
   const auto reaches = [&](std::size_t side, const Plant& plant, std::size_t f) {
-    return highest_for(side, plant, f) >= height[f] - p.deepest_crouch;
+    return highest_for(side, plant, f) >= z0[f] - p.deepest_crouch;
   };
   std::array<std::vector<double>, 2> weight{std::vector<double>(frames, 0.0),
                                             std::vector<double>(frames, 0.0)};
@@ -413,6 +414,26 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   }
   bounded_bend_below(wanted, a, height);
 
+  // The held foot at its plant, its lowest point on the floor: where the
+  // limits turn the foot from its planted direction its sole meets the floor
+  // elsewhere, so the ankle is sent up or down by what that misses.
+  const auto hold = [&](std::size_t side, std::size_t f, const Vec3& hip, LegPose& pose) {
+    const Leg& leg = legs_[side];
+    const Plant& plant = plants[side][plant_at[side][f]];
+    const double* row = degrees.data() + f * motion::kChannelCount;
+    Vec3 at = plant.ankle;
+    bool solved = false;
+    for (int round = 0; round < 2; ++round) {
+      if (!solve(leg, danced[f].thigh[side], danced[f].hips, row, hip, at, plant.pointing, pose))
+        break;
+      solved = true;
+      const double miss = floor - (pose.ankle[2] + soles.lowest(side, pose.foot));
+      if (std::abs(miss) < 1e-3) break;
+      at[2] += miss;
+    }
+    return solved;
+  };
+
   for (std::size_t side = 0; side < 2; ++side) {
     const Leg& leg = legs_[side];
     for (std::size_t f = 0; f < frames; ++f) {
@@ -444,9 +465,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
           lift += short_by;
         }
       }
-      const bool holding = held > 0.0 && solve(leg, danced[f].thigh[side], danced[f].hips, row, hip,
-                                               plants[side][plant_at[side][f]].ankle,
-                                               plants[side][plant_at[side][f]].pointing, planted);
+      const bool holding = held > 0.0 && hold(side, f, hip, planted);
       if (!lifted && !holding) continue;
       double* target = out.data() + f * motion::kChannelCount;
       for (std::size_t k = 0; k < planted.angles.size(); ++k) {
