@@ -58,15 +58,31 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   if (parameters_.plant_feet) planted = planter_.plant(body_, danced, fps, parameters_);
   std::span<const double> degrees =
       parameters_.plant_feet ? std::span<const double>(planted.degrees) : danced;
-  const Contacts contacts = parameters_.plant_feet
-                                ? planter_.contacts(body_, degrees, planted, parameters_, false)
-                                : find_contacts(body_, degrees, parameters_, true);
-  const Support support = find_support(contacts, fps, parameters_);
+  Contacts contacts = parameters_.plant_feet
+                          ? planter_.contacts(body_, degrees, planted, parameters_, false)
+                          : find_contacts(body_, degrees, parameters_, true);
 
   // Up and down: the lowest point on the floor, the velocity never jumping.
+  const double a = parameters_.max_vertical_acceleration / (fps * fps);
   std::vector<double> wanted_height(frames), height(frames);
-  for (std::size_t f = 0; f < frames; ++f) wanted_height[f] = body_.floor() - contacts.lowest[f];
-  bounded_bend_above(wanted_height, parameters_.max_vertical_acceleration / (fps * fps), height);
+  const auto follow = [&] {
+    for (std::size_t f = 0; f < frames; ++f) wanted_height[f] = body_.floor() - contacts.lowest[f];
+    bounded_bend_above(wanted_height, a, height);
+  };
+  follow();
+  if (parameters_.plant_feet) {
+    // Where the hips could not follow the lowest point down, a foot reaches
+    // down to the floor (planted.degrees, which `degrees` views, changes in
+    // place); the height is then found again on that dance, which can leave
+    // new stretches hanging (where a foot reaching down could not be kept),
+    // so this is done touch_rounds times.
+    for (int round = 0; round < parameters_.touch_rounds; ++round) {
+      planter_.touch_down(body_, height, parameters_, planted);
+      contacts = planter_.contacts(body_, degrees, planted, parameters_, false);
+      follow();
+    }
+  }
+  const Support support = find_support(contacts, fps, parameters_);
   // With planted feet the hips stay above their spot (the held legs carry
   // the steps); without, the root follows the supporting foot.
   const std::vector<double> across = parameters_.plant_feet

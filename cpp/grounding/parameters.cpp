@@ -24,10 +24,12 @@ std::optional<std::string> find_grounding_problem(const GroundingParameters& p) 
       {"pull_acceleration", p.pull_acceleration},
       {"swing_clearance", p.swing_clearance},
       {"deepest_crouch", p.deepest_crouch},
+      {"touch_gap", p.touch_gap},
   };
   for (const auto& [name, value] : not_negative)
     if (!(std::isfinite(value) && value >= 0.0))
       return std::string(name) + " must be a finite number >= 0";
+  if (p.touch_rounds < 0) return "touch_rounds must be >= 0";
   if (!(p.planted_reach > 0.0 && p.planted_reach <= 1.0)) return "planted_reach must be in (0, 1]";
   if (p.takeover_margin >= p.contact_band)
     return "takeover_margin must be smaller than contact_band";

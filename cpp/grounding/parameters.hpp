@@ -49,6 +49,14 @@ struct GroundingParameters {
   // leg to reach its plant; a plant that needs more is let go of (the foot
   // steps anew).
   double deepest_crouch = 0.15;
+  // Where the hips cannot come down as fast as the body's lowest point rises,
+  // a foot reaches down to this height above the floor (within the figures'
+  // 2 cm).
+  double touch_gap = 0.015;
+  // How many times the feet reach down, the height found again after each
+  // (GROUNDING.md, "Reaching down": each round puts more frames on the floor
+  // and lets the feet that reach down slide more).
+  int touch_rounds = 2;
   // A foot not held stays this far above the floor while the other foot
   // carries the weight (its leg bends it out; on the floor when neither is
   // held): clear of the contact figures' 2 cm, so that it neither scuffs the

@@ -22,6 +22,7 @@ namespace rotation = motion::rotation;
 using motion::Quaternion;
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
+constexpr double kAtLimit = 1e-6;  // degrees
 const char* const kSource = "<channel map>";
 
 Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -194,15 +195,74 @@ double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const
 }
 
 Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
-                              const Planted& planted, const GroundingParameters& p,
-                              bool shifts) const {
-  if (!body.turns_dancer_like(body_)) return find_contacts(body, degrees, p, shifts);
+                              const Planted& planted, const GroundingParameters& p, bool shifts,
+                              const PoseVisitor& visit) const {
+  if (!body.turns_dancer_like(body_)) return find_contacts(body, degrees, p, shifts, visit);
   const std::size_t bones = legs_from_;
   const auto make = [&](std::size_t f, Body::Pose& pose) {
     body.pose_from(degrees.data() + f * motion::kChannelCount, legs_from_,
                    std::span(planted.danced_turns).subspan(f * bones, bones), pose);
+    if (visit) visit(f, pose);
   };
   return find_contacts(body, degrees.size() / motion::kChannelCount, make, p, shifts);
+}
+
+void LegPlanter::touch_down(const Body& seen, std::span<const double> height,
+                            const GroundingParameters& p, Planted& planted) const {
+  const Body& eye = body_.same_bones(seen) ? seen : body_;
+  const Soles soles = soles_of(eye);
+  const std::size_t frames = height.size();
+  std::vector<LegFrame> now(frames);
+  const Contacts seen_now =
+      contacts(eye, planted.degrees, planted, p, false,
+               [&](std::size_t f, const Body::Pose& pose) { now[f] = leg_frame(pose); });
+  // How far each foot's lowest point, and the body's, hang above the floor.
+  const auto gap = [&](std::size_t part, std::size_t f) {
+    return (part < 2 ? seen_now.part_lowest[part][f] : seen_now.lowest[f]) + height[f] -
+           eye.floor();
+  };
+  const double touch = p.touch_gap;
+  for (std::size_t f = 0; f < frames;) {
+    if (gap(2, f) <= touch) {
+      ++f;
+      continue;
+    }
+    // A stretch hanging above the floor: the foot lower over it reaches down,
+    // from where its own gap first exceeds touch_gap to where it last does, so
+    // that the reach starts and ends at nothing.
+    std::size_t last = f;
+    while (last + 1 < frames && gap(2, last + 1) > touch) ++last;
+    double sum[2] = {0.0, 0.0};
+    for (std::size_t k = f; k <= last; ++k)
+      for (std::size_t side = 0; side < 2; ++side) sum[side] += gap(side, k);
+    const std::size_t side = sum[0] <= sum[1] ? 0 : 1;
+    std::size_t first = f;
+    while (first > 0 && gap(side, first - 1) > touch) --first;
+    while (last + 1 < frames && gap(side, last + 1) > touch) ++last;
+    const Leg& leg = legs_[side];
+    for (std::size_t k = first; k <= last; ++k) {
+      double* row = planted.degrees.data() + k * motion::kChannelCount;
+      const LegFrame& frame = now[k];
+      const Vec3 up{0.0, 0.0, height[k]};
+      const Vec3 hip = plus(frame.hip[side], up);
+      Vec3 at = plus(frame.ankle[side], up);
+      at[2] -= gap(side, k) - touch;
+      const Vec3 pointing = rotation::rotate(frame.foot[side], leg.foot_direction);
+      LegPose pose;
+      double miss = INFINITY;
+      for (int round = 0; round < 2; ++round) {
+        if (!solve(leg, frame.thigh[side], frame.hips, row, hip, at, pointing, pose)) break;
+        miss = eye.floor() + touch - (pose.ankle[2] + soles.lowest(side, pose.foot));
+        if (std::abs(miss) < 1e-3) break;
+        at[2] += miss;
+      }
+      // Only a reach that lowers the foot and leaves it out of the floor is
+      // kept (a solve the limits turn aside could do neither).
+      if (miss <= touch && gap(side, k) - touch + miss > 0.0)
+        for (const auto& [c, angle] : pose.angles) row[c] = angle;
+    }
+    f = last + 1;
+  }
 }
 
 bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion& hips,
@@ -250,7 +310,10 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
     for (std::size_t k = 0; k < 3; ++k) {
       const auto& limits = map_.channels[channels[k]];
       const double angle = euler[k] * kDegrees;
-      over += std::max(0.0, angle - limits.max_degrees) + std::max(0.0, limits.min_degrees - angle);
+      // A micro-degree past a limit is at it (an angle clamped there reads
+      // back a rounding off), so that no rounding decides the search.
+      over += std::max(0.0, angle - limits.max_degrees - kAtLimit) +
+              std::max(0.0, limits.min_degrees - kAtLimit - angle);
     }
     return over;
   };
@@ -266,7 +329,9 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
       for (const double sign : {1.0, -1.0}) {
         const double twist = wanted_twist + sign * kStep * k;
         const double over = excess(thigh_euler(twist, new_thigh));
-        if (over < least) least = over, best = twist;
+        // Only a turn clearly nearer the limits replaces one nearer the wanted
+        // twist (where no turn helps, roundings would otherwise choose).
+        if (over < least - kAtLimit) least = over, best = twist;
         if (over == 0.0) {
           double inside = twist, outside = twist - sign * kStep;
           for (int halving = 0; halving < 4; ++halving) {

@@ -46,7 +46,16 @@ class LegPlanter {
   // again, when `body` turns the dancer's bones like the planter's own body
   // (the dancers' body mesh does); else every bone is.
   Contacts contacts(const Body& body, std::span<const double> degrees, const Planted& planted,
-                    const GroundingParameters& parameters, bool shifts) const;
+                    const GroundingParameters& parameters, bool shifts,
+                    const PoseVisitor& visit = {}) const;
+
+  // The last step of planted feet, once the root's height is known (`height`,
+  // frames, for `seen` as plant() took it): wherever the body's lowest point
+  // would hang more than touch_gap above the floor, one foot (the lower one
+  // over that stretch) reaches down to touch_gap above it, so that it stays
+  // on the floor where the hips could not follow. Changes planted.degrees.
+  void touch_down(const Body& seen, std::span<const double> height,
+                  const GroundingParameters& parameters, Planted& planted) const;
 
  private:
   // What the planting reads of the danced pose, posed once per frame.
