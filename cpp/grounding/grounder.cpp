@@ -59,7 +59,7 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   std::span<const double> degrees =
       parameters_.plant_feet ? std::span<const double>(planted.degrees) : danced;
   Contacts contacts = parameters_.plant_feet
-                          ? planter_.contacts(body_, degrees, planted, parameters_, false)
+                          ? planter_.planted_contacts(body_, planted, parameters_)
                           : find_contacts(body_, degrees, parameters_, true);
 
   // Up and down: the lowest point on the floor, the velocity never jumping.
@@ -77,8 +77,8 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
     // new stretches hanging (where a foot reaching down could not be kept),
     // so this is done touch_rounds times.
     for (int round = 0; round < parameters_.touch_rounds; ++round) {
-      planter_.touch_down(body_, height, parameters_, planted);
-      contacts = planter_.contacts(body_, degrees, planted, parameters_, false);
+      planter_.touch_down(body_, height, parameters_, contacts, planted);
+      contacts = planter_.planted_contacts(body_, planted, parameters_);
       follow();
     }
   }

@@ -131,6 +131,27 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body)
   if (!rotation::parse_order(body.rotation_mode, thigh_order_))
     throw InputError(kSource, "the channel map's rotation mode \"" + body.rotation_mode +
                                   "\" is not an Euler order");
+  // The thigh's limits by axis (its pitch is X, heading Y, roll Z), a
+  // micro-degree wider (an angle clamped to a limit reads back a rounding
+  // past it), and what thigh_within compares them as.
+  constexpr double kRight = std::numbers::pi / 2.0;
+  for (Leg& leg : legs_) {
+    const std::size_t channels[] = {leg.thigh_pitch, leg.thigh_heading, leg.thigh_roll};
+    leg.fast_limits = true;
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      leg.low[axis] = (body.channels[channels[axis]].min_degrees - kAtLimit) / kDegrees;
+      leg.high[axis] = (body.channels[channels[axis]].max_degrees + kAtLimit) / kDegrees;
+      const bool middle = axis == thigh_order_[1];
+      if (!middle && (leg.low[axis] <= -kRight || leg.high[axis] >= kRight))
+        leg.fast_limits = false;
+      leg.low_tangent[axis] = middle ? 0.0 : std::tan(leg.low[axis]);
+      leg.high_tangent[axis] = middle ? 0.0 : std::tan(leg.high[axis]);
+      if (middle) {
+        leg.low_sine = std::sin(std::max(leg.low[axis], -kRight));
+        leg.high_sine = std::sin(std::min(leg.high[axis], kRight));
+      }
+    }
+  }
 }
 
 LegPlanter::LegFrame LegPlanter::leg_frame(const Body::Pose& pose) const {
@@ -207,15 +228,59 @@ Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
   return find_contacts(body, degrees.size() / motion::kChannelCount, make, p, shifts);
 }
 
+bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
+  const auto m = rotation::to_matrix(local);
+  if (!leg.fast_limits) {
+    const Vec3 euler = rotation::euler_from_matrix(m, thigh_order_);
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      if (euler[axis] < leg.low[axis] || euler[axis] > leg.high[axis]) return false;
+    return true;
+  }
+  // The angles as rotation::euler_from_matrix finds them, compared without
+  // finding them: the middle one is asin(sine) (its sine against the
+  // limits' sines), the outer ones atan2(y, x) with every limit within 90
+  // degrees (x > 0 and y against tan(limit) x).
+  const std::size_t i = thigh_order_[0], j = thigh_order_[1], k = thigh_order_[2];
+  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
+  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
+  const double sine = -parity * at(k, i);
+  if (sine < leg.low_sine || sine > leg.high_sine) return false;
+  const auto outer = [&](std::size_t axis, double y, double x) {
+    return x > 0.0 && y >= leg.low_tangent[axis] * x && y <= leg.high_tangent[axis] * x;
+  };
+  return outer(i, parity * at(k, j), at(k, k)) && outer(k, parity * at(j, i), at(i, i));
+}
+
+Contacts LegPlanter::planted_contacts(const Body& body, Planted& planted,
+                                      const GroundingParameters& p) const {
+  if (!body_.same_bones(body)) {
+    planted.legs.clear();
+    return contacts(body, planted.degrees, planted, p, false);
+  }
+  planted.legs.resize(planted.degrees.size() / motion::kChannelCount);
+  return contacts(
+      body, planted.degrees, planted, p, false,
+      [&](std::size_t f, const Body::Pose& pose) { planted.legs[f] = leg_frame(pose); });
+}
+
 void LegPlanter::touch_down(const Body& seen, std::span<const double> height,
-                            const GroundingParameters& p, Planted& planted) const {
-  const Body& eye = body_.same_bones(seen) ? seen : body_;
-  const Soles soles = soles_of(eye);
+                            const GroundingParameters& p, const Contacts& seen_contacts,
+                            Planted& planted) const {
   const std::size_t frames = height.size();
-  std::vector<LegFrame> now(frames);
-  const Contacts seen_now =
-      contacts(eye, planted.degrees, planted, p, false,
-               [&](std::size_t f, const Body::Pose& pose) { now[f] = leg_frame(pose); });
+  // On the grounded body's own points when its bones are the planter's (its
+  // contacts and legs are at hand), else on the planter's bone ends.
+  const bool own = body_.same_bones(seen) && planted.legs.size() == frames;
+  const Body& eye = own ? seen : body_;
+  const Soles soles = soles_of(eye);
+  Contacts posed;
+  if (!own) {
+    planted.legs.resize(frames);
+    posed =
+        contacts(eye, planted.degrees, planted, p, false,
+                 [&](std::size_t f, const Body::Pose& pose) { planted.legs[f] = leg_frame(pose); });
+  }
+  const Contacts& seen_now = own ? seen_contacts : posed;
+  const std::vector<LegFrame>& now = planted.legs;
   // How far each foot's lowest point, and the body's, hang above the floor.
   const auto gap = [&](std::size_t part, std::size_t f) {
     return (part < 2 ? seen_now.part_lowest[part][f] : seen_now.lowest[f]) + height[f] -
@@ -298,52 +363,52 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   // taken instead, the foot's direction then kept as nearly as it can be.
   const Quaternion to_thigh =
       rotation::multiply(rotation::conjugate(leg.thigh_rest), rotation::conjugate(hips));
-  const auto thigh_euler = [&](double twist, Quaternion& new_thigh) {
-    new_thigh = rotation::multiply(rotation::multiply(about(toward, twist), swing), thigh);
-    const Quaternion local =
-        rotation::multiply(rotation::multiply(to_thigh, new_thigh), leg.thigh_rest);
-    return rotation::euler_from_matrix(rotation::to_matrix(local), thigh_order_);
+  // The thigh turned by `t` about the line (unit u) is (c + s u) T with
+  // (c, s) = (cos t/2, sin t/2), T = swing W_thigh, so its turn in its rest
+  // axes is c P + s Q: one sine and cosine a trial turn, no products.
+  const Quaternion turned = rotation::multiply(swing, thigh);
+  const Quaternion along = rotation::multiply({0.0, toward[0], toward[1], toward[2]}, turned);
+  const Quaternion p = rotation::multiply(rotation::multiply(to_thigh, turned), leg.thigh_rest);
+  const Quaternion q = rotation::multiply(rotation::multiply(to_thigh, along), leg.thigh_rest);
+  const auto local_at = [&](double c, double s) {
+    return Quaternion{c * p[0] + s * q[0], c * p[1] + s * q[1], c * p[2] + s * q[2],
+                      c * p[3] + s * q[3]};
   };
-  const auto excess = [&](const Vec3& euler) {
-    double over = 0.0;
-    const std::size_t channels[] = {leg.thigh_pitch, leg.thigh_heading, leg.thigh_roll};
-    for (std::size_t k = 0; k < 3; ++k) {
-      const auto& limits = map_.channels[channels[k]];
-      const double angle = euler[k] * kDegrees;
-      // A micro-degree past a limit is at it (an angle clamped there reads
-      // back a rounding off), so that no rounding decides the search.
-      over += std::max(0.0, angle - limits.max_degrees - kAtLimit) +
-              std::max(0.0, limits.min_degrees - kAtLimit - angle);
-    }
-    return over;
+  const auto within_at = [&](double twist) {
+    return thigh_within(leg, local_at(std::cos(0.5 * twist), std::sin(0.5 * twist)));
   };
   const double wanted_twist = angle_about(toward, swung_foot, pointing);
-  Quaternion new_thigh{};
-  Vec3 euler = thigh_euler(wanted_twist, new_thigh);
-  if (excess(euler) > 0.0) {
-    // Outward from the wanted twist in steps, both ways, then halving the
-    // step between the last turn past the limits and the first within them.
+  double twist = wanted_twist;
+  if (!within_at(wanted_twist)) {
+    // Outward from the wanted twist in steps, both ways (each step a turn of
+    // the last by the step), then halving the step between the last turn
+    // past the limits and the first within them. Where no turn is within
+    // them the wanted one is kept (clamped below).
     constexpr double kStep = 10.0 / kDegrees;
-    double best = wanted_twist, least = excess(euler);
-    for (int k = 1; k <= 18 && least > 0.0; ++k)
+    const double cd = std::cos(0.5 * kStep), sd = std::sin(0.5 * kStep);
+    double cu = std::cos(0.5 * wanted_twist), su = std::sin(0.5 * wanted_twist);
+    double cl = cu, sl = su;
+    for (int k = 1; k <= 18 && twist == wanted_twist; ++k) {
+      const double cu2 = cu * cd - su * sd, su2 = su * cd + cu * sd;
+      const double cl2 = cl * cd + sl * sd, sl2 = sl * cd - cl * sd;
+      cu = cu2, su = su2, cl = cl2, sl = sl2;
       for (const double sign : {1.0, -1.0}) {
-        const double twist = wanted_twist + sign * kStep * k;
-        const double over = excess(thigh_euler(twist, new_thigh));
-        // Only a turn clearly nearer the limits replaces one nearer the wanted
-        // twist (where no turn helps, roundings would otherwise choose).
-        if (over < least - kAtLimit) least = over, best = twist;
-        if (over == 0.0) {
-          double inside = twist, outside = twist - sign * kStep;
-          for (int halving = 0; halving < 4; ++halving) {
-            const double middle = 0.5 * (inside + outside);
-            (excess(thigh_euler(middle, new_thigh)) == 0.0 ? inside : outside) = middle;
-          }
-          best = inside;
-          break;
+        if (!thigh_within(leg, sign > 0.0 ? local_at(cu, su) : local_at(cl, sl))) continue;
+        double inside = wanted_twist + sign * kStep * k, outside = inside - sign * kStep;
+        for (int halving = 0; halving < 4; ++halving) {
+          const double middle = 0.5 * (inside + outside);
+          (within_at(middle) ? inside : outside) = middle;
         }
+        twist = inside;
+        break;
       }
-    euler = thigh_euler(best, new_thigh);
+    }
   }
+  const double half_cos = std::cos(0.5 * twist), half_sin = std::sin(0.5 * twist);
+  Quaternion new_thigh{};
+  for (std::size_t n = 0; n < 4; ++n) new_thigh[n] = half_cos * turned[n] + half_sin * along[n];
+  const Vec3 euler =
+      rotation::euler_from_matrix(rotation::to_matrix(local_at(half_cos, half_sin)), thigh_order_);
   const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
   // The ankle brings the foot's direction back (about the foot's own pitch axis).
   const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);

@@ -24,6 +24,14 @@ class LegPlanter {
   // and roll).
   explicit LegPlanter(const motion::ChannelMap& body);
 
+  // What the planting reads of a pose's legs (the hips' turn, the thighs'
+  // and feet's, the hip joints and ankles), once per frame.
+  struct LegFrame {
+    motion::Quaternion hips{};
+    std::array<motion::Quaternion, 2> thigh{}, foot{};
+    std::array<Vec3, 2> hip{}, ankle{};
+  };
+
   struct Planted {
     std::vector<double> degrees;  // frames x 34, the legs planted
     // The danced turns of the dancer's own bones before the legs (frames x
@@ -31,6 +39,9 @@ class LegPlanter {
     // dance differs from the danced one only in the legs, so it is posed from
     // these (contacts()).
     std::vector<motion::Quaternion> danced_turns;
+    // The legs of `degrees` as planted_contacts() last posed them (empty
+    // when it posed a body whose bones are not the planter's).
+    std::vector<LegFrame> legs;
   };
   // degrees: frames x 34 at `fps`; returns the dance with the legs planted,
   // for hips that stay above their spot across the floor (only their height
@@ -49,21 +60,23 @@ class LegPlanter {
                     const GroundingParameters& parameters, bool shifts,
                     const PoseVisitor& visit = {}) const;
 
+  // contacts(body, planted.degrees, planted, ...) without the moves, keeping
+  // the legs it poses in planted.legs when `body`'s bones are the planter's
+  // (touch_down reads them instead of posing the dance again).
+  Contacts planted_contacts(const Body& body, Planted& planted,
+                            const GroundingParameters& parameters) const;
+
   // The last step of planted feet, once the root's height is known (`height`,
   // frames, for `seen` as plant() took it): wherever the body's lowest point
   // would hang more than touch_gap above the floor, one foot (the lower one
   // over that stretch) reaches down to touch_gap above it, so that it stays
   // on the floor where the hips could not follow. Changes planted.degrees.
+  // `seen_contacts` are planted_contacts(seen, planted, ...).
   void touch_down(const Body& seen, std::span<const double> height,
-                  const GroundingParameters& parameters, Planted& planted) const;
+                  const GroundingParameters& parameters, const Contacts& seen_contacts,
+                  Planted& planted) const;
 
  private:
-  // What the planting reads of the danced pose, posed once per frame.
-  struct LegFrame {
-    motion::Quaternion hips{};
-    std::array<motion::Quaternion, 2> thigh{}, foot{};
-    std::array<Vec3, 2> hip{}, ankle{};
-  };
   LegFrame leg_frame(const Body::Pose& pose) const;
 
   // One pass: the stances and the hips' height found on `seen` (the contacts
@@ -95,6 +108,9 @@ class LegPlanter {
   // `pointing`, the hip joint at `hip`, from the danced thigh turn `thigh`
   // (hips turned by `hips`, the danced angles `row`); false when the ankle is
   // at the hip (GROUNDING.md, "The leg solve").
+  // Whether the thigh's turn `local` (relative to the hips, in its rest
+  // axes) has every Euler angle within its limits.
+  bool thigh_within(const Leg& leg, const motion::Quaternion& local) const;
   bool solve(const Leg& leg, const motion::Quaternion& thigh, const motion::Quaternion& hips,
              const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
              LegPose& out) const;
@@ -106,6 +122,13 @@ class LegPlanter {
     motion::Quaternion thigh_rest{}, shin_rest{}, foot_rest{};
     Vec3 thigh_to_shin{}, shin_to_foot{}, foot_along{};  // rest offsets, metres
     double thigh_length = 0.0, shin_length = 0.0;
+    // The thigh's limits by Euler axis (radians), and as thigh_within
+    // compares them (the middle axis's sines, the outer ones' tangents;
+    // fast_limits: every outer limit within 90 degrees, else the angles are
+    // found and compared).
+    std::array<double, 3> low{}, high{}, low_tangent{}, high_tangent{};
+    double low_sine = 0.0, high_sine = 0.0;
+    bool fast_limits = true;
     // Made once, not per frame: the foot's unit direction at rest, the shin's
     // and the foot's pitch axes (their rest X) in world axes.
     Vec3 foot_direction{}, shin_pitch_axis{}, foot_pitch_axis{};
