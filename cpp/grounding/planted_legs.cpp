@@ -270,21 +270,19 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height,
   // On the grounded body's own points when its bones are the planter's (its
   // contacts and legs are at hand), else on the planter's bone ends.
   const bool own = body_.same_bones(seen) && planted.legs.size() == frames;
-  const Body& eye = own ? seen : body_;
-  const Soles soles = soles_of(eye);
-  Contacts posed;
+  const Soles soles = soles_of(own ? seen : body_);
   if (!own) {
     planted.legs.resize(frames);
-    posed =
-        contacts(eye, planted.degrees, planted, p, false,
-                 [&](std::size_t f, const Body::Pose& pose) { planted.legs[f] = leg_frame(pose); });
+    contacts(body_, planted.degrees, planted, p, false,
+             [&](std::size_t f, const Body::Pose& pose) { planted.legs[f] = leg_frame(pose); });
   }
-  const Contacts& seen_now = own ? seen_contacts : posed;
   const std::vector<LegFrame>& now = planted.legs;
-  // How far each foot's lowest point, and the body's, hang above the floor.
+  // How far each foot's lowest point, and the body's, hang above the floor,
+  // on the grounded body (a rig's own soles; the legs are the dancer's, so a
+  // rig's foot reaches about as far as the dancer's is sent).
   const auto gap = [&](std::size_t part, std::size_t f) {
-    return (part < 2 ? seen_now.part_lowest[part][f] : seen_now.lowest[f]) + height[f] -
-           eye.floor();
+    return (part < 2 ? seen_contacts.part_lowest[part][f] : seen_contacts.lowest[f]) + height[f] -
+           seen.floor();
   };
   const double touch = p.touch_gap;
   for (std::size_t f = 0; f < frames;) {
@@ -308,22 +306,27 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height,
     for (std::size_t k = first; k <= last; ++k) {
       double* row = planted.degrees.data() + k * motion::kChannelCount;
       const LegFrame& frame = now[k];
-      const Vec3 up{0.0, 0.0, height[k]};
-      const Vec3 hip = plus(frame.hip[side], up);
-      Vec3 at = plus(frame.ankle[side], up);
-      at[2] -= gap(side, k) - touch;
+      // Relative to the root (a solve reads only the hip-to-ankle line): the
+      // sole goes down by what it hangs above touch_gap.
+      const double down = gap(side, k) - touch;
+      const double sole = frame.ankle[side][2] + soles.lowest(side, frame.foot[side]);
+      Vec3 at = frame.ankle[side];
+      at[2] -= down;
       const Vec3 pointing = rotation::rotate(frame.foot[side], leg.foot_direction);
       LegPose pose;
-      double miss = INFINITY;
+      bool solved = false;
+      double lowered = 0.0;
       for (int round = 0; round < 2; ++round) {
-        if (!solve(leg, frame.thigh[side], frame.hips, row, hip, at, pointing, pose)) break;
-        miss = eye.floor() + touch - (pose.ankle[2] + soles.lowest(side, pose.foot));
-        if (std::abs(miss) < 1e-3) break;
-        at[2] += miss;
+        if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side], at, pointing, pose))
+          break;
+        solved = true;
+        lowered = sole - (pose.ankle[2] + soles.lowest(side, pose.foot));
+        if (std::abs(down - lowered) < 1e-3) break;
+        at[2] -= down - lowered;
       }
       // Only a reach that lowers the foot and leaves it out of the floor is
       // kept (a solve the limits turn aside could do neither).
-      if (miss <= touch && gap(side, k) - touch + miss > 0.0)
+      if (solved && lowered > 0.0 && lowered <= gap(side, k))
         for (const auto& [c, angle] : pose.angles) row[c] = angle;
     }
     f = last + 1;
