@@ -29,7 +29,9 @@ import test_operators_helpers as h
 from dance_evolution import baking, export, farm, grounding, keys, rigs
 from dance_evolution.grounding import bodies, check
 
-SONG = os.path.join(h.ROOT, "..", "shared", "media", "supertux_chipdisko.ogg")
+# The song of the figures; DANCEVO_GROUND_SONG names another of ../shared/media to measure on it.
+SONG = os.path.join(h.ROOT, "..", "shared", "media",
+                    os.environ.get("DANCEVO_GROUND_SONG", "supertux_chipdisko.ogg"))
 BODY_CSV = os.path.join(h.ROOT, "tests", "data", "grounding", "dancer_body.csv")
 GROUND_CHECK = os.path.join(h.ROOT, "tools", "ground-check.sh")
 FPS = 30  # the issue's figures are at 30 fps
@@ -39,6 +41,10 @@ BAKE_FRAMES = (1, 1 + 20 * FPS)
 # What main measured (issue 12), and the aims.
 MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.23, 4.85, 0.29
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
+# What the grounding reaches short of the aim, with a margin (GROUNDING.md, Measured: on chipdisko the
+# dancers are on the floor in 87 to 93% of frames, the baked rigs in 85 to 93%; 84 to 94% and 88 to 93% on
+# the other songs, DANCEVO_GROUND_SONG).
+REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.8, 0.8
 
 
 def grounded_scene(song, seed, mutations=4):
@@ -127,6 +133,10 @@ class DancersOnTheFloor(unittest.TestCase):
             self.assertLess(figures["median_height"], MAIN_MEDIAN_HEIGHT / 4, figures["armature"])
             self.assertLess(figures["median_slide"], MAIN_SLIDE / 8, figures["armature"])
 
+    def test_most_frames_on_the_floor(self):
+        for figures in self.figures:
+            self.assertGreaterEqual(figures["on_floor"], REACHED_ON_FLOOR, figures["armature"])
+
     @unittest.expectedFailure
     def test_issue_12_floor_and_slide_aims(self):
         for figures in self.figures:
@@ -193,6 +203,10 @@ class BakesOnTheFloor(unittest.TestCase):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreater(figures["on_floor"], 6 * MAIN_ON_FLOOR, name)
             self.assertLess(figures["median_height"], MAIN_RIG_MEDIAN_HEIGHT / 4, name)
+
+    def test_most_frames_on_the_floor(self):
+        for name, (_rig, _map, _action, figures) in self.results.items():
+            self.assertGreaterEqual(figures["on_floor"], REACHED_RIG_ON_FLOOR, name)
 
     @unittest.expectedFailure
     def test_issue_12_floor_and_slide_aims(self):

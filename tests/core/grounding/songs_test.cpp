@@ -3,7 +3,8 @@
 // song of ../shared/media at 30 fps, grounded on the dancer's body mesh and, as
 // a bake onto a rig of bone ends would be, on the ends of the bones. Prints the
 // figures of every dancer (GROUNDING.md's Measured tables come from here) and
-// asserts the aims the grounding meets; skipped when the media are absent.
+// asserts the aims the grounding meets (the floor share: where it meets it, and
+// what it reaches elsewhere); skipped when the media are absent.
 //
 //   build/tests/core/grounding/grounding_song_tests --gtest_filter='*Songs*'
 #include <gtest/gtest.h>
@@ -31,6 +32,9 @@ constexpr double kFps = 30.0;
 constexpr std::size_t kFrames = 1 + 60 * 30;  // a minute, as the Blender test
 // Issue 12's aims.
 constexpr double kAimOnFloor = 0.98, kAimDeepest = 0.01, kAimSlide = 0.05, kAimSpeedChange = 0.5;
+// What the grounding reaches short of the floor aim, with a margin (GROUNDING.md, Measured: 84 to
+// 94% of frames on the mesh, 88 to 96% on the bone ends, on a minute of the three songs).
+constexpr double kReachedOnFloor = 0.8;
 
 std::vector<std::vector<double>> musical_dances(const std::filesystem::path& song) {
   const song::Heard heard = song::listen(song);
@@ -55,7 +59,8 @@ struct Range {
   void add(double v) { low = std::min(low, v), high = std::max(high, v); }
 };
 
-void measure(const std::string& song) {
+// `floor_aim_met`: the song where every dancer is on the floor in at least 98% of frames.
+void measure(const std::string& song, bool floor_aim_met = false) {
   const std::filesystem::path path = std::filesystem::path(DANCEVO_SHARED_MEDIA) / song;
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path;
   const RestSkeleton skeleton = dancer_skeleton(body());
@@ -75,6 +80,7 @@ void measure(const std::string& song) {
     jump.add(std::max(f.largest_speed_change, r.largest_speed_change));
     rig_floor.add(r.on_floor), rig_slide.add(r.median_slide);
     EXPECT_LE(std::max(f.deepest, r.deepest), kAimDeepest);
+    EXPECT_GE(std::min(f.on_floor, r.on_floor), floor_aim_met ? kAimOnFloor : kReachedOnFloor);
     EXPECT_LT(std::max(f.largest_speed_change, r.largest_speed_change), kAimSpeedChange);
   }
   std::printf(
@@ -89,7 +95,8 @@ void measure(const std::string& song) {
 TEST(GroundingSongs, Chipdisko) { measure("supertux_chipdisko.ogg"); }
 TEST(GroundingSongs, MidnightSnowRunRendered) { measure("midnight_snow_run.render.flac"); }
 TEST(GroundingSongs, SkydiveMidi) { measure("ttsong_iii_imuh3.mid"); }
-TEST(GroundingSongs, AmenLoop) { measure("sonicpi_loop_amen_full.flac"); }
+// A 6.9 s drum loop: the floor aim is met there.
+TEST(GroundingSongs, AmenLoop) { measure("sonicpi_loop_amen_full.flac", true); }
 
 }  // namespace
 }  // namespace dancevo::grounding
