@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "grounding/body.hpp"
@@ -23,6 +24,14 @@ class LegPlanter {
   // and roll).
   explicit LegPlanter(const motion::ChannelMap& body);
 
+  // What the planting reads of a pose's legs (the hips' turn, the thighs'
+  // and feet's, the hip joints and ankles), once per frame.
+  struct LegFrame {
+    motion::Quaternion hips{};
+    std::array<motion::Quaternion, 2> thigh{}, foot{};
+    std::array<Vec3, 2> hip{}, ankle{};
+  };
+
   struct Planted {
     std::vector<double> degrees;  // frames x 34, the legs planted
     // The danced turns of the dancer's own bones before the legs (frames x
@@ -30,11 +39,17 @@ class LegPlanter {
     // dance differs from the danced one only in the legs, so it is posed from
     // these (contacts()).
     std::vector<motion::Quaternion> danced_turns;
+    // The legs of `degrees` as planted_contacts() last posed them (empty
+    // when it posed a body whose bones are not the planter's).
+    std::vector<LegFrame> legs;
   };
   // degrees: frames x 34 at `fps`; returns the dance with the legs planted,
   // for hips that stay above their spot across the floor (only their height
   // moves).
-  Planted plant(std::span<const double> degrees, double fps,
+  // `seen` is the body being grounded: its points are the ones planted on the
+  // floor when its bones are the planter's (Body::same_bones), else the
+  // planter's own bone ends are.
+  Planted plant(const Body& seen, std::span<const double> degrees, double fps,
                 const GroundingParameters& parameters) const;
 
   // find_contacts(body, degrees, ...) of a dance that differs from the danced
@@ -42,22 +57,63 @@ class LegPlanter {
   // again, when `body` turns the dancer's bones like the planter's own body
   // (the dancers' body mesh does); else every bone is.
   Contacts contacts(const Body& body, std::span<const double> degrees, const Planted& planted,
-                    const GroundingParameters& parameters, bool shifts) const;
+                    const GroundingParameters& parameters, bool shifts,
+                    const PoseVisitor& visit = {}) const;
+
+  // contacts(body, planted.degrees, planted, ...) without the moves, keeping
+  // the legs it poses in planted.legs when `body`'s bones are the planter's
+  // (touch_down reads them instead of posing the dance again).
+  Contacts planted_contacts(const Body& body, Planted& planted,
+                            const GroundingParameters& parameters) const;
+
+  // The last step of planted feet, once the root's height is known (`height`,
+  // frames, for `seen` as plant() took it): wherever the body's lowest point
+  // would hang more than touch_gap above the floor, one foot (the lower one
+  // over that stretch) reaches down to touch_gap above it, so that it stays
+  // on the floor where the hips could not follow. Changes planted.degrees.
+  // `seen_contacts` are planted_contacts(seen, planted, ...).
+  void touch_down(const Body& seen, std::span<const double> height,
+                  const GroundingParameters& parameters, const Contacts& seen_contacts,
+                  Planted& planted) const;
 
  private:
-  // What the planting reads of the danced pose, posed once per frame.
-  struct LegFrame {
-    motion::Quaternion hips{};
-    std::array<motion::Quaternion, 2> thigh{}, foot{};
-    std::array<Vec3, 2> hip{}, ankle{};
-  };
   LegFrame leg_frame(const Body::Pose& pose) const;
 
   // One pass: the stances and the hips' height found on `seen` (the contacts
   // of a dance), the legs of `degrees` (posed in `frames`) planted by them.
+  // The points of each foot that can touch the floor, as offsets from the
+  // foot bone's rest head (its sole points carried by the foot bone).
+  struct Soles {
+    std::array<std::vector<Vec3>, 2> offsets;
+    // The lowest of them below the ankle when the foot is turned by `foot`.
+    double lowest(std::size_t side, const motion::Quaternion& foot) const;
+  };
+  Soles soles_of(const Body& body) const;
+
   std::vector<double> plant_once(std::span<const double> degrees,
                                  const std::vector<LegFrame>& frames, const Contacts& seen,
-                                 double fps, const GroundingParameters& parameters) const;
+                                 double floor, const Soles& soles, double fps,
+                                 const GroundingParameters& parameters) const;
+
+  struct Leg;
+  // A leg's five angles (channel, degrees: thigh pitch, heading, roll, knee,
+  // ankle), each within its channel's limits.
+  using LegAngles = std::array<std::pair<std::size_t, double>, 5>;
+  struct LegPose {
+    LegAngles angles{};
+    Vec3 ankle{};               // where they put the ankle
+    motion::Quaternion foot{};  // and the foot's turn from rest
+  };
+  // The angles that put the leg's ankle at `ankle` with its foot along
+  // `pointing`, the hip joint at `hip`, from the danced thigh turn `thigh`
+  // (hips turned by `hips`, the danced angles `row`); false when the ankle is
+  // at the hip (GROUNDING.md, "The leg solve").
+  // Whether the thigh's turn `local` (relative to the hips, in its rest
+  // axes) has every Euler angle within its limits.
+  bool thigh_within(const Leg& leg, const motion::Quaternion& local) const;
+  bool solve(const Leg& leg, const motion::Quaternion& thigh, const motion::Quaternion& hips,
+             const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
+             LegPose& out) const;
 
   struct Leg {
     std::size_t thigh = 0, shin = 0, foot = 0;  // carriers of body_ (the map's target bones)
@@ -66,6 +122,13 @@ class LegPlanter {
     motion::Quaternion thigh_rest{}, shin_rest{}, foot_rest{};
     Vec3 thigh_to_shin{}, shin_to_foot{}, foot_along{};  // rest offsets, metres
     double thigh_length = 0.0, shin_length = 0.0;
+    // The thigh's limits by Euler axis (radians), and as thigh_within
+    // compares them (the middle axis's sines, the outer ones' tangents;
+    // fast_limits: every outer limit within 90 degrees, else the angles are
+    // found and compared).
+    std::array<double, 3> low{}, high{}, low_tangent{}, high_tangent{};
+    double low_sine = 0.0, high_sine = 0.0;
+    bool fast_limits = true;
     // Made once, not per frame: the foot's unit direction at rest, the shin's
     // and the foot's pitch axes (their rest X) in world axes.
     Vec3 foot_direction{}, shin_pitch_axis{}, foot_pitch_axis{};
