@@ -7,6 +7,9 @@ io/ beside blender/, so that plain Python tests it (tests/pure/, CTest label `pl
 - channels.py: the channel map read the way the rigs and the keying need it
 - glb_times.py: the key times of an exported .glb put in song seconds
 - farm_arguments.py: the headless farm command's options (farm.py), read and checked
+- body_parts.py: the body parts a breed may change, as the panel names them and as the core does
+- lineage.py: how each generation was bred, where each dancer came from, the tree of branches
+- breed_hover.py: what the viewport's breeding tool shows under the mouse (boxes, hover, its words)
 
 Rule: a module here imports the standard library, numpy and its siblings (relatively), never bpy and
 nothing from the rest of the add-on.

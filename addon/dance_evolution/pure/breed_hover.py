@@ -1,0 +1,62 @@
+"""What the viewport's breeding tool (operators/breed_tool.py) shows as the mouse moves, without Blender:
+which dancer's drawn box holds the mouse, the hover state, and the words of the header, the status bar
+and the highlight, which say what a click changes (the body parts chosen in the Breed panel)."""
+
+from .body_parts import WHOLE_BODY
+
+PICK_MARGIN_PX = 6       # room around a dancer's projected bounds that still counts as that dancer
+
+
+def dancer_in_boxes(mouse, boxes, margin=PICK_MARGIN_PX):
+    """The dancer whose box (xmin, ymin, xmax, ymax), grown by `margin`, holds `mouse` (x, y); where the
+    boxes of neighbours overlap, the one whose centre is nearest across. boxes: {number: box or None}
+    (None: not in view). None when no box holds the mouse."""
+    best, best_distance = None, None
+    for number, box in sorted(boxes.items()):
+        if box is None:
+            continue
+        xmin, ymin, xmax, ymax = box
+        if xmin - margin <= mouse[0] <= xmax + margin and ymin - margin <= mouse[1] <= ymax + margin:
+            distance = abs(mouse[0] - 0.5 * (xmin + xmax))
+            if best_distance is None or distance < best_distance:
+                best, best_distance = number, distance
+    return best
+
+
+class Hover:
+    """The dancer under the mouse (None: none). move() says whether the header and the highlight must
+    be drawn again, so that a mouse moving over one dancer redraws nothing."""
+
+    def __init__(self):
+        self.number = None
+
+    def move(self, number):
+        changed = number != self.number
+        self.number = number
+        return changed
+
+
+def _mutate_words(parts):
+    """parts: the chosen parts in words (pure/body_parts.describe)."""
+    return "mutate" if parts == WHOLE_BODY else f"mutate its {parts}"
+
+
+def header(number, parts):
+    """The 3D View's header while the tool runs: what a click does, to the dancer under the mouse."""
+    if number is None:
+        return (f"Breeding ({parts}): point at a dancer  ·  click: mutate  ·  right-click: cross over  ·  "
+                "Esc: done")
+    return (f"Dancer {number}  ·  click: {_mutate_words(parts)} (the others become its mutants)  ·  "
+            "right-click: cross it over with the others  ·  Esc: done")
+
+
+def status(parts):
+    """The status bar while the tool runs."""
+    changed = "" if parts == WHOLE_BODY else f" (only the {parts} change)"
+    return (f"Click a dancer: mutate{changed}  ·  Right-click a dancer: cross over  ·  "
+            "Esc or right-click on empty space: leave  ·  Middle mouse / wheel: look around")
+
+
+def highlight_lines(number, parts):
+    """The lines written under the highlighted dancer."""
+    return [f"Dancer {number}", f"click: {_mutate_words(parts)}", "right-click: cross over"]
