@@ -11,6 +11,8 @@ cache (state/) knows when undo, a reopened file or another scene hands it a diff
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty, StringProperty
 
+from ..pure import body_parts
+
 # The "musical" preset's values (cpp/audio/hearing_params.cpp): what the custom fields start from.
 MUSICAL = {"bands": 'LOG', "alpha": 1.0, "beta": 3.0, "gamma": 0.5}
 PAPER = {"bands": 'PAPER', "alpha": 1.0, "beta": 6.0, "gamma": 0.8}
@@ -57,6 +59,14 @@ class DanceEvolutionSettings(bpy.types.PropertyGroup):
         name="Mutation Power",
         description="How far the mutants of a picked dancer move from it: 0 a little, 1 a lot",
         default=0.5, min=0.0, max=1.0, subtype='FACTOR',  # FACTOR: drawn as a slider
+    )
+    breed_parts: EnumProperty(
+        name="Parts",
+        description="The body parts a Mutate changes (the others dance exactly as the kept dancer's) and a "
+                    "Graft gives the other dancers; every part: a mutation of the whole body",
+        items=body_parts.enum_items(),
+        options={'ENUM_FLAG'},
+        default=set(body_parts.PART_IDS),
     )
     motion_model: EnumProperty(
         name="Motion",
@@ -115,6 +125,13 @@ class DanceEvolutionSettings(bpy.types.PropertyGroup):
         description="How many generations the population holds (going back and breeding again "
                     "branches, nothing is lost)",
         default=0, min=0,
+    )
+    generation_trail: IntProperty(
+        name="Trail",
+        description="The generation Forward leads towards: the one you came back from, jumped to or bred "
+                    "last (-1: none; pure/lineage.py)",
+        default=-1, min=-1,
+        options={'HIDDEN'},
     )
     song_description: StringProperty(
         name="Song Info",

@@ -3,14 +3,16 @@ whole when one fails (hear first, store last)."""
 
 from .. import grounding, rigs
 from .. import scene as dance_scene
+from ..pure import lineage as pure_lineage
 from ..pure import steps
 from ..scene import view
-from . import live, performing, songs, storage
+from . import lineage, live, performing, songs, storage
 from .hearing import heard_song
 
 
-def breed(scene, change):
+def breed(scene, change, trail=None):
     """Hear the song, apply change(population), perform, re-key, store. Returns change's result.
+    trail: where Forward leads afterwards (storage.write; None: the generation the change made current).
 
     The song is heard before anything changes, so a missing song leaves the population and the keys as
     they are. If the change or the keying fails, the live population (possibly changed) is dropped and
@@ -22,11 +24,21 @@ def breed(scene, change):
     try:
         result = change(population)
         performing.perform_and_key(scene, population, song)
-        live.store(scene, population)
+        live.store(scene, population, trail)
     except BaseException:
         live.drop(token)
         raise
     return result
+
+
+def walk(scene, generation):
+    """Make `generation` (0-based) current: its dancers performed and keyed. Forward leads back along
+    the way you came (pure/lineage.py: next_trail)."""
+    found = lineage.of(scene)
+    trail = storage.settings(scene).generation_trail
+    if found is not None:
+        trail = pure_lineage.next_trail(found, trail, generation)
+    breed(scene, lambda population: population.go_to(generation), trail=trail)
 
 
 def start(scene, population, song, song_path, keep_previous=True, sound=None):
@@ -59,6 +71,7 @@ def start(scene, population, song, song_path, keep_previous=True, sound=None):
 def forget():
     """Drop every cached population, song and buffer (tests use it to act like a fresh session)."""
     live.forget()
+    lineage.forget()
     performing.forget()
     songs.forget()
     grounding.bodies.forget()

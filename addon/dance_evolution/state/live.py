@@ -54,10 +54,10 @@ def require(scene):
     return population
 
 
-def store(scene, population):
-    """Write `population` into the scene and make it the live one for the new token."""
+def store(scene, population, trail=None):
+    """Write `population` into the scene and make it the live one for the new token (trail: storage.write)."""
     old = storage.token(scene)
-    token = storage.write(scene, population)
+    token = storage.write(scene, population, trail)
     if _live.get(old) is population:
         _live.pop(old)
     _remember(token, population)

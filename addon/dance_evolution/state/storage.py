@@ -20,14 +20,17 @@ def text(scene):
     return settings(scene).population_json
 
 
-def write(scene, population):
-    """Store `population` in `scene`; returns the new token. Also mirrors its generation numbers."""
+def write(scene, population, trail=None):
+    """Store `population` in `scene`; returns the new token. Also mirrors its generation numbers, and
+    sets the trail Forward leads towards (pure/lineage.py): `trail`, else the current generation (a
+    breed, a new or another population)."""
     data = settings(scene)
     new_token = uuid.uuid4().hex
     data.population_json = population.to_json()
     data.population_token = new_token
     data.generation = population.generation
     data.generation_count = population.generation_count
+    data.generation_trail = population.generation if trail is None else trail
     return new_token
 
 
@@ -37,3 +40,4 @@ def clear(scene):
     data.population_token = ""
     data.generation = 0
     data.generation_count = 0
+    data.generation_trail = -1

@@ -1,0 +1,79 @@
+"""The lineage of the scene's population (pure/lineage.py): read from its stored JSON once per token
+(storage.py) and kept in memory, so that the panels and the viewport's kept mark, which ask on every
+redraw, cost a dictionary look-up; a breed, an undo or a reopened file carry a new token and are read
+again.
+
+The binding gives no generation's breeding kind, pick or grafted outputs, so they are read from the
+population file's text (cpp/formats/FILE_FORMATS.md), which the scene stores anyway. Which outputs each
+body part holds is the core's rule (cpp/motion/body_parts.hpp); the binding gives no look-up for it
+either, so part_outputs() asks the core by grafting each part once on a throwaway population and
+reading the outputs it records.
+"""
+
+import json
+
+from .. import core
+from ..pure import body_parts
+from ..pure import lineage as pure_lineage
+from . import storage
+
+CACHE_SIZE = 8
+
+_lineages = {}        # token -> pure_lineage.Lineage, or why the stored text cannot be read (str)
+_part_outputs = {}    # part id -> its outputs, once asked
+
+
+def of(scene):
+    """The Lineage of the scene's population, or None (no population, or one that cannot be read:
+    live.problem says why)."""
+    token = storage.token(scene)
+    if not token:
+        return None
+    found = _lineages.get(token)
+    if found is None:
+        try:
+            found = pure_lineage.read(json.loads(storage.text(scene)),
+                                      f"the population stored in scene '{scene.name}'")
+        except ValueError as error:  # json.JSONDecodeError is one
+            found = str(error)
+        _lineages[token] = found
+        while len(_lineages) > CACHE_SIZE:
+            _lineages.pop(next(iter(_lineages)))
+    return found if isinstance(found, pure_lineage.Lineage) else None
+
+
+def part_outputs():
+    """{part id: its outputs (channels), ascending}, as the core groups the channels."""
+    if not _part_outputs:
+        probe = core.require().Population.new_random(0)
+        for part_id in body_parts.PART_IDS:
+            probe.graft(0, body_parts.CORE_NAMES[part_id])
+        generations = json.loads(probe.to_json())["generations"]
+        for part_id, generation in zip(body_parts.PART_IDS, generations[1:]):
+            _part_outputs[part_id] = tuple(generation["outputs"])
+    return dict(_part_outputs)
+
+
+def grafted_words(generation):
+    """A graft's parts in words ("arms"), or None (not a graft, or outputs that make no whole parts)."""
+    if generation.kind != "graft":
+        return None
+    parts = body_parts.parts_of_outputs(generation.outputs, part_outputs())
+    return body_parts.describe(parts) if parts else None
+
+
+def how(lineage, index):
+    """How generation `index` was bred, in words, a graft's parts named."""
+    generation = lineage[index]
+    return pure_lineage.how(generation, grafted_words(generation))
+
+
+def origins(lineage):
+    """Where each of the current generation's dancers came from, in words (dancer 1 first)."""
+    generation = lineage[lineage.current]
+    words = grafted_words(generation)
+    return [pure_lineage.origin(generation, slot, words) for slot in range(len(generation.parents))]
+
+
+def forget():
+    _lineages.clear()
