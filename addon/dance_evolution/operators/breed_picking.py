@@ -10,9 +10,8 @@ import bpy
 from bpy_extras import view3d_utils
 from mathutils import Vector
 
+from ..pure.breed_hover import dancer_in_boxes
 from ..rigs.dancer import DANCER_COUNT, DANCER_PROP, body_name, is_dancer, number_name
-
-PICK_MARGIN_PX = 6       # room around a dancer's projected bounds that still counts as that dancer
 
 
 def dancer_number_of(obj):
@@ -62,19 +61,9 @@ def pick_dancer(context, region, rv3d, mouse):
         if number is not None:
             return number
     # Between arms and torso the ray misses; take the dancer whose drawn box holds the mouse (the one
-    # whose centre is nearest, where the boxes of neighbours overlap).
-    best, best_distance = None, None
-    for number in range(1, DANCER_COUNT + 1):
-        bounds = projected_bounds(context, region, rv3d, number)
-        if bounds is None:
-            continue
-        xmin, ymin, xmax, ymax = bounds
-        m = PICK_MARGIN_PX
-        if xmin - m <= mouse[0] <= xmax + m and ymin - m <= mouse[1] <= ymax + m:
-            distance = abs(mouse[0] - 0.5 * (xmin + xmax))
-            if best_distance is None or distance < best_distance:
-                best, best_distance = number, distance
-    return best
+    # whose centre is nearest, where the boxes of neighbours overlap: pure/breed_hover.py).
+    boxes = {number: projected_bounds(context, region, rv3d, number) for number in range(1, DANCER_COUNT + 1)}
+    return dancer_in_boxes(mouse, boxes)
 
 
 def region_contains(region, x, y):

@@ -1,9 +1,11 @@
 """The breeding tool: breed the five dancers by clicking them in the 3D View, as in the paper.
 
 While the tool runs, the dancer under the mouse is framed (a box drawn over the viewport around its
-posed body and number: breed_overlay.py), left-click mutates it (the other four become its mutants),
-right-click crosses it over with the others, and Esc (or a right-click on empty space) leaves. Header and
-status bar say so. Which dancer is under the mouse: breed_picking.py. This module is the modal loop.
+posed body and number: breed_overlay.py), left-click mutates it (the other four become its mutants; only
+the body parts chosen in the Breed panel change), right-click crosses it over with the others, and Esc
+(or a right-click on empty space) leaves. Header, status bar and highlight say so, with the parts, and
+follow the panel when its parts change while the tool runs (pure/breed_hover.py has the words and the
+hover state). Which dancer is under the mouse: breed_picking.py. This module is the modal loop.
 
 The tool changes no data of its own: the highlight is a draw handler, and breeding goes through the
 dancevo.mutate / dancevo.crossover operators, called with an undo step each, so that Ctrl+Z (passed
@@ -15,17 +17,12 @@ it removes its draw handler and clears the header, the status bar and the cursor
 import bpy
 
 from .. import state
+from ..pure import body_parts, breed_hover
 from .breed_overlay import Highlight
 from .breed_picking import pick_dancer, region_contains
 
 # Draw handles of running tools, so that disabling the add-on can remove them (see unregister).
 _running = {}
-
-HEADER_IDLE = "Breeding: point at a dancer  ·  click: mutate  ·  right-click: cross over  ·  Esc: done"
-HEADER_HOVER = "Dancer {n}  ·  click: mutate it (the others become its mutants)  ·  " \
-               "right-click: cross it over with the others  ·  Esc: done"
-STATUS = "Click a dancer: mutate  ·  Right-click a dancer: cross over  ·  " \
-         "Esc or right-click on empty space: leave  ·  Middle mouse / wheel: look around"
 
 NAVIGATION_EVENTS = {'MIDDLEMOUSE', 'WHEELUPMOUSE', 'WHEELDOWNMOUSE', 'WHEELINMOUSE', 'WHEELOUTMOUSE',
                      'TRACKPADPAN', 'TRACKPADZOOM', 'MOUSEROTATE', 'MOUSESMARTZOOM'}
@@ -76,12 +73,13 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
             return {'CANCELLED'}
         self.window = context.window
         self.highlight = Highlight(self.area, self.region, self.rv3d)
+        self.hover = breed_hover.Hover()
         self.right_press_on_nothing = False
         handle = bpy.types.SpaceView3D.draw_handler_add(self.highlight.draw, (), 'WINDOW', 'POST_PIXEL')
         _running[id(self)] = handle
         context.window_manager.modal_handler_add(self)
-        self._show_hover(self._pick(context, event))
-        context.workspace.status_text_set(STATUS)
+        self.hover.move(self._pick(context, event))
+        self._show(context)
         return {'RUNNING_MODAL'}
 
     def cancel(self, context):
@@ -114,6 +112,8 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
             return self._finish(context)  # the area closed or the population went away (new file)
         if event.type == 'ESC' and event.value == 'PRESS':
             return self._finish(context)
+        if _parts_words(context) != self.highlight.parts:
+            self._show(context)  # the panel's parts changed while the tool runs
         inside = self._mouse_in_viewport(event)
         if event.type in {'MOUSEMOVE', 'INBETWEEN_MOUSEMOVE'}:
             self._update_hover(context, event)
@@ -158,14 +158,17 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
         return pick_dancer(context, self.region, self.rv3d, mouse)
 
     def _update_hover(self, context, event):
-        number = self._pick(context, event)
-        if number != self.highlight.number:
-            self._show_hover(number)
+        if self.hover.move(self._pick(context, event)):
+            self._show(context)
 
-    def _show_hover(self, number):
-        """Highlight dancer `number` (None: no dancer) and say in the header what a click will do."""
-        self.highlight.number = number
-        self.area.header_text_set(HEADER_IDLE if number is None else HEADER_HOVER.format(n=number))
+    def _show(self, context):
+        """Highlight the hovered dancer (if any) and say in the header and the status bar what a click
+        will do, with the parts chosen in the panel."""
+        number, parts = self.hover.number, _parts_words(context)
+        self.highlight.number, self.highlight.parts = number, parts
+        self.area.header_text_set(breed_hover.header(number, parts))
+        if context.workspace is not None:
+            context.workspace.status_text_set(breed_hover.status(parts))
         if number is None:
             self.window.cursor_modal_restore()
         else:
@@ -175,7 +178,8 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
     def _breed(self, context, number, mutate):
         try:
             # 'EXEC_DEFAULT', True: with an undo step, which bpy.ops leaves out unless asked (a script's
-            # calls are not the user's actions, a click in this tool is). Power unset: the slider's.
+            # calls are not the user's actions, a click in this tool is). Power and parts unset: the
+            # panel's.
             if mutate:
                 bpy.ops.dancevo.mutate('EXEC_DEFAULT', True, dancer=number)
             else:
@@ -183,9 +187,15 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
         except RuntimeError as error:  # the breeding operator's own error report
             self.report({'ERROR'}, str(error).replace("Error: ", "", 1).strip())
             return
-        what = "mutated" if mutate else "crossed over"
+        parts = _parts_words(context)
+        what = ("mutated" + ("" if parts == body_parts.WHOLE_BODY else f" ({parts})")) if mutate else "crossed over"
         self.report({'INFO'}, f"Dancer {number} {what}: the other four are new")
         self.area.tag_redraw()
+
+
+def _parts_words(context):
+    """The Breed panel's parts, in words ("arms", "whole body")."""
+    return body_parts.describe(context.scene.dance_evolution.breed_parts)
 
 
 def _population(context):
