@@ -81,9 +81,9 @@ class TreeTests(unittest.TestCase):
 
     def test_branch_labels(self):
         labels = [lineage.branch_label(b) for b in self.tree.branches]
-        self.assertEqual(labels[0], "Branch 1: generations 1–7 (4)")
-        self.assertEqual(labels[1], "Branch 2: generations 4–5 (2), from 2")
-        self.assertEqual(labels[2], "Branch 3: generation 6, from 1")
+        self.assertEqual(labels[0], "Branch 1: 1–7")
+        self.assertEqual(labels[1], "Branch 2: 4–5 (from 2)")
+        self.assertEqual(labels[2], "Branch 3: 6 (from 1)")
 
 
 class WordsTests(unittest.TestCase):

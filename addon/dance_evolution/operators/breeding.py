@@ -187,12 +187,11 @@ def _generation_menu(_operator, context):
     found = state.lineage.of(context.scene) if context is not None else None
     _generation_items.clear()
     if found is not None:
-        for index in reversed(range(len(found))):  # the newest first
-            label = f"Generation {index + 1}: {state.lineage.how(found, index)}"
-            if index == found.current:
-                label += " (now)"
-            _generation_items.append((str(index), label, pure_lineage.generation_description(found, index)))
-    return _generation_items or [("NONE", "No generations", "")]
+        for index in reversed(range(len(found))):  # the newest first, the current one marked
+            _generation_items.append((str(index), f"Generation {index + 1}: {state.lineage.how(found, index)}",
+                                      pure_lineage.generation_description(found, index),
+                                      'RIGHTARROW' if index == found.current else 'BLANK1', index))
+    return _generation_items or [("NONE", "No generations", "", 'NONE', 0)]
 
 
 class DANCEVO_OT_go_to_generation(common.NeedsPopulation, bpy.types.Operator):
@@ -206,6 +205,16 @@ class DANCEVO_OT_go_to_generation(common.NeedsPopulation, bpy.types.Operator):
                             default=1, min=1)
     choice: EnumProperty(name="Generation", description="The generation to go to, from the list",
                          items=_generation_menu, options={'HIDDEN', 'SKIP_SAVE'})
+
+    @classmethod
+    def description(cls, context, properties):
+        """A branch's button says where it goes."""
+        found = state.lineage.of(context.scene) if properties.is_property_set("generation") else None
+        if found is None or not 1 <= properties.generation <= len(found):
+            return cls.__doc__
+        index = properties.generation - 1
+        return (f"Go to generation {properties.generation}: {state.lineage.how(found, index)} "
+                f"({pure_lineage.generation_description(found, index)})")
 
     def invoke(self, context, _event):
         if self.properties.is_property_set("generation"):

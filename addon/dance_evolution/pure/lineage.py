@@ -236,9 +236,8 @@ def generation_description(lineage, index):
 
 
 def branch_label(branch):
-    """"Branch 2: generations 4-9 (5), from 3"."""
-    count = len(branch.generations)
+    """"Branch 2: 4–9 (from 3)": its first and newest generations, and where it forks."""
     first, last = branch.generations[0] + 1, branch.tip + 1
-    span = f"generation {first}" if count == 1 else f"generations {first}–{last} ({count})"
-    fork = f", from {branch.fork + 1}" if branch.fork is not None else ""
+    span = f"{first}" if first == last else f"{first}–{last}"
+    fork = f" (from {branch.fork + 1})" if branch.fork is not None else ""
     return f"Branch {branch.number}: {span}{fork}"
