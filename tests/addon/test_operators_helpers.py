@@ -189,6 +189,9 @@ class _Layout:
     def prop(self, data, name, text=None, **_kwargs):
         self._lines.append(f"[{name}]")
 
+    def prop_enum(self, data, name, value, **_kwargs):
+        self._lines.append(f"[{name}:{value}]")
+
     def operator(self, idname, text="", **_kwargs):
         self._lines.append(f"<{text or idname}>")
         return type("Button", (), {})()

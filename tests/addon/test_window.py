@@ -90,27 +90,17 @@ def dancer_screen_point(context, region, rv3d, number):
     return region.x + point.x, region.y + point.y
 
 
-def steps(driver):
-    check = driver.check
-    window = bpy.context.window_manager.windows[0]
-    scene = window.scene
-    check("xdotool and a display are available", window_driver.xdotool_available())
-
-    # -- the add-on, a population, the view --------------------------------------------------------
-    enable_addon()
-    from dance_evolution.operators import breed_picking, breed_tool
+def open_dance_tab(window, check):
+    """Open the largest 3D View's sidebar on the Dance tab (a generator of driver steps: use with
+    `yield from`); returns (area, viewport region, sidebar region, Screen)."""
     from dance_evolution.panels import song as song_panel
-    for name in ("Cube", "Light", "Camera"):  # the factory scene's objects would stand in the row
-        obj = bpy.data.objects.get(name)
-        if obj is not None:
-            bpy.data.objects.remove(obj)
     area, region, sidebar = view3d(window)
     area.spaces.active.show_region_ui = True
     yield 1.0
     area, region, sidebar = view3d(window)
     screen = Screen(window)
 
-    # -- the Dance tab: Ctrl+wheel over the tab strip steps through the tabs until ours is drawn -----
+    # Ctrl+wheel over the tab strip steps through the tabs until ours is drawn.
     drawn = {"song": 0}
     original_draw = song_panel.DANCEVO_PT_song.draw
 
@@ -132,6 +122,39 @@ def steps(driver):
         screen.wheel(1, modifier="ctrl")
     song_panel.DANCEVO_PT_song.draw = original_draw
     check("the sidebar shows the Dance tab", drawn["song"] > 0)
+    return area, region, sidebar, screen
+
+
+def look_through_the_camera(window, area, region):
+    """The 3D View in camera view with the dancers clear of floor, axes and cursor, as the demo shows
+    them (a generator of driver steps); returns (area, viewport region, sidebar region, its region_3d)."""
+    space = area.spaces.active
+    from dance_evolution import scene as dance_scene
+    dance_scene.configure_view3d(space)  # camera view, material colours
+    space.overlay.show_floor = False
+    space.overlay.show_axis_x = space.overlay.show_axis_y = False
+    space.overlay.show_cursor = False
+    with bpy.context.temp_override(window=window, area=area, region=region):
+        bpy.ops.view3d.view_center_camera()
+    yield 1.0
+    area, region, sidebar = view3d(window)
+    return area, region, sidebar, area.spaces.active.region_3d
+
+
+def steps(driver):
+    check = driver.check
+    window = bpy.context.window_manager.windows[0]
+    scene = window.scene
+    check("xdotool and a display are available", window_driver.xdotool_available())
+
+    # -- the add-on, a population, the view --------------------------------------------------------
+    enable_addon()
+    from dance_evolution.operators import breed_picking, breed_tool
+    for name in ("Cube", "Light", "Camera"):  # the factory scene's objects would stand in the row
+        obj = bpy.data.objects.get(name)
+        if obj is not None:
+            bpy.data.objects.remove(obj)
+    area, region, sidebar, screen = yield from open_dance_tab(window, check)
 
     # The panels draw these settings (the Advanced sub-panel, closed, is not drawn by this test).
     drawn_settings = ("song_path", "song_description", "seed", "mutation_power", "hearing_preset",
@@ -157,17 +180,7 @@ def steps(driver):
     check("new_population finished", result == {'FINISHED'}, result)
     check("five dancers exist", all(bpy.data.objects.get(f"Dancer {i}") for i in range(1, 6)))
     scene.frame_set(POSE_FRAME)
-    space = area.spaces.active
-    from dance_evolution import scene as dance_scene
-    dance_scene.configure_view3d(space)  # camera view, material colours, as the demo shows it
-    space.overlay.show_floor = False
-    space.overlay.show_axis_x = space.overlay.show_axis_y = False
-    space.overlay.show_cursor = False
-    with bpy.context.temp_override(window=window, area=area, region=region):
-        bpy.ops.view3d.view_center_camera()
-    yield 1.0
-    area, region, sidebar = view3d(window)
-    rv3d = area.spaces.active.region_3d
+    area, region, sidebar, rv3d = yield from look_through_the_camera(window, area, region)
 
     # -- the breeding tool ------------------------------------------------------------------------
     with bpy.context.temp_override(window=window, area=area, region=sidebar):
