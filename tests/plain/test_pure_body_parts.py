@@ -11,13 +11,14 @@ class ChoiceTests(unittest.TestCase):
         self.assertEqual(bp.core_parts(bp.PART_IDS), "head,torso,arm.L,arm.R,leg.L,leg.R")
         self.assertEqual(bp.core_parts({"LEG_R", "HEAD"}), "head,leg.R")
 
-    def test_groups_open_up_into_their_parts(self):
-        self.assertEqual(bp.chosen({"ARMS"}), ("ARM_L", "ARM_R"))
-        self.assertEqual(bp.core_parts({"ARMS", "TORSO"}), "torso,arm.L,arm.R")
-        self.assertEqual(bp.chosen({"ALL"}), bp.PART_IDS)
-        self.assertTrue(bp.is_whole_body({"ALL"}))
-        self.assertTrue(bp.is_whole_body({"HEAD", "TORSO", "ARMS", "LEGS"}))
-        self.assertFalse(bp.is_whole_body({"HEAD", "TORSO", "ARMS", "LEG_L"}))
+    def test_a_choice_is_read_from_its_parts_as_blender_reads_groups_back(self):
+        # parts={'ARMS'} sets both arms' bits: Blender reads back {'ARM_L', 'ARM_R', 'ARMS'}; one arm's bit
+        # reads back as {'ARM_L', 'ARMS'}, and says one arm.
+        self.assertEqual(bp.chosen({"ARM_L", "ARM_R", "ARMS"}), ("ARM_L", "ARM_R"))
+        self.assertEqual(bp.chosen({"ARM_L", "ARMS"}), ("ARM_L",))
+        self.assertEqual(bp.core_parts({"ARM_L", "ARM_R", "ARMS", "TORSO"}), "torso,arm.L,arm.R")
+        self.assertTrue(bp.is_whole_body(set(bp.PART_IDS) | {"ARMS", "LEGS"}))
+        self.assertFalse(bp.is_whole_body({"HEAD", "TORSO", "ARM_L", "ARM_R", "ARMS", "LEG_L", "LEGS"}))
 
     def test_an_empty_or_unknown_choice_is_refused_by_name(self):
         with self.assertRaisesRegex(ValueError, "no body part chosen"):
@@ -31,20 +32,29 @@ class ChoiceTests(unittest.TestCase):
         self.assertEqual(flags, [1, 2, 4, 8, 16, 32])
         self.assertEqual(items["ARMS"][3], items["ARM_L"][3] | items["ARM_R"][3])
         self.assertEqual(items["LEGS"][3], items["LEG_L"][3] | items["LEG_R"][3])
-        self.assertEqual(items["ALL"][3], 63)
         for identifier, label, description, _value in items.values():
             self.assertTrue(label and description, identifier)
 
 
 class WordsTests(unittest.TestCase):
     def test_a_choice_in_words(self):
-        cases = [({"ARMS"}, "arms"), ({"ARM_L", "ARM_R"}, "arms"), ({"ARM_L"}, "left arm"),
-                 ({"HEAD", "LEG_L"}, "head and left leg"), ({"ARMS", "LEGS"}, "arms and legs"),
-                 ({"HEAD", "TORSO", "ARM_R", "LEGS"}, "head, torso, right arm and legs"),
-                 (set(bp.PART_IDS), "whole body"), ({"ALL"}, "whole body"), (set(), "no part")]
+        cases = [({"ARM_L", "ARM_R", "ARMS"}, "arms"), ({"ARM_L", "ARM_R"}, "arms"), ({"ARM_L", "ARMS"}, "left arm"),
+                 ({"HEAD", "LEG_L"}, "head and left leg"), ({"ARM_L", "ARM_R", "LEG_L", "LEG_R"}, "arms and legs"),
+                 ({"HEAD", "TORSO", "ARM_R", "LEG_L", "LEG_R"}, "head, torso, right arm and legs"),
+                 (set(bp.PART_IDS), "whole body"), (set(), "no part")]
         for choice, words in cases:
             with self.subTest(choice=choice):
                 self.assertEqual(bp.describe(choice), words)
+
+
+class GreyedTests(unittest.TestCase):
+    def test_mutate_needs_a_part_and_graft_some_but_not_all(self):
+        self.assertEqual(bp.why_not_mutate({"ARM_R", "ARMS"}), "")
+        self.assertEqual(bp.why_not_mutate(bp.PART_IDS), "")
+        self.assertIn("at least one body part", bp.why_not_mutate(set()))
+        self.assertEqual(bp.why_not_graft({"LEG_L"}), "")
+        self.assertIn("Choose the parts to graft", bp.why_not_graft(set()))
+        self.assertIn("not the whole body", bp.why_not_graft(bp.PART_IDS))
 
 
 class OutputsTests(unittest.TestCase):

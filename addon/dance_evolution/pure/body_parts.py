@@ -6,8 +6,10 @@ Left and right are the dancer's own, as the bones' .L and .R are: a dancer facin
 left arm on the right of the picture.
 
 A choice is a set of these ids, as a Blender enum-flag property holds it. ARMS and LEGS are shorthand for
-both sides (their flag values are the sum of the sides', so Blender reads {'ARM_L', 'ARM_R'} back with
-'ARMS' in it too, and a toggle of ARMS toggles both); ALL holds every part.
+both sides, for scripts (`parts={'ARMS'}`): their flag values are the sum of the sides', so Blender sets
+both sides' bits. Blender reads a set back with every item any of whose bits is set, so {'ARM_L'} reads
+back as {'ARM_L', 'ARMS'}: a group's id in a set read from Blender says nothing of its own, and a choice
+is read from the six parts' ids alone (chosen()). The panels draw the six parts only.
 """
 
 # (id, the core's name, label, what it holds)
@@ -27,7 +29,6 @@ LABELS = {part[0]: part[2] for part in PARTS}
 GROUPS = (
     ("ARMS", ("ARM_L", "ARM_R"), "Arms", "Both arms"),
     ("LEGS", ("LEG_L", "LEG_R"), "Legs", "Both legs"),
-    ("ALL", PART_IDS, "Whole Body", "Every part: a breed of the whole body"),
 )
 GROUP_PARTS = {group[0]: group[1] for group in GROUPS}
 
@@ -44,16 +45,13 @@ def enum_items():
 
 
 def chosen(ids):
-    """The parts (ids, in PARTS order) a choice holds, the groups it names opened up."""
+    """The parts (ids, in PARTS order) a choice read from Blender holds: its six parts' ids (a group's
+    parts are in it whenever the group was set; see above)."""
     unknown = sorted(set(ids) - set(PART_IDS) - set(GROUP_PARTS))
     if unknown:
         raise ValueError(f"unknown body part {', '.join(unknown)} (choose from "
                          f"{', '.join(PART_IDS + tuple(GROUP_PARTS))})")
-    wanted = set(ids)
-    for group_id, members in GROUP_PARTS.items():
-        if group_id in wanted:
-            wanted.update(members)
-    return tuple(part_id for part_id in PART_IDS if part_id in wanted)
+    return tuple(part_id for part_id in PART_IDS if part_id in ids)
 
 
 def is_whole_body(ids):
@@ -81,7 +79,7 @@ def describe(ids):
         if part_id not in left:
             continue
         group = next((g for g, members in GROUP_PARTS.items()
-                      if g != "ALL" and part_id in members and all(m in left for m in members)), None)
+                      if part_id in members and all(m in left for m in members)), None)
         if group is not None:
             words.append(group.lower())
             left = [p for p in left if p not in GROUP_PARTS[group]]
@@ -99,3 +97,17 @@ def parts_of_outputs(outputs, part_outputs):
     parts = tuple(part_id for part_id in PART_IDS if set(part_outputs[part_id]) <= wanted)
     covered = set().union(*(set(part_outputs[p]) for p in parts)) if parts else set()
     return parts if parts and covered == wanted else None
+
+
+def why_not_mutate(ids):
+    """Why the panel's Mutate buttons are greyed for the Breed panel's choice, or ''."""
+    return "" if chosen(ids) else "Choose at least one body part in the Breed panel"
+
+
+def why_not_graft(ids):
+    """Why the panel's Graft buttons are greyed for the Breed panel's choice, or ''. Every part would
+    make the others copies of the dancer: a graft gives some parts."""
+    parts = chosen(ids)
+    if not parts or parts == PART_IDS:
+        return "Choose the parts to graft in the Breed panel (some, not the whole body)"
+    return ""
