@@ -37,7 +37,7 @@ class HoverTests(unittest.TestCase):
 
 class WordsTests(unittest.TestCase):
     def test_the_chosen_parts_are_said_wherever_a_click_is_explained(self):
-        arms = body_parts.describe({"ARMS"})
+        arms = body_parts.describe({"ARM_L", "ARM_R"})
         self.assertIn("Breeding (arms)", breed_hover.header(None, arms))
         self.assertIn("Dancer 2  ·  click: mutate its arms (the others become its mutants)",
                       breed_hover.header(2, arms))
