@@ -326,6 +326,33 @@ class LineageTests(unittest.TestCase):
         self.assertEqual(overlay.kept_dancer(self.scene), 4)
         self.assertIsNotNone(overlay._kept_handle)
 
+    def test_breeds_and_walks_carry_the_lineage_over_as_the_file_records_it(self):
+        lineage_state = state.lineage
+        reads = []
+        original = lineage_state.pure_lineage.read
+
+        def counting_read(*args):
+            reads.append(args[1:])
+            return original(*args)
+
+        lineage_state.pure_lineage.read = counting_read
+        self.addCleanup(setattr, lineage_state.pure_lineage, "read", original)
+        self.breed_a_tree()
+        folder = tempfile.mkdtemp(prefix="dancevo-lineage-")
+        dancer_file = os.path.join(folder, "dancer.json")
+        self.assertEqual(bpy.ops.dancevo.save_dancer(dancer=3, filepath=dancer_file), {'FINISHED'})
+        self.assertEqual(bpy.ops.dancevo.load_dancer(filepath=dancer_file, dancer=2), {'FINISHED'})
+        bpy.ops.dancevo.generation_back()
+        bpy.ops.dancevo.mutate(dancer=3, power=0.7, parts={'TORSO'})
+        self.assertEqual(len(reads), 1, reads)  # the first population, once: every later step followed
+        followed = lineage_state.of(self.scene)
+        read = original(json.loads(h.settings().population_json))
+        self.assertEqual(followed.generations, read.generations)
+        self.assertEqual(followed.current, read.current)
+        self.assertEqual([g.kind for g in read.generations],
+                         ["random", "mutation", "crossover", "mutation", "graft", "loaded", "mutation"])
+        os.remove(dancer_file)
+
     def test_a_kept_population_brought_back_reads_its_own_lineage(self):
         self.breed_a_tree()
         self.assertEqual(new_population(seed=SEED + 1), {'FINISHED'})  # keeps the bred one

@@ -79,6 +79,22 @@ class TreeTests(unittest.TestCase):
         self.assertEqual(lineage.next_trail(self.tree, None, 2), 2)
         self.assertEqual(lineage.next_trail(self.tree, 42, 2), 2)
 
+    def test_a_child_or_a_move_without_reading_the_file_again(self):
+        child = lineage.Generation(index=9, parent=3, kind="mutation", pick=0, power=0.5, outputs=(),
+                                   parents=(((3, 0),),) * 5)
+        grown = self.tree.with_child(child)
+        self.assertEqual((len(grown), grown.current, grown.branch_of(9).number), (10, 9, 6))
+        self.assertEqual(grown.generations[:9], self.tree.generations)
+        self.assertEqual(self.tree.with_child(child, current=3).current, 3)
+        self.assertEqual(self.tree.moved_to(2).current, 2)
+        self.assertEqual(self.tree.moved_to(2).generations, self.tree.generations)
+        with self.assertRaisesRegex(ValueError, "generation 8 cannot follow 9 generations"):
+            self.tree.with_child(lineage.Generation(8, 3, "mutation", 0, 0.5, (), ()))
+        with self.assertRaisesRegex(ValueError, "generation 9 was bred from 9, not an earlier one"):
+            self.tree.with_child(lineage.Generation(9, 9, "mutation", 0, 0.5, (), ()))
+        with self.assertRaisesRegex(ValueError, "current generation 12 is not one of the 9"):
+            self.tree.moved_to(12)
+
     def test_branch_labels(self):
         labels = [lineage.branch_label(b) for b in self.tree.branches]
         self.assertEqual(labels[0], "Branch 1: 1–7")

@@ -78,7 +78,8 @@ class DANCEVO_OT_mutate(_BreedsParts, common.NeedsPopulation, bpy.types.Operator
         # The whole body as before, bit for bit: no parts given to the core.
         core_parts = None if body_parts.is_whole_body(parts) else body_parts.core_parts(parts)
         slot = self.dancer - 1
-        state.breed(context.scene, lambda population: population.mutate(slot, power, core_parts))
+        state.breed(context.scene, lambda population: population.mutate(slot, power, core_parts),
+                    bred=("mutation", slot, power, ()))
         changed = "" if core_parts is None else f" of its {body_parts.describe(parts)}"
         self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: dancer {self.dancer} "
                               f"kept, four mutants{changed} (power {power:.2f})")
@@ -104,7 +105,8 @@ class DANCEVO_OT_graft(_BreedsParts, common.NeedsPopulation, bpy.types.Operator)
         parts = chosen_parts(self, context)
         core_parts = body_parts.core_parts(parts)
         slot = self.dancer - 1
-        state.breed(context.scene, lambda population: population.graft(slot, core_parts))
+        state.breed(context.scene, lambda population: population.graft(slot, core_parts),
+                    bred=("graft", slot, None, state.lineage.outputs_of(parts)))
         self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: the other four took "
                               f"dancer {self.dancer}'s {body_parts.describe(parts)}")
         return {'FINISHED'}
@@ -120,7 +122,7 @@ class DANCEVO_OT_crossover(common.NeedsPopulation, bpy.types.Operator):
 
     def _execute(self, context):
         slot = self.dancer - 1
-        state.breed(context.scene, lambda population: population.crossover(slot))
+        state.breed(context.scene, lambda population: population.crossover(slot), bred=("crossover", slot, None, ()))
         self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: dancer {self.dancer} "
                               "crossed with the others")
         return {'FINISHED'}

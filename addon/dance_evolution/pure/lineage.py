@@ -102,6 +102,19 @@ class Lineage:
         children = self.children[here]
         return max(children) if children else None
 
+    def moved_to(self, current):
+        """The same generations with another current one (Back, Forward, a jump)."""
+        return Lineage(self.generations, current)
+
+    def with_child(self, generation, current=None):
+        """These generations and one more, bred just now (generation.index is the next number), current
+        unless said otherwise: a breed followed without reading the file again (state/lineage.py)."""
+        if generation.index != len(self.generations):
+            raise ValueError(f"generation {generation.index} cannot follow {len(self.generations)} generations")
+        if generation.parent is None or not 0 <= generation.parent < generation.index:
+            raise ValueError(f"generation {generation.index} was bred from {generation.parent}, not an earlier one")
+        return Lineage(self.generations + (generation,), generation.index if current is None else current)
+
     def tree_order(self):
         """The branches top to bottom as a tree: each followed by those that fork from it, in the order
         of their forks along it (deepest first in time order)."""

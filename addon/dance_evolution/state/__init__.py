@@ -39,8 +39,8 @@ from .performing import channel_map, choreographer, dancers, dances, perform_and
 from .songs import SongProblem
 
 __all__ = [
-    "SongProblem", "StateProblem", "breed", "library", "lineage", "channel_map", "choreographer", "current", "dancers", "dances",
-    "forget",
+    "SongProblem", "StateProblem", "breed", "library", "lineage", "channel_map", "choreographer", "current",
+    "dancers", "dances", "forget",
     "heard_song", "hearing_from_settings", "perform_and_key", "problem", "require", "show_hearing",
     "start", "store", "walk",
 ]

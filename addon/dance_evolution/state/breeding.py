@@ -10,9 +10,11 @@ from . import lineage, live, performing, songs, storage
 from .hearing import heard_song
 
 
-def breed(scene, change, trail=None):
+def breed(scene, change, trail=None, bred=None):
     """Hear the song, apply change(population), perform, re-key, store. Returns change's result.
     trail: where Forward leads afterwards (storage.write; None: the generation the change made current).
+    bred: (kind, pick, power, outputs) of the generation the change adds, for the lineage
+    (lineage.follow; None: read from the file when the panel asks).
 
     The song is heard before anything changes, so a missing song leaves the population and the keys as
     they are. If the change or the keying fails, the live population (possibly changed) is dropped and
@@ -21,13 +23,15 @@ def breed(scene, change, trail=None):
     population = live.require(scene)
     song = heard_song(scene, population)
     token = storage.token(scene)
+    lineage.of(scene)  # known from now on (read once if this population is new here): follow() extends it
     try:
         result = change(population)
         performing.perform_and_key(scene, population, song)
-        live.store(scene, population, trail)
+        new_token = live.store(scene, population, trail)
     except BaseException:
         live.drop(token)
         raise
+    lineage.follow(token, new_token, population, bred)
     return result
 
 

@@ -1,7 +1,8 @@
-"""The lineage of the scene's population (pure/lineage.py): read from its stored JSON once per token
-(storage.py) and kept in memory, so that the panels and the viewport's kept mark, which ask on every
-redraw, cost a dictionary look-up; a breed, an undo or a reopened file carry a new token and are read
-again.
+"""The lineage of the scene's population (pure/lineage.py): kept in memory per token (storage.py), so that
+the panels and the viewport's kept mark, which ask on every redraw, cost a dictionary look-up. A breed
+or a walk carries it over to the new token (follow(), with what the operator bred); a population not
+seen yet (a reopened file, an undo past the cache, a kept population brought back) is read from its
+stored JSON once.
 
 The binding gives no generation's breeding kind, pick or grafted outputs, so they are read from the
 population file's text (cpp/formats/FILE_FORMATS.md), which the scene stores anyway. Which outputs each
@@ -23,6 +24,12 @@ _lineages = {}        # token -> pure_lineage.Lineage, or why the stored text ca
 _part_outputs = {}    # part id -> its outputs, once asked
 
 
+def _remember(token, found):
+    _lineages[token] = found
+    while len(_lineages) > CACHE_SIZE:
+        _lineages.pop(next(iter(_lineages)))
+
+
 def of(scene):
     """The Lineage of the scene's population, or None (no population, or one that cannot be read:
     live.problem says why)."""
@@ -36,10 +43,35 @@ def of(scene):
                                       f"the population stored in scene '{scene.name}'")
         except ValueError as error:  # json.JSONDecodeError is one
             found = str(error)
-        _lineages[token] = found
-        while len(_lineages) > CACHE_SIZE:
-            _lineages.pop(next(iter(_lineages)))
+        _remember(token, found)
     return found if isinstance(found, pure_lineage.Lineage) else None
+
+
+def follow(old_token, new_token, population, bred=None):
+    """Carry the lineage known for old_token over to new_token after a breed or a walk of `population`,
+    without reading its file again: reading one takes 0.1 s for 40 generations, 0.3 s for 100 (JSON
+    of every genome), on every click. bred: (kind, pick, power, outputs) of the generation the breed
+    added, as the operator asked the core for it; each dancer's parents come from the core
+    (summary()). When nothing is known for old_token, or the breed is not described, of() reads the
+    file when next asked."""
+    old = _lineages.get(old_token)
+    if not isinstance(old, pure_lineage.Lineage):
+        return
+    count = population.generation_count
+    if count == len(old):
+        _remember(new_token, old.moved_to(population.generation))
+    elif count == len(old) + 1 and bred is not None:
+        kind, pick, power, outputs = bred
+        parents = tuple(tuple(tuple(p) for p in dancer["parents"]) for dancer in population.summary())
+        child = pure_lineage.Generation(index=count - 1, parent=population.parent_generation, kind=kind,
+                                        pick=pick, power=power, outputs=tuple(outputs), parents=parents)
+        _remember(new_token, old.with_child(child, population.generation))
+
+
+def outputs_of(part_ids):
+    """The outputs of the parts (ids), ascending, as a graft records them."""
+    found = part_outputs()
+    return tuple(sorted(set().union(*(found[p] for p in part_ids))))
 
 
 def part_outputs():
