@@ -8,10 +8,11 @@ along the way you came.
 
 The keys are compared bit for bit over the whole song, channel by channel (the body parts' channels are
 the core's, cpp/motion/body_parts.hpp, found here by grafting on a throwaway population, never from the
-add-on's own table). Paper-motion populations are used where keys must be identical: grounding (musical
-motion) re-poses the legs and moves the root from the whole body's lowest point, so under it an arms
-mutation keeps the legs' dance exactly but not always their planted keys; that case is checked on the
-dances the core performs.
+add-on's own table). Paper-motion populations are used where keys must be identical whatever the dance:
+grounding (musical motion) re-poses the legs and moves the root from the whole body's lowest point, so
+under it an arms mutation keeps the legs' dance exactly, and their planted keys as long as no hand
+becomes that lowest point; that case is checked on the dances the core performs, and on the keys of a
+dance where no hand does.
 """
 
 import json
@@ -140,6 +141,8 @@ class PartsMutationTests(unittest.TestCase):
             np.testing.assert_array_equal(dances[slot][:, others(arms)], dances[1][:, others(arms)])
             np.testing.assert_array_equal(keys[slot][:, upper], keys[1][:, upper])
             self.assertFalse(np.array_equal(dances[slot][:, arms], dances[1][:, arms]), slot)
+            # Here no hand ever becomes the body's lowest point, so the planted legs are the parent's too.
+            np.testing.assert_array_equal(keys[slot][:, others(arms)], keys[1][:, others(arms)])
 
     def test_undo_takes_a_parts_mutation_back(self):
         keys_before, json_before = h.all_keys(), h.settings().population_json
