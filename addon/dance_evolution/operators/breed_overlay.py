@@ -1,10 +1,11 @@
 """What the viewport draws over the dancers, as breed_picking.py projects their posed bodies and numbers:
 - the breeding tool's highlight: a box around the dancer under the mouse, with what a click does written
   below it (the chosen parts: pure/breed_hover.py);
-- the kept mark: a tag in its colour over the dancer this generation kept (the pick of the mutation,
-  cross-over or graft it was bred by: pure/lineage.py), in every 3D View that shows overlays, whether
-  the tool runs or not. It is a draw handler added when the add-on is registered (register() below),
-  so it changes nothing in the .blend and never shows in a render.
+- the kept mark: a tag in its colour over the number of the dancer this generation kept (the pick of
+  the mutation, cross-over or graft it was bred by: pure/lineage.py), in every 3D View that shows
+  overlays, whether the tool runs or not. It is a draw handler added when the add-on is registered
+  (register() below), so it changes nothing in the .blend and never shows in a render; it reads the
+  number plate, which does not dance, so it never evaluates the scene while the viewport draws.
 """
 
 import blf
@@ -15,7 +16,7 @@ from gpu_extras.batch import batch_for_shader
 from .. import state
 from ..pure.breed_hover import PICK_MARGIN_PX, highlight_lines
 from ..rigs.dancer import dancer_colour
-from .breed_picking import projected_bounds
+from .breed_picking import plate_bounds, projected_bounds
 
 FRAME_WIDTH_PX = 3       # thickness of the highlight's frame
 PAD_PX = PICK_MARGIN_PX + 4  # room between a dancer's bounds and the highlight's frame
@@ -97,17 +98,18 @@ def kept_dancer(scene):
 
 
 def draw_kept_mark():
-    """The draw handler of every 3D View: a tag over the kept dancer (nothing with overlays off)."""
+    """The draw handler of every 3D View: a tag over the kept dancer's number (nothing with overlays
+    off)."""
     context = bpy.context
     space, region, rv3d = context.space_data, context.region, context.region_data
     if space is None or rv3d is None or not space.overlay.show_overlays:
         return
     number = kept_dancer(context.scene)
-    bounds = projected_bounds(context, region, rv3d, number) if number is not None else None
+    bounds = plate_bounds(region, rv3d, number) if number is not None else None
     if bounds is None:
         return
     scale = context.preferences.system.ui_scale
-    centre, bottom = 0.5 * (bounds[0] + bounds[2]), bounds[3] + PAD_PX + 4 * scale
+    centre, bottom = 0.5 * (bounds[0] + bounds[2]), bounds[3] + 4 * scale
     font = 0
     blf.size(font, round(12 * scale))
     width, height = blf.dimensions(font, KEPT_TEXT)

@@ -50,6 +50,21 @@ def projected_bounds(context, region, rv3d, number):
     return min(xs), min(ys), max(xs), max(ys)
 
 
+def plate_bounds(region, rv3d, number):
+    """(xmin, ymin, xmax, ymax) in region pixels of dancer `number`'s number plate, or None if unseen.
+    The plate hangs from the armature object, not from a bone, so it never moves with the dance: read
+    from the original object, with no evaluation of the scene (what a draw handler may afford)."""
+    plate = bpy.data.objects.get(number_name(number))
+    if plate is None or plate.type != 'MESH' or not plate.visible_get():
+        return None
+    points = [view3d_utils.location_3d_to_region_2d(region, rv3d, plate.matrix_world @ Vector(corner))
+              for corner in plate.bound_box]
+    points = [p for p in points if p is not None]
+    if not points:
+        return None
+    return min(p.x for p in points), min(p.y for p in points), max(p.x for p in points), max(p.y for p in points)
+
+
 def pick_dancer(context, region, rv3d, mouse):
     """The dancer (1..5) drawn under `mouse` (region pixels), or None."""
     origin = view3d_utils.region_2d_to_origin_3d(region, rv3d, mouse)
