@@ -32,7 +32,7 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 
 import window_driver  # noqa: E402
-from window_driver import Driver, Screen, until  # noqa: E402
+from window_driver import Screen, until  # noqa: E402
 
 ADDON_PATH = os.path.abspath(os.environ.get("DANCEVO_ADDON_DIR", os.path.join(ROOT, "build", "addon")))
 SCREENSHOT = os.environ.get("DANCEVO_SCREENSHOT",
@@ -276,8 +276,4 @@ class WindowTest(unittest.TestCase):
 
 
 if __name__ == "__main__":  # the --python script itself: drive the window
-    # Read before Blender opens its window: no splash screen over the viewport, and a sidebar beside the
-    # viewport rather than over it, so that the camera view fits where all five dancers can be clicked.
-    bpy.context.preferences.view.show_splash = False
-    bpy.context.preferences.system.use_region_overlap = False
-    Driver(steps, overall_timeout=float(os.environ.get("DANCEVO_WINDOW_TEST_TIMEOUT", "300"))).start()
+    window_driver.start_window_steps(steps)

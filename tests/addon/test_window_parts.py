@@ -26,7 +26,7 @@ sys.path.insert(0, HERE)
 import window_driver  # noqa: E402
 from test_window import (ADDON_PATH, ROOT, dancer_screen_point, enable_addon, generation_count,  # noqa: E402
                          live_scene, look_through_the_camera, open_dance_tab)
-from window_driver import Driver, until  # noqa: E402
+from window_driver import until  # noqa: E402
 
 ARTIFACTS = os.environ.get("DANCEVO_ARTIFACTS") or os.path.join(os.path.dirname(ADDON_PATH), "artifacts")
 SONG = os.path.join(ROOT, "samples", "demo_dnb.wav")
@@ -36,12 +36,7 @@ BREED_TIMEOUT = 60.0
 
 
 def shot(window, name):
-    path = os.path.join(ARTIFACTS, f"parts_{name}.png")
-    if os.path.exists(path):
-        os.remove(path)
-    window_driver.screenshot(window, path)
-    print(f"screenshot: {path}")
-    return path
+    return window_driver.fresh_screenshot(window, os.path.join(ARTIFACTS, f"parts_{name}.png"))
 
 
 def keys():
@@ -221,6 +216,4 @@ class WindowPartsTest(unittest.TestCase):
 
 
 if __name__ == "__main__":  # the --python script itself: drive the window
-    bpy.context.preferences.view.show_splash = False
-    bpy.context.preferences.system.use_region_overlap = False
-    Driver(steps, overall_timeout=float(os.environ.get("DANCEVO_WINDOW_TEST_TIMEOUT", "300"))).start()
+    window_driver.start_window_steps(steps)

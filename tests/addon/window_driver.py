@@ -160,6 +160,28 @@ def screenshot(window, path):
         bpy.ops.screen.screenshot(filepath=path, check_existing=False)
 
 
+def fresh_screenshot(window, path):
+    """screenshot() at `path`, an older file there removed first (so that a wait for it means this one);
+    prints and returns the path."""
+    if os.path.exists(path):
+        os.remove(path)
+    screenshot(window, path)
+    print(f"screenshot: {path}")
+    return path
+
+
+def start_window_steps(steps, default_timeout="300", sidebar_beside=True):
+    """The test file run as Blender's --python script: drive the window with `steps`. Read before Blender
+    opens its window: no splash screen over the viewport and, with sidebar_beside, the sidebar beside the
+    viewport rather than over it, so that the camera view fits where all five dancers can be clicked.
+    DANCEVO_WINDOW_TEST_TIMEOUT overrides the overall timeout (seconds)."""
+    bpy.context.preferences.view.show_splash = False
+    if sidebar_beside:
+        bpy.context.preferences.system.use_region_overlap = False
+    timeout = float(os.environ.get("DANCEVO_WINDOW_TEST_TIMEOUT", default_timeout))
+    Driver(steps, overall_timeout=timeout).start()
+
+
 def run_window_script(test, script, addon_path, timeout):
     """The unittest side of a window test: run `script` (the test file itself, as Blender's --python
     script) in a real Blender window with the add-on at `addon_path`, print what it printed, and fail
