@@ -41,7 +41,7 @@ sys.path.insert(0, HERE)
 
 import window_driver  # noqa: E402
 from test_window import ADDON_PATH, ROOT, enable_addon, generation_count, genomes, live_scene, view3d  # noqa: E402
-from window_driver import Driver, Screen, until  # noqa: E402
+from window_driver import Screen, until  # noqa: E402
 
 ARTIFACTS = os.environ.get("DANCEVO_ARTIFACTS") or os.path.join(os.path.dirname(ADDON_PATH), "artifacts")
 FIGURES = os.path.join(ARTIFACTS, "first_hour.json")
@@ -53,12 +53,7 @@ JOB_TIMEOUT = 120.0
 
 
 def shot(window, name):
-    path = os.path.join(ARTIFACTS, f"first_hour_{name}.png")
-    if os.path.exists(path):
-        os.remove(path)
-    window_driver.screenshot(window, path)
-    print(f"screenshot: {path}")
-    return path
+    return window_driver.fresh_screenshot(window, os.path.join(ARTIFACTS, f"first_hour_{name}.png"))
 
 
 def jobs_running():
@@ -248,6 +243,11 @@ def steps(driver):
     # -- 4: after Mutate, Back and Forward the viewport shows the new dance at the current frame -------
     # What is drawn is compared: the viewport right after the operator against the same viewport once
     # the frame is set again (what a frame change showed the animator), and against the one before.
+    # One pass of anti-aliasing while pixels are compared: the default 8 samples take 8 redraws, about
+    # 0.3 s each under software OpenGL, so two pictures 1.5 s after a change could hold different sample
+    # counts at the dancers' edges (0.05 % of the viewport) with the very same poses.
+    system = bpy.context.preferences.system
+    viewport_aa, system.viewport_aa = system.viewport_aa, 'FXAA'
     scene.frame_set(FRAME)
     yield 1.0
     drawn = shot(window, "before_mutate")
@@ -278,6 +278,7 @@ def steps(driver):
         check(f"4: after {label} the viewport no longer draws the old poses",
               changed_fraction(drawn, truth, box) > 0.0005)
         drawn = truth
+    system.viewport_aa = viewport_aa
 
     # -- 2: a new population keeps the bred one -----------------------------------------------------
     bred_genomes, bred_count = genomes(), generation_count()
@@ -436,5 +437,4 @@ class FirstHourWindowTest(unittest.TestCase):
 
 
 if __name__ == "__main__":  # the --python script itself: drive the window
-    bpy.context.preferences.view.show_splash = False
-    Driver(steps, overall_timeout=float(os.environ.get("DANCEVO_WINDOW_TEST_TIMEOUT", "600"))).start()
+    window_driver.start_window_steps(steps, default_timeout="600", sidebar_beside=False)
