@@ -119,6 +119,16 @@ class PartsMutationTests(unittest.TestCase):
         self.twin.mutate(4, 0.8, "arm.R")
         self.check_as_the_core_breeds()
 
+    def test_the_redo_panel_draws_the_six_parts_not_the_shorthand(self):
+        self.assertEqual(bpy.ops.dancevo.mutate('EXEC_DEFAULT', True, dancer=2, parts={'ARMS'}), {'FINISHED'})
+        last = bpy.context.window_manager.operators[-1]
+        lines = []
+        redo = type("Redo", (), {"layout": h._Layout(lines), "properties": last.properties,
+                                 "parts": last.properties.parts})()
+        bpy.types.DANCEVO_OT_mutate.draw(redo, bpy.context)
+        self.assertEqual(lines, ["[dancer]", "[power]", "Parts: arms", "[parts:HEAD]", "[parts:TORSO]",
+                                 "[parts:ARM_L]", "[parts:ARM_R]", "[parts:LEG_L]", "[parts:LEG_R]"])
+
     def test_no_part_reports_and_changes_nothing(self):
         before = h.snapshot()
         text = h.call_failing(self, bpy.ops.dancevo.mutate, dancer=1, parts=set())
@@ -261,6 +271,15 @@ class LineageTests(unittest.TestCase):
             twin = _core.Population.from_json(h.settings().population_json)
             np.testing.assert_array_equal(h.all_keys(), h.expected_keys(twin, _core.listen(h.SONG), h.scene_fps()))
         self.assertIn("there is no generation 6", h.call_failing(self, bpy.ops.dancevo.go_to_generation, generation=6))
+
+    def test_a_branch_buttons_tooltip_says_where_it_goes(self):
+        self.breed_a_tree()
+        operator = bpy.types.DANCEVO_OT_go_to_generation
+        button = type("Button", (), {"generation": 5, "is_property_set": lambda self, name: name == "generation"})()
+        self.assertEqual(operator.description(bpy.context, button),
+                         "Go to generation 5: graft dancer 5's legs onto the others (Branch 2, bred from generation 2)")
+        unset = type("Button", (), {"generation": 1, "is_property_set": lambda self, name: False})()
+        self.assertIn("Go to any generation of any branch", operator.description(bpy.context, unset))
 
     def test_forward_goes_back_along_the_way_you_came_even_on_an_older_branch(self):
         self.breed_a_tree()  # now at 5 (branch 2); branch 1 is 1-2-3-4
