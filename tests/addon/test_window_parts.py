@@ -206,6 +206,18 @@ def steps(driver):
     screen.key("Return")
     yield until(lambda: live_scene().dance_evolution.generation == 1, "the chosen generation is shown", 15.0)
     check("going there bred nothing", generation_count() == count)
+    # A branch's button (a generation given) goes straight there; without one, the menu opens, and Esc
+    # there goes nowhere.
+    with bpy.context.temp_override(window=window, area=area, region=region):
+        result = bpy.ops.dancevo.go_to_generation('INVOKE_DEFAULT', True, generation=3)
+        check("a branch button goes there at once", result == {'FINISHED'} and
+              live_scene().dance_evolution.generation == 2, result)
+        result = bpy.ops.dancevo.go_to_generation('INVOKE_DEFAULT', True)
+    check("without a generation Go to Generation opens its menu", result == {'RUNNING_MODAL'}, result)
+    yield 0.5
+    screen.key("Escape")
+    yield 0.5
+    check("Esc in the menu goes nowhere", live_scene().dance_evolution.generation == 2)
 
 
 class WindowPartsTest(unittest.TestCase):

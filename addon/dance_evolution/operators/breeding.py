@@ -203,8 +203,10 @@ class DANCEVO_OT_go_to_generation(common.NeedsPopulation, bpy.types.Operator):
     bl_options = {'REGISTER', 'UNDO'}
     bl_property = "choice"  # what the search menu lists
 
+    # SKIP_SAVE: a remembered value would count as set, and the next Go to Generation… would jump there
+    # instead of opening the menu.
     generation: IntProperty(name="Generation", description="The generation to go to (1 is the first)",
-                            default=1, min=1)
+                            default=1, min=1, options={'SKIP_SAVE'})
     choice: EnumProperty(name="Generation", description="The generation to go to, from the list",
                          items=_generation_menu, options={'HIDDEN', 'SKIP_SAVE'})
 

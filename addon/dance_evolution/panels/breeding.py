@@ -93,9 +93,9 @@ def draw_branches(layout, found):
         layout.label(text=f"… {len(branches) - BRANCHES_SHOWN} more: Go to Generation lists them all")
 
 
+# A row per action, a button per dancer (its number, under its colour): five actions fit the sidebar's
+# width, where five buttons in each dancer's row did not.
 class DANCEVO_PT_dancers(DanceTabPanel, bpy.types.Panel):
-    """A row per action, a button per dancer (its number, under its colour): five actions fit the
-    sidebar's width, where five buttons in a dancer's row did not."""
     bl_idname = "DANCEVO_PT_dancers"
     bl_label = "Dancers"
     bl_order = 3
