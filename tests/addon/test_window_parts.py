@@ -26,16 +26,15 @@ sys.path.insert(0, HERE)
 import window_driver  # noqa: E402
 from test_window import (ADDON_PATH, ROOT, dancer_screen_point, enable_addon, generation_count,  # noqa: E402
                          live_scene, look_through_the_camera, open_dance_tab)
+from test_window_first_hour import ARTIFACTS  # noqa: E402
 from window_driver import until  # noqa: E402
 
-ARTIFACTS = os.environ.get("DANCEVO_ARTIFACTS") or os.path.join(os.path.dirname(ADDON_PATH), "artifacts")
 SONG = os.path.join(ROOT, "samples", "demo_dnb.wav")
-SEED = 3
-FRAME = 60
-BREED_TIMEOUT = 60.0
+SEED, FRAME, BREED_TIMEOUT = 3, 60, 60.0
 
 
 def shot(window, name):
+    """A screenshot beside the first-hour test's (artifacts/ beside the add-on, or DANCEVO_ARTIFACTS)."""
     return window_driver.fresh_screenshot(window, os.path.join(ARTIFACTS, f"parts_{name}.png"))
 
 
