@@ -3,14 +3,18 @@ whole when one fails (hear first, store last)."""
 
 from .. import grounding, rigs
 from .. import scene as dance_scene
+from ..pure import lineage as pure_lineage
 from ..pure import steps
 from ..scene import view
-from . import live, performing, songs, storage
+from . import lineage, live, performing, songs, storage
 from .hearing import heard_song
 
 
-def breed(scene, change):
+def breed(scene, change, trail=None, bred=None):
     """Hear the song, apply change(population), perform, re-key, store. Returns change's result.
+    trail: where Forward leads afterwards (storage.write; None: the generation the change made current).
+    bred: (kind, pick, power, outputs) of the generation the change adds, for the lineage
+    (lineage.follow; None: read from the file when the panel asks).
 
     The song is heard before anything changes, so a missing song leaves the population and the keys as
     they are. If the change or the keying fails, the live population (possibly changed) is dropped and
@@ -19,14 +23,26 @@ def breed(scene, change):
     population = live.require(scene)
     song = heard_song(scene, population)
     token = storage.token(scene)
+    lineage.of(scene)  # known from now on (read once if this population is new here): follow() extends it
     try:
         result = change(population)
         performing.perform_and_key(scene, population, song)
-        live.store(scene, population)
+        new_token = live.store(scene, population, trail)
     except BaseException:
         live.drop(token)
         raise
+    lineage.follow(token, new_token, population, bred)
     return result
+
+
+def walk(scene, generation):
+    """Make `generation` (0-based) current: its dancers performed and keyed. Forward leads back along
+    the way you came (pure/lineage.py: next_trail)."""
+    found = lineage.of(scene)
+    trail = storage.settings(scene).generation_trail
+    if found is not None:
+        trail = pure_lineage.next_trail(found, trail, generation)
+    breed(scene, lambda population: population.go_to(generation), trail=trail)
 
 
 def start(scene, population, song, song_path, keep_previous=True, sound=None):
@@ -59,6 +75,7 @@ def start(scene, population, song, song_path, keep_previous=True, sound=None):
 def forget():
     """Drop every cached population, song and buffer (tests use it to act like a fresh session)."""
     live.forget()
+    lineage.forget()
     performing.forget()
     songs.forget()
     grounding.bodies.forget()
