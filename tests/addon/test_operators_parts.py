@@ -126,7 +126,7 @@ class PartsMutationTests(unittest.TestCase):
         redo = type("Redo", (), {"layout": h._Layout(lines), "properties": last.properties,
                                  "parts": last.properties.parts})()
         bpy.types.DANCEVO_OT_mutate.draw(redo, bpy.context)
-        self.assertEqual(lines, ["[dancer]", "[power]", "Parts: arms", "[parts:HEAD]", "[parts:TORSO]",
+        self.assertEqual(lines, ["[dancer]", "[power]", "[plain]", "Parts: arms", "[parts:HEAD]", "[parts:TORSO]",
                                  "[parts:ARM_L]", "[parts:ARM_R]", "[parts:LEG_L]", "[parts:LEG_R]"])
 
     def test_no_part_reports_and_changes_nothing(self):
