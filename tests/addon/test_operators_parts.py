@@ -312,7 +312,7 @@ class LineageTests(unittest.TestCase):
         self.assertIn("Generation 3: cross dancer 4 with the others", " ".join(text))
         self.assertIn("2  child of 4 × 2", text)
         bpy.ops.dancevo.go_to_generation(generation=4)
-        self.assertIn("2  mutant of 1", h.panel_text(panels.DANCEVO_PT_lineage))  # a mutation's parts: not recorded
+        self.assertIn("2  mutant of 1 (arms)", h.panel_text(panels.DANCEVO_PT_lineage))  # the parts it changed
         bpy.ops.dancevo.go_to_generation(generation=1)
         text = h.panel_text(panels.DANCEVO_PT_lineage)
         self.assertIn("Generation 1: random dancers", " ".join(text))

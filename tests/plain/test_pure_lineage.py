@@ -130,6 +130,13 @@ class WordsTests(unittest.TestCase):
         self.assertEqual([tree[g].kept for g in range(5)], [None, 2, 3, 1, None])
         self.assertEqual(tree[2].outputs, tuple(range(12, 24)))
         self.assertEqual(lineage.generation_label(tree, 1), "Generation 2: mutate dancer 3 (power 0.25)")
+        # A mutation of some parts names them (population files from version 5).
+        arms = generation(0, "mutation", 2, 0.5, [[(0, 2)]] * 5, outputs=range(12, 24))
+        parts_tree = lineage.read(population([generation(None, "random"), arms], 1))
+        self.assertEqual(lineage.how(parts_tree[1], "arms"), "mutate dancer 3's arms (power 0.50)")
+        self.assertEqual([lineage.origin(parts_tree[1], s, "arms") for s in range(5)],
+                         ["mutant of 3 (arms)", "mutant of 3 (arms)", "kept", "mutant of 3 (arms)",
+                          "mutant of 3 (arms)"])
         self.assertEqual(lineage.generation_description(tree, 1), "Branch 1, bred from generation 1")
         self.assertEqual(lineage.generation_description(tree, 0), "Branch 1, the first")
 

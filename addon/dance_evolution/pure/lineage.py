@@ -12,8 +12,8 @@ Walking: Back goes to the parent. Forward goes towards the trail, the generation
 jumped to, or bred last), when it lies ahead on this line; elsewhere to the newest child, as the core's
 forward() does. So Back, Back, Forward, Forward returns to where you were, on any branch.
 
-A mutation's generation does not record which parts it changed (the file has no field for it), so its
-dancers say "mutant"; a graft records its outputs, and says which parts they are.
+A graft records the outputs it gave, and a mutation of some body parts the outputs it changed (population
+files from version 5; older ones name none): both say which parts they are.
 """
 
 from dataclasses import dataclass
@@ -192,8 +192,8 @@ def _generation(index, data):
 # -- words for the panel ---------------------------------------------------------------------------
 
 def how(generation, grafted=None):
-    """How a generation was bred, in a few words ("mutate dancer 3 (power 0.50)"). grafted: a graft's
-    parts in words ("arms"), or None (then its outputs are counted)."""
+    """How a generation was bred, in a few words ("mutate dancer 3's arms (power 0.50)"). grafted: the
+    parts of a graft or parts-mutation in words ("arms"), or None (then its outputs are counted)."""
     kind, pick = generation.kind, generation.pick
     if kind == "random":
         return "random dancers"
@@ -201,7 +201,8 @@ def how(generation, grafted=None):
         return "from saved dancers"
     if kind == "mutation":
         power = f" (power {generation.power:.2f})" if generation.power is not None else ""
-        return f"mutate dancer {pick + 1}{power}"
+        parts = f"'s {_grafted(generation, grafted)}" if generation.outputs else ""
+        return f"mutate dancer {pick + 1}{parts}{power}"
     if kind == "crossover":
         return f"cross dancer {pick + 1} with the others"
     if kind == "graft":
@@ -223,7 +224,8 @@ def origin(generation, slot, grafted=None):
     if slot == pick:
         return "kept"
     if kind == "mutation":
-        return f"mutant of {pick + 1}"
+        parts = f" ({_grafted(generation, grafted)})" if generation.outputs else ""
+        return f"mutant of {pick + 1}{parts}"
     if kind == "crossover":
         return "child of " + " × ".join(str(s + 1) for _g, s in parents)
     return f"{_grafted(generation, grafted)} of {pick + 1}"

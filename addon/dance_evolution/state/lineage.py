@@ -4,11 +4,10 @@ or a walk carries it over to the new token (follow(), with what the operator bre
 seen yet (a reopened file, an undo past the cache, a kept population brought back) is read from its
 stored JSON once.
 
-The binding gives no generation's breeding kind, pick or grafted outputs, so they are read from the
-population file's text (cpp/formats/FILE_FORMATS.md), which the scene stores anyway. Which outputs each
-body part holds is the core's rule (cpp/motion/body_parts.hpp); the binding gives no look-up for it
-either, so part_outputs() asks the core by grafting each part once on a throwaway population and
-reading the outputs it records.
+A population not seen yet is read from the population file's text (cpp/formats/FILE_FORMATS.md), which
+the scene stores anyway: it holds every generation's dancers' parents, which Population.lineage() does
+not give. Which outputs each body part holds is the core's rule (cpp/motion/body_parts.hpp,
+_core.part_channels).
 """
 
 import json
@@ -77,18 +76,15 @@ def outputs_of(part_ids):
 def part_outputs():
     """{part id: its outputs (channels), ascending}, as the core groups the channels."""
     if not _part_outputs:
-        probe = core.require().Population.new_random(0)
         for part_id in body_parts.PART_IDS:
-            probe.graft(0, body_parts.CORE_NAMES[part_id])
-        generations = json.loads(probe.to_json())["generations"]
-        for part_id, generation in zip(body_parts.PART_IDS, generations[1:]):
-            _part_outputs[part_id] = tuple(generation["outputs"])
+            _part_outputs[part_id] = tuple(core.require().part_channels(body_parts.CORE_NAMES[part_id]))
     return dict(_part_outputs)
 
 
 def grafted_words(generation):
-    """A graft's parts in words ("arms"), or None (not a graft, or outputs that make no whole parts)."""
-    if generation.kind != "graft":
+    """The parts a graft gave or a parts-mutation changed, in words ("arms"), or None (no outputs, or
+    outputs that make no whole parts)."""
+    if not generation.outputs:
         return None
     parts = body_parts.parts_of_outputs(generation.outputs, part_outputs())
     return body_parts.describe(parts) if parts else None
