@@ -54,6 +54,21 @@ std::vector<std::vector<double>> musical_dances(const std::filesystem::path& son
   return dances;
 }
 
+// A digest of every bit of a grounded dance (its planted angles and root
+// locations), printed so that a change meant to leave the results as they were
+// (a cheaper grounding) can be shown to leave them to the bit.
+unsigned long long digest_of(const RootPath& path) {
+  unsigned long long hash = 14695981039346656037ull;  // FNV-1a
+  const auto add = [&](const std::vector<double>& values) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+    for (std::size_t i = 0; i < values.size() * sizeof(double); ++i)
+      hash = (hash ^ bytes[i]) * 1099511628211ull;
+  };
+  add(path.degrees);
+  add(path.location);
+  return hash;
+}
+
 struct Range {
   double low = 1e300, high = -1e300;
   void add(double v) { low = std::min(low, v), high = std::max(high, v); }
@@ -68,9 +83,12 @@ void measure(const std::string& song, bool floor_aim_met = false) {
   const Grounder bones(body(), dancer_map(), skeleton, {}, std::nullopt, "bone ends");
   Range floor, slide, deepest, jump, rig_floor, rig_slide;
   for (const auto& degrees : musical_dances(path)) {
-    const FloorFigures f = figures_of(mesh, degrees, mesh.ground(degrees, kFps), kFps);
+    const RootPath on_mesh = mesh.ground(degrees, kFps), on_bones = bones.ground(degrees, kFps);
+    const FloorFigures f = figures_of(mesh, degrees, on_mesh, kFps);
     // A rig's bone-end soles count as on the floor within -1..+3 cm of their rest height.
-    const FloorFigures r = figures_of(bones, degrees, bones.ground(degrees, kFps), kFps, 0.03);
+    const FloorFigures r = figures_of(bones, degrees, on_bones, kFps, 0.03);
+    std::printf("%s: digest %016llx, bone ends %016llx\n", song.c_str(), digest_of(on_mesh),
+                digest_of(on_bones));
     std::printf(
         "%s: on the floor %.1f%%, median height %.1f cm, deepest %.2f cm, slide %.3f m/s, "
         "root speed change %.2f m/s; bone ends: on the floor %.1f%%, slide %.3f m/s\n",
