@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace dancevo::grounding {
 
@@ -62,6 +63,49 @@ Contacts find_contacts(const Body& body, std::span<const double> degrees,
   return find_contacts(body, degrees.size() / motion::kChannelCount, make, parameters, shifts);
 }
 
+namespace {
+
+// What finding a frame's lowest points needs besides its pose: each group's
+// point heights (the moves read them) and whether it was looked into.
+struct FrameScratch {
+  explicit FrameScratch(const Body& body) : heights(body.groups().size()), looked(heights.size()) {
+    for (std::size_t g = 0; g < heights.size(); ++g) heights[g].resize(body.groups()[g].x.size());
+  }
+  std::vector<std::vector<double>> heights;
+  std::vector<bool> looked;
+};
+
+// Frame f's lowest points (whole body and each part) into `contacts`, from
+// its pose alone; returns each part's lowest (+infinity for the rest when it
+// is more than the band above the body's lowest).
+std::array<double, 3> record_frame(const Body& body, const Body::Pose& now, std::size_t f,
+                                   double band, FrameScratch& scratch, Contacts& contacts) {
+  const auto& groups = body.groups();
+  std::array<double, 3> lowest{kInfinity, kInfinity, kInfinity};
+  double best = kInfinity;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const Body::Group& group = groups[g];
+    const auto part = static_cast<std::size_t>(group.part);
+    // The rest of the body matters only within the band above the lowest
+    // point: its groups whose sphere stays above that are not looked into.
+    scratch.looked[g] = group.part != Part::other || group_bound(group, now) < best + band;
+    if (!scratch.looked[g]) continue;
+    const double low = group_heights(group, now, scratch.heights[g].data());
+    lowest[part] = std::min(lowest[part], low);
+    best = std::min(best, low);
+  }
+  contacts.lowest[f] = best;
+  if (lowest[2] > best + band) lowest[2] = kInfinity;
+  for (std::size_t part = 0; part < 3; ++part) contacts.part_lowest[part][f] = lowest[part];
+  if (const int root_parent = body.root_parent_carrier(); root_parent >= 0)
+    std::copy(now.turns[static_cast<std::size_t>(root_parent)].begin(),
+              now.turns[static_cast<std::size_t>(root_parent)].end(),
+              contacts.root_parent_turn.begin() + static_cast<std::ptrdiff_t>(4 * f));
+  return lowest;
+}
+
+}  // namespace
+
 Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& make,
                        const GroundingParameters& parameters, bool shifts) {
   Contacts contacts;
@@ -70,39 +114,17 @@ Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& ma
   for (auto& part : contacts.part_lowest) part.resize(frames);
   if (shifts)
     for (auto& shift : contacts.shift) shift.assign(2 * frames, 0.0);
-  const int root_parent = body.root_parent_carrier();
-  if (root_parent >= 0) contacts.root_parent_turn.resize(4 * frames);
+  if (body.root_parent_carrier() >= 0) contacts.root_parent_turn.resize(4 * frames);
 
   const auto& groups = body.groups();
-  std::vector<std::vector<double>> heights(groups.size());
-  for (std::size_t g = 0; g < groups.size(); ++g) heights[g].resize(groups[g].x.size());
-  std::vector<bool> looked(groups.size());
+  FrameScratch scratch(body);
   Body::Pose now, before;
   const double band = parameters.contact_band;
   const double patch = parameters.patch_height;
 
   for (std::size_t f = 0; f < frames; ++f) {
     make(f, now);
-    std::array<double, 3> lowest{kInfinity, kInfinity, kInfinity};
-    double best = kInfinity;
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      const Body::Group& group = groups[g];
-      const auto part = static_cast<std::size_t>(group.part);
-      // The rest of the body matters only within the band above the lowest
-      // point: its groups whose sphere stays above that are not looked into.
-      looked[g] = group.part != Part::other || group_bound(group, now) < best + band;
-      if (!looked[g]) continue;
-      const double low = group_heights(group, now, heights[g].data());
-      lowest[part] = std::min(lowest[part], low);
-      best = std::min(best, low);
-    }
-    contacts.lowest[f] = best;
-    if (lowest[2] > best + band) lowest[2] = kInfinity;
-    for (std::size_t part = 0; part < 3; ++part) contacts.part_lowest[part][f] = lowest[part];
-    if (root_parent >= 0)
-      std::copy(now.turns[static_cast<std::size_t>(root_parent)].begin(),
-                now.turns[static_cast<std::size_t>(root_parent)].end(),
-                contacts.root_parent_turn.begin() + static_cast<std::ptrdiff_t>(4 * f));
+    const std::array<double, 3> lowest = record_frame(body, now, f, band, scratch, contacts);
 
     if (shifts && f > 0) {
       // The patch's move: its points' own moves, weighted 1 at the part's
@@ -113,9 +135,9 @@ Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& ma
         double weight = 0.0, dx = 0.0, dy = 0.0;
         for (std::size_t g = 0; g < groups.size(); ++g) {
           const Body::Group& group = groups[g];
-          if (static_cast<std::size_t>(group.part) != part || !looked[g]) continue;
+          if (static_cast<std::size_t>(group.part) != part || !scratch.looked[g]) continue;
           for (std::size_t i = 0; i < group.x.size(); ++i) {
-            const double w = 1.0 - (heights[g][i] - lowest[part]) / patch;
+            const double w = 1.0 - (scratch.heights[g][i] - lowest[part]) / patch;
             if (w <= 0.0) continue;
             const auto at = place(group, now, i);
             const auto was = place(group, before, i);
@@ -133,6 +155,19 @@ Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& ma
     std::swap(now, before);
   }
   return contacts;
+}
+
+void refind_contacts(const Body& body, std::span<const unsigned char> redo, const PoseMaker& make,
+                     const GroundingParameters& parameters, Contacts& contacts) {
+  if (redo.size() != contacts.frames || !contacts.shift[0].empty())
+    throw std::invalid_argument("refind_contacts: contacts of as many frames, without the moves");
+  FrameScratch scratch(body);
+  Body::Pose pose;
+  for (std::size_t f = 0; f < contacts.frames; ++f) {
+    if (!redo[f]) continue;
+    make(f, pose);
+    record_frame(body, pose, f, parameters.contact_band, scratch, contacts);
+  }
 }
 
 }  // namespace dancevo::grounding

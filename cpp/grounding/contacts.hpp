@@ -51,4 +51,12 @@ Contacts find_contacts(const Body& body, std::span<const double> degrees,
 Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& make,
                        const GroundingParameters& parameters, bool shifts = true);
 
+// Finds again, in `contacts` (found without the moves), the frames whose
+// `redo` is set, posing each with `make`; the others are kept. A frame's
+// lowest points depend on its pose alone, so the result is the same to the
+// bit as finding every frame again, at the cost of the frames that changed
+// (the grounding changes a dance a stretch at a time).
+void refind_contacts(const Body& body, std::span<const unsigned char> redo, const PoseMaker& make,
+                     const GroundingParameters& parameters, Contacts& contacts);
+
 }  // namespace dancevo::grounding

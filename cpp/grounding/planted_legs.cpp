@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -180,18 +181,23 @@ LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> 
   Planted planted;
   planted.danced_turns.resize(frames * bones);
   std::vector<LegFrame> danced(frames);
-  const Contacts contacts_danced =
+  planted.posed_contacts =
       find_contacts(eye, degrees, p, false, [&](std::size_t f, const Body::Pose& pose) {
         danced[f] = leg_frame(pose);
         std::copy_n(pose.scratch.dancer_world.begin(), bones,
                     planted.danced_turns.begin() + static_cast<std::ptrdiff_t>(f * bones));
       });
   // Twice: the second pass finds the stances on the first's planted dance,
-  // where the feet that are held no longer dance under the floor.
-  const std::vector<double> first =
-      plant_once(degrees, danced, contacts_danced, eye.floor(), soles, fps, p);
-  planted.degrees = plant_once(degrees, danced, contacts(eye, first, planted, p, false),
-                               eye.floor(), soles, fps, p);
+  // where the feet that are held no longer dance under the floor. The
+  // danced dance's contacts and legs are kept: the frames the first pass
+  // leaves as danced are not posed again for the second, nor those the
+  // second leaves as the first had them for the grounding's contacts.
+  planted.degrees = plant_once(degrees, danced, planted.posed_contacts, eye.floor(), soles, fps, p);
+  planted.legs = danced;
+  planted.posed.assign(degrees.begin(), degrees.end());
+  planted.posed_on = &eye;
+  const Contacts first = planted_contacts(eye, planted, p);
+  planted.degrees = plant_once(degrees, danced, first, eye.floor(), soles, fps, p);
   return planted;
 }
 
@@ -201,18 +207,30 @@ LegPlanter::Soles LegPlanter::soles_of(const Body& body) const {
     for (std::size_t side = 0; side < 2; ++side)
       if (static_cast<std::size_t>(group.part) == side && group.carrier == legs_[side].foot)
         for (std::size_t i = 0; i < group.x.size(); ++i)
-          soles.offsets[side].push_back({group.x[i], group.y[i], group.z[i]});
+          soles.add(side, {group.x[i], group.y[i], group.z[i]});
   for (std::size_t side = 0; side < 2; ++side)
-    if (soles.offsets[side].empty())
-      soles.offsets[side] = {{0.0, 0.0, 0.0}, legs_[side].foot_along};
+    if (soles.x[side].empty()) {
+      soles.add(side, {0.0, 0.0, 0.0});
+      soles.add(side, legs_[side].foot_along);
+    }
   return soles;
 }
 
 double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const {
+  // Only the bottom row of the foot's turn matters for a height. The heights
+  // first, then their minimum with four running minima (the same in any
+  // order): both loops vectorise, one minimum carried through them would not.
   const auto m = rotation::to_matrix(foot);
-  double low = INFINITY;
-  for (const Vec3& o : offsets[side]) low = std::min(low, m[6] * o[0] + m[7] * o[1] + m[8] * o[2]);
-  return low;
+  const double mx = m[6], my = m[7], mz = m[8];
+  const double *px = x[side].data(), *py = y[side].data(), *pz = z[side].data();
+  const std::size_t n = x[side].size();
+  std::array<double, 4> low{INFINITY, INFINITY, INFINITY, INFINITY};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (std::size_t k = 0; k < 4; ++k)
+      low[k] = std::min(low[k], mx * px[i + k] + my * py[i + k] + mz * pz[i + k]);
+  for (; i < n; ++i) low[0] = std::min(low[0], mx * px[i] + my * py[i] + mz * pz[i]);
+  return std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
 }
 
 Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
@@ -255,12 +273,40 @@ Contacts LegPlanter::planted_contacts(const Body& body, Planted& planted,
                                       const GroundingParameters& p) const {
   if (!body_.same_bones(body)) {
     planted.legs.clear();
+    planted.posed_on = nullptr;
     return contacts(body, planted.degrees, planted, p, false);
   }
-  planted.legs.resize(planted.degrees.size() / motion::kChannelCount);
-  return contacts(
-      body, planted.degrees, planted, p, false,
-      [&](std::size_t f, const Body::Pose& pose) { planted.legs[f] = leg_frame(pose); });
+  const std::size_t frames = planted.degrees.size() / motion::kChannelCount;
+  const auto keep_legs = [&](std::size_t f, const Body::Pose& pose) {
+    planted.legs[f] = leg_frame(pose);
+  };
+  if (planted.posed_on != &body || planted.posed.size() != planted.degrees.size() ||
+      planted.legs.size() != frames) {
+    planted.legs.resize(frames);
+    planted.posed_contacts = contacts(body, planted.degrees, planted, p, false, keep_legs);
+  } else {
+    // A frame's pose depends on its own angles alone (and the danced turns
+    // of the bones above the legs, which do not change): only the frames
+    // whose angles differ, bit for bit, are posed again.
+    std::vector<unsigned char> redo(frames, 0);
+    constexpr std::size_t kRow = motion::kChannelCount * sizeof(double);
+    for (std::size_t f = 0; f < frames; ++f)
+      redo[f] = std::memcmp(planted.degrees.data() + f * motion::kChannelCount,
+                            planted.posed.data() + f * motion::kChannelCount, kRow) != 0;
+    // (Its bones are the planter's, so it is posed from the danced turns.)
+    const std::size_t bones = legs_from_;
+    refind_contacts(
+        body, redo,
+        [&](std::size_t f, Body::Pose& pose) {
+          body.pose_from(planted.degrees.data() + f * motion::kChannelCount, legs_from_,
+                         std::span(planted.danced_turns).subspan(f * bones, bones), pose);
+          keep_legs(f, pose);
+        },
+        p, planted.posed_contacts);
+  }
+  planted.posed = planted.degrees;
+  planted.posed_on = &body;
+  return planted.posed_contacts;
 }
 
 void LegPlanter::touch_down(const Body& seen, std::span<const double> height,

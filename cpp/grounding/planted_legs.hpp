@@ -42,6 +42,14 @@ class LegPlanter {
     // The legs of `degrees` as planted_contacts() last posed them (empty
     // when it posed a body whose bones are not the planter's).
     std::vector<LegFrame> legs;
+    // The dance `legs` and `posed_contacts` are of (frames x 34), and the
+    // body those contacts were found on (compared, never read through: it
+    // is null when nothing is kept). Each step of the planting changes the
+    // dance a stretch at a time, so only the frames whose angles changed
+    // since are posed again (planted_contacts).
+    std::vector<double> posed;
+    Contacts posed_contacts;
+    const Body* posed_on = nullptr;
   };
   // degrees: frames x 34 at `fps`; returns the dance with the legs planted,
   // for hips that stay above their spot across the floor (only their height
@@ -62,7 +70,9 @@ class LegPlanter {
 
   // contacts(body, planted.degrees, planted, ...) without the moves, keeping
   // the legs it poses in planted.legs when `body`'s bones are the planter's
-  // (touch_down reads them instead of posing the dance again).
+  // (touch_down reads them instead of posing the dance again). Then only the
+  // frames whose angles differ from planted.posed are posed, when
+  // planted.posed_contacts were found on `body`: the same to the bit.
   Contacts planted_contacts(const Body& body, Planted& planted,
                             const GroundingParameters& parameters) const;
 
@@ -84,7 +94,11 @@ class LegPlanter {
   // The points of each foot that can touch the floor, as offsets from the
   // foot bone's rest head (its sole points carried by the foot bone).
   struct Soles {
-    std::array<std::vector<Vec3>, 2> offsets;
+    // (x, y and z apart, so that the heights vectorise.)
+    std::array<std::vector<double>, 2> x, y, z;
+    void add(std::size_t side, const Vec3& offset) {
+      x[side].push_back(offset[0]), y[side].push_back(offset[1]), z[side].push_back(offset[2]);
+    }
     // The lowest of them below the ankle when the foot is turned by `foot`.
     double lowest(std::size_t side, const motion::Quaternion& foot) const;
   };
