@@ -24,6 +24,15 @@ namespace rotation = motion::rotation;
 using motion::Quaternion;
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
+
+// Two doubles side by side (GCC's and Clang's vector extension: SSE2 on x86,
+// plain pairs elsewhere), loaded from anywhere.
+typedef double Pair __attribute__((vector_size(16)));
+Pair load_pair(const double* at) {
+  Pair pair;
+  std::memcpy(&pair, at, sizeof pair);
+  return pair;
+}
 constexpr double kAtLimit = 1e-6;  // degrees
 const char* const kSource = "<channel map>";
 
@@ -221,20 +230,28 @@ LegPlanter::Soles LegPlanter::soles_of(const Body& body) const {
 }
 
 double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const {
-  // Only the bottom row of the foot's turn matters for a height. The heights
-  // first, then their minimum with four running minima (the same in any
-  // order): both loops vectorise, one minimum carried through them would not.
+  // Only the bottom row of the foot's turn matters for a height. Two pairs of
+  // heights at a time (GCC's vectors: the compiler does not vectorise a
+  // running minimum of doubles on its own), each lane the same products and
+  // sums as one at a time, and `a < low ? a : low` is std::min's choice: the
+  // same lowest to the bit.
   const auto m = rotation::to_matrix(foot);
   const double mx = m[6], my = m[7], mz = m[8];
   const double *px = x[side].data(), *py = y[side].data(), *pz = z[side].data();
   const std::size_t n = x[side].size();
-  std::array<double, 4> low{INFINITY, INFINITY, INFINITY, INFINITY};
+  const Pair vx{mx, mx}, vy{my, my}, vz{mz, mz};
+  Pair low0{INFINITY, INFINITY}, low1 = low0;
   std::size_t i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (std::size_t k = 0; k < 4; ++k)
-      low[k] = std::min(low[k], mx * px[i + k] + my * py[i + k] + mz * pz[i + k]);
-  for (; i < n; ++i) low[0] = std::min(low[0], mx * px[i] + my * py[i] + mz * pz[i]);
-  return std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
+  for (; i + 4 <= n; i += 4) {
+    const Pair a = vx * load_pair(px + i) + vy * load_pair(py + i) + vz * load_pair(pz + i);
+    const Pair b =
+        vx * load_pair(px + i + 2) + vy * load_pair(py + i + 2) + vz * load_pair(pz + i + 2);
+    low0 = a < low0 ? a : low0;
+    low1 = b < low1 ? b : low1;
+  }
+  double low = std::min(std::min(low0[0], low0[1]), std::min(low1[0], low1[1]));
+  for (; i < n; ++i) low = std::min(low, mx * px[i] + my * py[i] + mz * pz[i]);
+  return low;
 }
 
 Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
