@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/parallel.hpp"
+#include "grounding/pairs.hpp"
 
 namespace dancevo::grounding {
 
@@ -12,21 +13,9 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The least of n values, with four running minima so that the loop does not
-// wait on one (a minimum is the same in any order).
-double least_of(const double* z, std::size_t n) {
-  std::array<double, 4> low{kInfinity, kInfinity, kInfinity, kInfinity};
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (std::size_t k = 0; k < 4; ++k) low[k] = std::min(low[k], z[i + k]);
-  for (; i < n; ++i) low[0] = std::min(low[0], z[i]);
-  return std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
-}
-
 // Heights of a group's points at a pose (3 multiply-adds each: only the
-// bottom row of the carrier's turn matters), and their minimum. The heights
-// first, then the minimum: the first loop vectorises, a minimum inside it
-// would not.
+// bottom row of the carrier's turn matters), and their minimum, two pairs at
+// a time (pairs.hpp: the same heights and lowest to the bit).
 double group_heights(const Body::Group& group, const Body::Pose& pose, double* z) {
   const auto& m = pose.matrices[group.carrier];
   const double base = pose.heads[group.carrier][2], mx = m[6], my = m[7], mz = m[8];
@@ -34,8 +23,24 @@ double group_heights(const Body::Group& group, const Body::Pose& pose, double* z
   const double* gy = group.y.data();
   const double* gz = group.z.data();
   const std::size_t n = group.x.size();
-  for (std::size_t i = 0; i < n; ++i) z[i] = base + mx * gx[i] + my * gy[i] + mz * gz[i];
-  return least_of(z, n);
+  const Pair vb{base, base}, vx{mx, mx}, vy{my, my}, vz{mz, mz};
+  Pair low0{kInfinity, kInfinity}, low1 = low0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const Pair a = vb + vx * load_pair(gx + i) + vy * load_pair(gy + i) + vz * load_pair(gz + i);
+    const Pair b =
+        vb + vx * load_pair(gx + i + 2) + vy * load_pair(gy + i + 2) + vz * load_pair(gz + i + 2);
+    store_pair(z + i, a);
+    store_pair(z + i + 2, b);
+    low0 = lowest_of(a, low0);
+    low1 = lowest_of(b, low1);
+  }
+  double low = std::min(std::min(low0[0], low0[1]), std::min(low1[0], low1[1]));
+  for (; i < n; ++i) {
+    z[i] = base + mx * gx[i] + my * gy[i] + mz * gz[i];
+    low = std::min(low, z[i]);
+  }
+  return low;
 }
 
 // The lowest the group's sphere reaches at a pose.

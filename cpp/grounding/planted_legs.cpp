@@ -12,6 +12,7 @@
 #include "common/parallel.hpp"
 #include "grounding/contacts.hpp"
 #include "grounding/envelope.hpp"
+#include "grounding/pairs.hpp"
 #include "motion/bone_map_presets.hpp"
 #include "motion/retarget.hpp"
 #include "motion/retarget_math.hpp"
@@ -24,15 +25,6 @@ namespace rotation = motion::rotation;
 using motion::Quaternion;
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
-
-// Two doubles side by side (GCC's and Clang's vector extension: SSE2 on x86,
-// plain pairs elsewhere), loaded from anywhere.
-typedef double Pair __attribute__((vector_size(16)));
-Pair load_pair(const double* at) {
-  Pair pair;
-  std::memcpy(&pair, at, sizeof pair);
-  return pair;
-}
 constexpr double kAtLimit = 1e-6;  // degrees
 const char* const kSource = "<channel map>";
 
@@ -230,11 +222,8 @@ LegPlanter::Soles LegPlanter::soles_of(const Body& body) const {
 }
 
 double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const {
-  // Only the bottom row of the foot's turn matters for a height. Two pairs of
-  // heights at a time (GCC's vectors: the compiler does not vectorise a
-  // running minimum of doubles on its own), each lane the same products and
-  // sums as one at a time, and `a < low ? a : low` is std::min's choice: the
-  // same lowest to the bit.
+  // Only the bottom row of the foot's turn matters for a height; two pairs of
+  // heights at a time (pairs.hpp: the same lowest to the bit).
   const auto m = rotation::to_matrix(foot);
   const double mx = m[6], my = m[7], mz = m[8];
   const double *px = x[side].data(), *py = y[side].data(), *pz = z[side].data();
@@ -246,8 +235,8 @@ double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const
     const Pair a = vx * load_pair(px + i) + vy * load_pair(py + i) + vz * load_pair(pz + i);
     const Pair b =
         vx * load_pair(px + i + 2) + vy * load_pair(py + i + 2) + vz * load_pair(pz + i + 2);
-    low0 = a < low0 ? a : low0;
-    low1 = b < low1 ? b : low1;
+    low0 = lowest_of(a, low0);
+    low1 = lowest_of(b, low1);
   }
   double low = std::min(std::min(low0[0], low0[1]), std::min(low1[0], low1[1]));
   for (; i < n; ++i) low = std::min(low, mx * px[i] + my * py[i] + mz * pz[i]);
