@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "common/parallel.hpp"
 #include "grounding/pairs.hpp"
 
 namespace dancevo::grounding {
@@ -168,32 +167,13 @@ void refind_contacts(const Body& body, std::span<const unsigned char> redo, cons
                      const GroundingParameters& parameters, Contacts& contacts) {
   if (redo.size() != contacts.frames || !contacts.shift[0].empty())
     throw std::invalid_argument("refind_contacts: contacts of as many frames, without the moves");
-  // In blocks of frames over the cores: each frame's entries are its own,
-  // so the result does not depend on the order (where five dancers share
-  // two cores, the last one's poses no longer leave a core idle).
-  constexpr std::size_t kBlock = 1024;
-  const std::size_t blocks = (contacts.frames + kBlock - 1) / kBlock;
-  for_each_in_parallel(blocks, [&](std::size_t block) {
-    FrameScratch scratch(body);
-    Body::Pose pose;
-    const std::size_t end = std::min(contacts.frames, (block + 1) * kBlock);
-    for (std::size_t f = block * kBlock; f < end; ++f) {
-      if (!redo[f]) continue;
-      make(f, pose);
-      record_frame(body, pose, f, parameters.contact_band, scratch, contacts);
-    }
-  });
-}
-
-Contacts find_contacts_in_parallel(const Body& body, std::size_t frames, const PoseMaker& make,
-                                   const GroundingParameters& parameters) {
-  Contacts contacts;
-  contacts.frames = frames;
-  contacts.lowest.resize(frames);
-  for (auto& part : contacts.part_lowest) part.resize(frames);
-  if (body.root_parent_carrier() >= 0) contacts.root_parent_turn.resize(4 * frames);
-  refind_contacts(body, std::vector<unsigned char>(frames, 1), make, parameters, contacts);
-  return contacts;
+  FrameScratch scratch(body);
+  Body::Pose pose;
+  for (std::size_t f = 0; f < contacts.frames; ++f) {
+    if (!redo[f]) continue;
+    make(f, pose);
+    record_frame(body, pose, f, parameters.contact_band, scratch, contacts);
+  }
 }
 
 }  // namespace dancevo::grounding

@@ -55,14 +55,8 @@ Contacts find_contacts(const Body& body, std::size_t frames, const PoseMaker& ma
 // `redo` is set, posing each with `make`; the others are kept. A frame's
 // lowest points depend on its pose alone, so the result is the same to the
 // bit as finding every frame again, at the cost of the frames that changed
-// (the grounding changes a dance a stretch at a time). The frames are spread
-// over the cores: `make` is called from several threads at once, each time
-// for another frame.
+// (the grounding changes a dance a stretch at a time).
 void refind_contacts(const Body& body, std::span<const unsigned char> redo, const PoseMaker& make,
                      const GroundingParameters& parameters, Contacts& contacts);
-// find_contacts(body, frames, make, parameters, false), every frame found
-// as refind_contacts finds them (so `make` is called from several threads).
-Contacts find_contacts_in_parallel(const Body& body, std::size_t frames, const PoseMaker& make,
-                                   const GroundingParameters& parameters);
 
 }  // namespace dancevo::grounding

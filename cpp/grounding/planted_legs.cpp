@@ -9,7 +9,6 @@
 #include <string>
 
 #include "common/errors.hpp"
-#include "common/parallel.hpp"
 #include "grounding/contacts.hpp"
 #include "grounding/envelope.hpp"
 #include "grounding/pairs.hpp"
@@ -183,15 +182,12 @@ LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> 
   Planted planted;
   planted.danced_turns.resize(frames * bones);
   std::vector<LegFrame> danced(frames);
-  planted.posed_contacts = find_contacts_in_parallel(
-      eye, frames,
-      [&](std::size_t f, Body::Pose& pose) {
-        eye.pose(degrees.data() + f * motion::kChannelCount, pose);
+  planted.posed_contacts =
+      find_contacts(eye, degrees, p, false, [&](std::size_t f, const Body::Pose& pose) {
         danced[f] = leg_frame(pose);
         std::copy_n(pose.scratch.dancer_world.begin(), bones,
                     planted.danced_turns.begin() + static_cast<std::ptrdiff_t>(f * bones));
-      },
-      p);
+      });
   // Twice: the second pass finds the stances on the first's planted dance,
   // where the feet that are held no longer dance under the floor. The
   // danced dance's contacts and legs are kept: the frames the first pass
@@ -623,11 +619,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     return solved;
   };
 
-  // The two legs on two cores: each writes only its own leg's channels of
-  // `out` and reads nothing the other writes, so the result does not depend
-  // on which finishes first (where five dancers share two cores, the last
-  // one's legs no longer leave a core idle).
-  for_each_in_parallel(2, [&](std::size_t side) {
+  for (std::size_t side = 0; side < 2; ++side) {
     const Leg& leg = legs_[side];
     for (std::size_t f = 0; f < frames; ++f) {
       const double held = weight[side][f];
@@ -667,7 +659,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
         target[c] = holding ? free + held * (planted.angles[k].second - free) : free;
       }
     }
-  });
+  }
   return out;
 }
 
