@@ -74,14 +74,7 @@ motion::Performance Choreographer::perform(const neat::Network& network, const I
 motion::Performance Choreographer::perform(const neat::Genome& dancer, const InputMatrix& song,
                                            const Rhythm& rhythm, const motion::Motion& motion,
                                            double fps) {
-  motion::Performance result;
-  result.frames = frames(song, fps);
-  result.channels = map_.channels.size();
-  result.fps = fps;
-  result.degrees.resize(result.frames * result.channels);
-  perform_into(std::span<const neat::Genome>(&dancer, 1), song, rhythm, motion, fps,
-               result.degrees);
-  return result;
+  return perform(neat::Network(dancer), song, rhythm, motion, fps);
 }
 
 }  // namespace dancevo::dance
