@@ -17,6 +17,7 @@ from dance_evolution import compat  # noqa: E402
 from dance_evolution.scene import song  # noqa: E402
 
 OGG = os.path.join(ROOT, "..", "shared", "media", "supertux_chipdisko.ogg")
+needs_media = unittest.skipUnless(os.path.isfile(OGG), "needs ../shared/media beside the repository")
 
 
 def fresh_scene():
@@ -103,6 +104,7 @@ class SequencerTests(unittest.TestCase):
     def setUp(self):
         self.scene = fresh_scene()
 
+    @needs_media
     def test_strips_are_created_listed_and_removed(self):
         strips = compat.sequencer_strips(self.scene)
         strip = strips.new_sound("A", OGG, 1, 1)
@@ -115,6 +117,7 @@ class SequencerTests(unittest.TestCase):
         self.assertIsNone(self.scene.sequence_editor)
         self.assertEqual(compat.all_sequencer_strips(self.scene), [])
 
+    @needs_media
     def test_a_song_moved_into_a_meta_strip_is_found_and_replaced(self):
         first = song.set_song(self.scene, OGG, 20.0)["strip"]
         strips = compat.sequencer_strips(self.scene)

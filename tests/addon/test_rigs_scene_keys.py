@@ -26,6 +26,8 @@ CHANNEL_MAP_PATH = os.path.join(ROOT, "cpp", "motion", "channel_maps", "humanoid
 MEDIA = os.path.join(ROOT, "..", "shared", "media")
 OGG = os.path.join(MEDIA, "supertux_chipdisko.ogg")
 FLAC = os.path.join(MEDIA, "sonicpi_loop_amen_full.flac")
+needs_media = unittest.skipUnless(os.path.isfile(OGG) and os.path.isfile(FLAC),
+                                  "needs ../shared/media beside the repository")
 MIDI = os.path.join(MEDIA, "ttsong_iii_imuh3.mid")
 
 with open(CHANNEL_MAP_PATH) as f:
@@ -229,6 +231,7 @@ class SceneTests(unittest.TestCase):
         bodies = [bpy.data.objects[f"Dancer {i} Body"] for i in range(1, 6)]
         self._assert_all_inside(self._corners_in_view(camera, bodies))
 
+    @needs_media
     def test_frame_range_covers_the_song_at_each_fps(self):
         seconds = 158.0
         for fps, expected_frames in ((24, 3792), (25, 3950), (30, 4740), (60, 9480)):
@@ -244,6 +247,7 @@ class SceneTests(unittest.TestCase):
                 self.assertLess((self.scene.frame_end - 1) / fps, seconds)
                 self.assertGreaterEqual(self.scene.frame_end / fps, seconds)
 
+    @needs_media
     def test_scene_fps_is_respected_when_none_is_given(self):
         self.scene.render.fps, self.scene.render.fps_base = 30, 1.001  # NTSC 29.97
         info = dance_scene.set_song(self.scene, FLAC, 6.9)
@@ -252,6 +256,7 @@ class SceneTests(unittest.TestCase):
         self.assertEqual(self.scene.frame_end, math.ceil(6.9 * 30 / 1.001))  # 207, not 207 at 30 fps
         self.assertEqual(info["frames"], 207)
 
+    @needs_media
     def test_song_strip_starts_at_frame_one_and_replaces_only_ours(self):
         strips = compat.sequencer_strips(self.scene)
         foreign = strips.new_sound("Someone's voice over", FLAC, 3, 10)
@@ -265,6 +270,7 @@ class SceneTests(unittest.TestCase):
         self.assertIn(foreign.name, [s.name for s in compat.all_sequencer_strips(self.scene)])
         self.assertEqual(self.scene.sync_mode, 'AUDIO_SYNC')
 
+    @needs_media
     def test_midi_song_has_no_strip_but_a_frame_range(self):
         dance_scene.set_song(self.scene, OGG, 158.0, fps=24)
         info = dance_scene.set_song(self.scene, MIDI, 65.0)
@@ -273,6 +279,7 @@ class SceneTests(unittest.TestCase):
         self.assertEqual(dance_scene.our_song_strips(self.scene), [])
         self.assertEqual(self.scene.frame_end, 65 * 24)
 
+    @needs_media
     def test_bad_song_leaves_the_scene_as_it_was(self):
         dance_scene.set_song(self.scene, FLAC, 6.9, fps=24)
         with tempfile.TemporaryDirectory() as directory:
@@ -472,6 +479,7 @@ class KeyTests(unittest.TestCase):
             for handler in handlers:
                 self.assertFalse(getattr(handler, "__module__", "").startswith("dance_evolution"), name)
 
+    @needs_media
     def test_saved_file_reopened_still_has_the_keys(self):
         dances = random_dances(11, self.FRAMES)
         keying.write_dances(self.dancers, dances, CHANNEL_MAP)
