@@ -67,7 +67,7 @@ class Population:
     @staticmethod
     def from_json(text: str, name: str = "<memory>") -> "Population": ...
     def to_json(self) -> str: ...
-    def lineage(self) -> List[Dict[str, Any]]: ...   # per generation: generation, parent, breeding, pick, power, parts, children
+    def lineage(self) -> List[Dict[str, Any]]: ...   # per generation: generation, parent, breeding, pick, power, parts, outputs, children
     def mutate(self, dancer: int, power: Optional[float] = None, parts: Optional[str] = None,
                song: Optional[Song] = None) -> None: ...   # parts: "arms,legs"; song: the four most different of 24
     def graft(self, dancer: int, parts: str) -> None: ...   # the others take dancer's parts

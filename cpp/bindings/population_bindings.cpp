@@ -82,6 +82,7 @@ py::list lineage_of(const neat::Population& population) {
     d["pick"] = g.pick;
     d["power"] = g.power;
     d["parts"] = g.parts;
+    d["outputs"] = g.outputs;
     d["children"] = g.children;
     generations.append(d);
   }
@@ -274,7 +275,8 @@ The same seed and the same calls give the same dancers on any machine.)doc")
           "Every generation, in creation order: a dict of generation, parent (None for the "
           "first), breeding ('random', 'founders', 'mutation', 'crossover', 'loaded', 'graft'), "
           "pick (0-4 or None), power (or None), parts (e.g. 'arms' for a graft or a "
-          "parts-mutation, '' otherwise) and children (generations bred from it, oldest first).")
+          "parts-mutation, '' otherwise), outputs (those parts' channels) and children "
+          "(generations bred from it, oldest first).")
       .def(
           "summary", [](const PopulationFile& f) { return summary(f.population); },
           "Per dancer: nodes, connections, enabled_connections, parents [(generation, dancer)].")

@@ -19,7 +19,8 @@ std::vector<GenerationSummary> lineage(const neat::Population& population,
   std::vector<GenerationSummary> tree;
   tree.reserve(population.generation_count());
   for (const neat::Generation& g : population.generations()) {
-    tree.push_back({g.parent, g.breeding, g.pick, g.power, motion::part_names(map, g.outputs), {}});
+    tree.push_back(
+        {g.parent, g.breeding, g.pick, g.power, motion::part_names(map, g.outputs), g.outputs, {}});
     // Parents come before their children, so the parent's entry exists.
     if (g.parent) tree[*g.parent].children.push_back(tree.size() - 1);
   }

@@ -34,6 +34,7 @@ struct GenerationSummary {
   // The body parts a graft or parts-mutation took or changed
   // (motion::part_names of its outputs, e.g. "arms"); "" for the others.
   std::string parts;
+  std::vector<std::size_t> outputs;   // those parts' outputs (0-based, ascending)
   std::vector<std::size_t> children;  // generations bred from it, oldest first
   friend bool operator==(const GenerationSummary&, const GenerationSummary&) = default;
 };

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -76,8 +75,7 @@ double reach_quantile_of(const motion::Motion& motion) noexcept {
 }
 
 std::vector<measure::Clip> choice_clips(const InputMatrix& inputs, const Rhythm& rhythm) {
-  const double clips_last = measure::kClipSeconds;
-  if (inputs.seconds() >= clips_last) return measure::cut_clips(inputs, rhythm);
+  if (inputs.seconds() >= measure::kClipSeconds) return measure::cut_clips(inputs, rhythm);
   return measure::cut_clips(inputs, rhythm, 1, inputs.seconds());
 }
 

@@ -114,6 +114,7 @@ class CoreModuleTests(unittest.TestCase):
         lineage = population.lineage()
         self.assertEqual([g["breeding"] for g in lineage], ["random", "mutation"])
         self.assertEqual((lineage[1]["parent"], lineage[1]["pick"], lineage[1]["parts"]), (0, 1, "arms"))
+        self.assertEqual(lineage[1]["outputs"], arms)
         self.assertEqual(lineage[0]["children"], [1])
         others = [c for c in range(before.shape[2]) if c not in arms]
         np.testing.assert_array_equal(mutated[:, :, others], np.repeat(before[1:2, :, others], 5, axis=0))

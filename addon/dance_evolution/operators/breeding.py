@@ -89,8 +89,7 @@ class DANCEVO_OT_mutate(_BreedsParts, common.NeedsPopulation, bpy.types.Operator
             song = None if plain else state.heard_song(scene, population)
             population.mutate(slot, power, core_parts, song=song)
 
-        outputs = () if core_parts is None else state.lineage.outputs_of(parts)
-        state.breed(scene, mutate, bred=("mutation", slot, power, outputs))
+        state.breed(scene, mutate)
         changed = "" if core_parts is None else f" of its {body_parts.describe(parts)}"
         shown = "four plain mutants" if plain else "the four most different of 24 mutants"
         self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: dancer {self.dancer} "
@@ -117,8 +116,7 @@ class DANCEVO_OT_graft(_BreedsParts, common.NeedsPopulation, bpy.types.Operator)
         parts = chosen_parts(self, context)
         core_parts = body_parts.core_parts(parts)
         slot = self.dancer - 1
-        state.breed(context.scene, lambda population: population.graft(slot, core_parts),
-                    bred=("graft", slot, None, state.lineage.outputs_of(parts)))
+        state.breed(context.scene, lambda population: population.graft(slot, core_parts))
         self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: the other four took "
                               f"dancer {self.dancer}'s {body_parts.describe(parts)}")
         return {'FINISHED'}
@@ -134,7 +132,7 @@ class DANCEVO_OT_crossover(common.NeedsPopulation, bpy.types.Operator):
 
     def _execute(self, context):
         slot = self.dancer - 1
-        state.breed(context.scene, lambda population: population.crossover(slot), bred=("crossover", slot, None, ()))
+        state.breed(context.scene, lambda population: population.crossover(slot))
         self.report({'INFO'}, f"Generation {common.settings(context).generation + 1}: dancer {self.dancer} "
                               "crossed with the others")
         return {'FINISHED'}

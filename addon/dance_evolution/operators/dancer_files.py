@@ -81,7 +81,7 @@ class DANCEVO_OT_load_dancer(common.NeedsPopulation, bpy.types.Operator):
                                f"version {getattr(_core, '__version__', '?')}, has no "
                                "Population.load_dancer); rebuild and reinstall the add-on")
         slot = self.dancer - 1
-        state.breed(context.scene, lambda p: p.load_dancer(slot, text, path), bred=("loaded", slot, None, ()))
+        state.breed(context.scene, lambda p: p.load_dancer(slot, text, path))
         common.remember_dancer_folder(context, path)
         self.report({'INFO'}, f"{os.path.basename(path)} is dancer {self.dancer} of generation "
                               f"{common.settings(context).generation + 1}")

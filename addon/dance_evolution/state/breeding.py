@@ -10,11 +10,9 @@ from . import lineage, live, performing, songs, storage
 from .hearing import heard_song
 
 
-def breed(scene, change, trail=None, bred=None):
+def breed(scene, change, trail=None):
     """Hear the song, apply change(population), perform, re-key, store. Returns change's result.
     trail: where Forward leads afterwards (storage.write; None: the generation the change made current).
-    bred: (kind, pick, power, outputs) of the generation the change adds, for the lineage
-    (lineage.follow; None: read from the file when the panel asks).
 
     The song is heard before anything changes, so a missing song leaves the population and the keys as
     they are. If the change or the keying fails, the live population (possibly changed) is dropped and
@@ -31,7 +29,7 @@ def breed(scene, change, trail=None, bred=None):
     except BaseException:
         live.drop(token)
         raise
-    lineage.follow(token, new_token, population, bred)
+    lineage.follow(token, new_token, population)
     return result
 
 

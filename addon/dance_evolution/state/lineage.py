@@ -1,6 +1,6 @@
 """The lineage of the scene's population (pure/lineage.py): kept in memory per token (storage.py), so that
 the panels and the viewport's kept mark, which ask on every redraw, cost a dictionary look-up. A breed
-or a walk carries it over to the new token (follow(), with what the operator bred); a population not
+or a walk carries it over to the new token (follow(), with what the core bred); a population not
 seen yet (a reopened file, an undo past the cache, a kept population brought back) is read from its
 stored JSON once.
 
@@ -46,31 +46,25 @@ def of(scene):
     return found if isinstance(found, pure_lineage.Lineage) else None
 
 
-def follow(old_token, new_token, population, bred=None):
+def follow(old_token, new_token, population):
     """Carry the lineage known for old_token over to new_token after a breed or a walk of `population`,
     without reading its file again: reading one takes 0.1 s for 40 generations, 0.3 s for 100 (JSON
-    of every genome), on every click. bred: (kind, pick, power, outputs) of the generation the breed
-    added, as the operator asked the core for it; each dancer's parents come from the core
-    (summary()). When nothing is known for old_token, or the breed is not described, of() reads the
-    file when next asked."""
+    of every genome), on every click. The generation a breed added is the core's (lineage(): its kind,
+    pick, power and outputs; summary(): each dancer's parents). When nothing is known for old_token,
+    of() reads the file when next asked."""
     old = _lineages.get(old_token)
     if not isinstance(old, pure_lineage.Lineage):
         return
     count = population.generation_count
     if count == len(old):
         _remember(new_token, old.moved_to(population.generation))
-    elif count == len(old) + 1 and bred is not None:
-        kind, pick, power, outputs = bred
+    elif count == len(old) + 1:
+        bred = population.lineage()[-1]
         parents = tuple(tuple(tuple(p) for p in dancer["parents"]) for dancer in population.summary())
-        child = pure_lineage.Generation(index=count - 1, parent=population.parent_generation, kind=kind,
-                                        pick=pick, power=power, outputs=tuple(outputs), parents=parents)
+        child = pure_lineage.Generation(index=count - 1, parent=bred["parent"], kind=bred["breeding"],
+                                        pick=bred["pick"], power=bred["power"], outputs=tuple(bred["outputs"]),
+                                        parents=parents)
         _remember(new_token, old.with_child(child, population.generation))
-
-
-def outputs_of(part_ids):
-    """The outputs of the parts (ids), ascending, as a graft records them."""
-    found = part_outputs()
-    return tuple(sorted(set().union(*(found[p] for p in part_ids))))
 
 
 def part_outputs():

@@ -50,6 +50,7 @@ TEST(Lineage, ShowsEveryBranchWithHowEachGenerationWasBred) {
   EXPECT_EQ(tree[1].pick, std::optional<std::size_t>(2));
   EXPECT_EQ(tree[1].power, std::optional<double>(0.3));
   EXPECT_EQ(tree[1].parts, "arms");
+  EXPECT_EQ(tree[1].outputs, motion::part_channels(map, "arms"));
   EXPECT_EQ(tree[1].children, (std::vector<std::size_t>{2, 4}));
   EXPECT_EQ(tree[2].breeding, neat::Breeding::graft);
   EXPECT_EQ(tree[2].parts, "head,leg.L");
