@@ -85,11 +85,15 @@ struct Timing {
 };
 
 // Nearly all the time goes here, in the sine of every channel at every frame.
-// On x86-64 Linux the compiler builds this loop three times (SSE2, AVX2 + FMA,
+// On x86-64 Linux the compiler builds this loop three times (SSE2, AVX2,
 // AVX-512) and the loader picks the widest the processor has; elsewhere there is
-// one portable build. Results differ between builds only in the last bits (FMA
-// rounds once); on one machine they never depend on the frame rate.
-#if defined(__x86_64__) && defined(__linux__) && defined(__has_attribute)
+// one portable build. The builds give the same doubles to the bit: each lane does
+// the portable build's operations in its order, and no multiply-add is fused
+// (-ffp-contract=off, cpp/warnings.cmake). A
+// ThreadSanitizer build has the portable one (the loader would run the clones'
+// resolver before the sanitizer is ready).
+#if defined(__x86_64__) && defined(__linux__) && defined(__has_attribute) && \
+    !defined(__SANITIZE_THREAD__)
 #if __has_attribute(target_clones)
 #define DANCEVO_MOTION_WIDEST_VECTORS \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))

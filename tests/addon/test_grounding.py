@@ -243,11 +243,15 @@ class ExportsCarryTheRootMotion(unittest.TestCase):
 
     def test_the_glb_has_a_moving_hips_translation_the_validator_accepts(self):
         validation = t.validator_report(self.glb)
+        # Printed as it runs, where a log cut short still shows it, not only in the summary at the end.
+        print(f"glTF-Validator: {validation['errors']} errors, codes {validation['codes']}, first messages "
+              f"{validation['messages'][:3]}", flush=True)
         self.assertEqual(validation["errors"], 0, validation["messages"])
         glb = e.Glb(self.glb)
         hips = next(i for i, node in enumerate(glb.json["nodes"]) if node.get("name") == "hips")
         tracks = e.animated_trs(glb, glb.json["animations"][0], FPS)
         _frames, values, _interpolation = tracks[hips]["translation"]
+        print(f"hips translation: {len(values)} keys, range {np.ptp(values, axis=0)} m", flush=True)
         self.assertGreaterEqual(len(values), 60)
         self.assertGreater(np.ptp(values, axis=0).max(), 0.001, "the hips move: grounding's root motion")
 

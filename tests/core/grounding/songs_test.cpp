@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/bit_digest.hpp"
 #include "dance/choreographer.hpp"
 #include "formats/input_kinds.hpp"
 #include "grounding/grounder.hpp"
@@ -58,15 +59,10 @@ std::vector<std::vector<double>> musical_dances(const std::filesystem::path& son
 // locations), printed so that a change meant to leave the results as they were
 // (a cheaper grounding) can be shown to leave them to the bit.
 unsigned long long digest_of(const RootPath& path) {
-  unsigned long long hash = 14695981039346656037ull;  // FNV-1a
-  const auto add = [&](const std::vector<double>& values) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-    for (std::size_t i = 0; i < values.size() * sizeof(double); ++i)
-      hash = (hash ^ bytes[i]) * 1099511628211ull;
-  };
-  add(path.degrees);
-  add(path.location);
-  return hash;
+  test::BitDigest digest;
+  digest.add(path.degrees);
+  digest.add(path.location);
+  return digest.value();
 }
 
 struct Range {
