@@ -14,13 +14,13 @@
 #include "breeding/dancers.hpp"
 #include "breeding/fits.hpp"
 #include "breeding/generations.hpp"
+#include "breeding/graft.hpp"
 #include "breeding/mutate.hpp"
 #include "breeding/new_population.hpp"
 #include "breeding/summary.hpp"
 #include "formats/dancer_file.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
-#include "motion/body_parts.hpp"
 #include "motion/builtin_channel_maps.hpp"
 #include "motion/motion_model.hpp"
 #include "song/hearing_json.hpp"
@@ -230,7 +230,7 @@ The same seed and the same calls give the same dancers on any machine.)doc")
       .def(
           "graft",
           [](PopulationFile& f, std::size_t dancer, const std::string& parts) {
-            f.population.graft(dancer, motion::part_channels(motion::humanoid_34(), parts));
+            breeding::graft(f, dancer, parts);
           },
           py::arg("dancer"), py::arg("parts"),
           "Every other dancer takes dancer (0-4)'s body parts (e.g. \"arms\") and keeps the "

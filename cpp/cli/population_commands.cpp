@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "breeding/graft.hpp"
 #include "breeding/mutate.hpp"
 #include "breeding/new_population.hpp"
 #include "breeding/summary.hpp"
@@ -18,7 +19,6 @@
 #include "cli/song_for_file.hpp"
 #include "formats/input_kinds.hpp"
 #include "formats/population_file.hpp"
-#include "motion/body_parts.hpp"
 #include "motion/builtin_channel_maps.hpp"
 
 namespace dancevo::cli {
@@ -84,7 +84,7 @@ struct GraftOptions {
 
 void run_graft(const GraftOptions& o) {
   auto file = formats::read_population_file(o.input);
-  file.population.graft(o.pick - 1, motion::part_channels(motion::humanoid_34(), o.parts));
+  breeding::graft(file, o.pick - 1, o.parts);
   formats::write_population_file(o.output, file);
   std::cout << o.output.string() << ": generation " << file.population.current_index()
             << " by grafting dancer " << o.pick << "'s " << o.parts << " onto the others\n";

@@ -6,4 +6,5 @@ dancevo_test(breeding_tests LIBRARIES dancevo_breeding SOURCES
   generations_test.cpp
   summary_test.cpp
   variants_test.cpp
+  graft_test.cpp
 )
