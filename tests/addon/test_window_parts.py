@@ -1,5 +1,6 @@
 """Issue 16 in a real Blender window: the Breed panel's parts reach the viewport's breeding tool, which says
-them, highlights the dancer under the mouse and mutates only those parts; a graft; the Lineage panel and
+them, highlights the dancer under the mouse, mutates only those parts and grafts them on Ctrl+click; a
+graft from the panel's button; the Lineage panel and
 the kept dancer's mark drawn; Go to Generation's search menu answered from the keyboard.
 
     xvfb-run -a -s "-screen 0 1600x900x24" blender --factory-startup --python tests/addon/test_window_parts.py
@@ -150,6 +151,22 @@ def steps(driver):
     rest = [c for c in range(after.shape[2]) if c not in leg]
     check("after a left-leg click the others keep dancer 4's other parts",
           all(np.array_equal(after[slot][:, rest], after[3][:, rest]) for slot in (0, 1, 2, 4)))
+
+    # Ctrl+click grafts the panel's parts: the others take dancer 1's left leg and keep the rest.
+    yield hover(1)
+    check("the header says Ctrl+click gives the others its left leg",
+          "Ctrl+click: give the others its left leg" in headers.calls[-1][1], headers.calls[-1][1])
+    before, count = keys(), generation_count()
+    screen.click(1, modifier="ctrl")
+    yield until(lambda: generation_count() > count, "Ctrl+click on dancer 1: a new generation", BREED_TIMEOUT)
+    after = keys()
+    check("after the Ctrl+click the others dance dancer 1's left leg, bit for bit",
+          all(np.array_equal(after[slot][:, leg], before[0][:, leg]) for slot in range(5)))
+    check("and keep the rest of themselves",
+          all(np.array_equal(after[slot][:, rest], before[slot][:, rest]) for slot in range(5)))
+    from dance_evolution import state
+    check("the generation is a graft of dancer 1's", state.current(live_scene()).lineage()[-1]["breeding"] == "graft",
+          state.current(live_scene()).lineage()[-1])
     headers.restore()
     statuses.restore()
     screen.key("Escape")
@@ -180,7 +197,7 @@ def steps(driver):
     yield until(lambda: kept.calls, "the viewport draws the kept mark", 10.0)
     check("the viewport marks dancer 5 as kept", kept.calls[-1][1] == 5, kept.calls[-1:])
     yield until(lambda: lineage_drawn, "the Lineage panel is drawn", 10.0)
-    check("the Lineage panel draws the graft's generation", lineage_drawn[-1:] == [3], lineage_drawn[-1:])
+    check("the Lineage panel draws the graft's generation", lineage_drawn[-1:] == [4], lineage_drawn[-1:])
     shot(window, "graft")
     screen.move(sidebar.x + sidebar.width // 2, sidebar.y + sidebar.height // 2)
     yield 0.3

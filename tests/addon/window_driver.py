@@ -11,6 +11,7 @@ Results are counted with check(); finish() prints "N passed, M failed" alone on 
 with status 1 on any failure (os._exit: a timer cannot make Blender's own exit status non-zero).
 """
 
+import contextlib
 import os
 import shutil
 import subprocess
@@ -134,8 +135,10 @@ class Screen:
         x, y = self.point(window_x, window_y)
         xdotool("mousemove", x, y)
 
-    def click(self, button=1):
-        xdotool("click", button)
+    def click(self, button=1, modifier=None):
+        """A click, with a modifier key ("ctrl", "shift") held."""
+        with _held(modifier):
+            xdotool("click", button)
 
     def key(self, name):
         xdotool("key", name)
@@ -143,14 +146,21 @@ class Screen:
     def wheel(self, steps, modifier=None):
         """steps > 0 scrolls down (button 5), < 0 up (button 4), with a modifier key held."""
         button = 5 if steps > 0 else 4
-        if modifier:
-            xdotool("keydown", modifier)
-        try:
+        with _held(modifier):
             for _ in range(abs(steps)):
                 xdotool("click", button)
-        finally:
-            if modifier:
-                xdotool("keyup", modifier)
+
+
+@contextlib.contextmanager
+def _held(modifier):
+    """A modifier key held down around what the block sends (nothing held for None)."""
+    if modifier:
+        xdotool("keydown", modifier)
+    try:
+        yield
+    finally:
+        if modifier:
+            xdotool("keyup", modifier)
 
 
 def screenshot(window, path):

@@ -43,7 +43,20 @@ class WordsTests(unittest.TestCase):
                       breed_hover.header(2, arms))
         self.assertIn("Click a dancer: mutate (only the arms change)", breed_hover.status(arms))
         self.assertEqual(breed_hover.highlight_lines(5, arms), ["Dancer 5", "click: mutate its arms",
+                                                                 "Ctrl+click: graft its arms",
                                                                  "right-click: cross over"])
+
+    def test_ctrl_click_grafts_some_parts_and_the_words_say_so_only_then(self):
+        arms, whole = body_parts.describe({"ARM_L", "ARM_R"}), body_parts.describe(body_parts.PART_IDS)
+        self.assertTrue(breed_hover.can_graft(arms))
+        self.assertFalse(breed_hover.can_graft(whole))
+        self.assertFalse(breed_hover.can_graft(body_parts.describe(set())))
+        self.assertIn("Ctrl+click: give the others its arms", breed_hover.header(3, arms))
+        self.assertIn("Ctrl+click: graft  ·", breed_hover.header(None, arms))
+        self.assertIn("Ctrl+click a dancer: graft its arms onto the others", breed_hover.status(arms))
+        for words in (breed_hover.header(3, whole), breed_hover.header(None, whole), breed_hover.status(whole),
+                      *breed_hover.highlight_lines(3, whole)):
+            self.assertNotIn("Ctrl", words)
 
     def test_the_whole_body_reads_as_before(self):
         whole = body_parts.describe(body_parts.PART_IDS)

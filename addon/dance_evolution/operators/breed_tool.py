@@ -2,13 +2,14 @@
 
 While the tool runs, the dancer under the mouse is framed (a box drawn over the viewport around its
 posed body and number: breed_overlay.py), left-click mutates it (the other four become its mutants; only
-the body parts chosen in the Breed panel change), right-click crosses it over with the others, and Esc
-(or a right-click on empty space) leaves. Header, status bar and highlight say so, with the parts, and
+the body parts chosen in the Breed panel change), Ctrl+click grafts those parts onto the other four (when
+some parts are chosen, not the whole body), right-click crosses it over with the others, and Esc (or a
+right-click on empty space) leaves. Header, status bar and highlight say so, with the parts, and
 follow the panel when its parts change while the tool runs (pure/breed_hover.py has the words and the
 hover state). Which dancer is under the mouse: breed_picking.py. This module is the modal loop.
 
 The tool changes no data of its own: the highlight is a draw handler, and breeding goes through the
-dancevo.mutate / dancevo.crossover operators, called with an undo step each, so that Ctrl+Z (passed
+dancevo.mutate / dancevo.graft / dancevo.crossover operators, called with an undo step each, so that Ctrl+Z (passed
 through to Blender) takes back one click at a time (this operator has no UNDO flag of its own). On exit
 it removes its draw handler and clears the header, the status bar and the cursor, whatever the way out
 (Esc, right-click, the area closing, a file being loaded, the add-on being disabled).
@@ -23,6 +24,9 @@ from .breed_picking import pick_dancer, region_contains
 
 # Draw handles of running tools, so that disabling the add-on can remove them (see unregister).
 _running = {}
+
+# What a click does: the name of the breeding operator it calls (dancevo.<name>).
+MUTATE, GRAFT, CROSS_OVER = "mutate", "graft", "crossover"
 
 NAVIGATION_EVENTS = {'MIDDLEMOUSE', 'WHEELUPMOUSE', 'WHEELDOWNMOUSE', 'WHEELINMOUSE', 'WHEELOUTMOUSE',
                      'TRACKPADPAN', 'TRACKPADZOOM', 'MOUSEROTATE', 'MOUSESMARTZOOM'}
@@ -45,8 +49,9 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
     bl_idname = "dancevo.breed_tool"
     bl_label = "Breed in Viewport"
     bl_description = ("Breed by clicking dancers in the 3D View: click one to mutate it (the other four "
-                      "become its mutants), right-click one to cross it over with the others, Esc to stop")
-    bl_options = {'REGISTER'}  # no UNDO: each breed is its own undo step, pushed by mutate/crossover
+                      "become its mutants), Ctrl+click one to give the others its chosen parts, "
+                      "right-click one to cross it over with the others, Esc to stop")
+    bl_options = {'REGISTER'}  # no UNDO: each breed is its own undo step, pushed by its operator
 
     @classmethod
     def poll(cls, context):
@@ -126,14 +131,14 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
             if event.value == 'PRESS':
                 number = self._pick(context, event)
                 if number is not None:
-                    self._breed(context, number, mutate=True)
+                    self._breed(context, number, GRAFT if event.ctrl else MUTATE)
             return {'RUNNING_MODAL'}  # a click on empty space must not deselect or box-select
         if event.type == 'RIGHTMOUSE':
             if event.value == 'PRESS':
                 number = self._pick(context, event)
                 self.right_press_on_nothing = number is None
                 if number is not None:
-                    self._breed(context, number, mutate=False)
+                    self._breed(context, number, CROSS_OVER)
             elif event.value == 'RELEASE' and self.right_press_on_nothing:
                 return self._finish(context)
             return {'RUNNING_MODAL'}
@@ -175,21 +180,27 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
             self.window.cursor_modal_set('HAND')
         self.area.tag_redraw()
 
-    def _breed(self, context, number, mutate):
+    def _breed(self, context, number, how):
+        parts = _parts_words(context)
+        why_not = body_parts.why_not_graft(context.scene.dance_evolution.breed_parts) if how == GRAFT else ""
+        if why_not:
+            self.report({'WARNING'}, why_not)
+            return
         try:
             # 'EXEC_DEFAULT', True: with an undo step, which bpy.ops leaves out unless asked (a script's
             # calls are not the user's actions, a click in this tool is). Power and parts unset: the
             # panel's.
-            if mutate:
-                bpy.ops.dancevo.mutate('EXEC_DEFAULT', True, dancer=number)
-            else:
-                bpy.ops.dancevo.crossover('EXEC_DEFAULT', True, dancer=number)
+            getattr(bpy.ops.dancevo, how)('EXEC_DEFAULT', True, dancer=number)
         except RuntimeError as error:  # the breeding operator's own error report
             self.report({'ERROR'}, str(error).replace("Error: ", "", 1).strip())
             return
-        parts = _parts_words(context)
-        what = ("mutated" + ("" if parts == body_parts.WHOLE_BODY else f" ({parts})")) if mutate else "crossed over"
-        self.report({'INFO'}, f"Dancer {number} {what}: the other four are new")
+        if how == MUTATE:
+            what = "mutated" + ("" if parts == body_parts.WHOLE_BODY else f" ({parts})") + ": the other four are new"
+        elif how == GRAFT:
+            what = f"grafted: the other four took its {parts}"
+        else:
+            what = "crossed over: the other four are new"
+        self.report({'INFO'}, f"Dancer {number} {what}")
         self.area.tag_redraw()
 
 

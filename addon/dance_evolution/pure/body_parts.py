@@ -33,6 +33,7 @@ GROUPS = (
 GROUP_PARTS = {group[0]: group[1] for group in GROUPS}
 
 WHOLE_BODY = "whole body"
+NO_PART = "no part"
 
 
 def enum_items():
@@ -71,7 +72,7 @@ def describe(ids):
     "whole body", "no part"."""
     parts = chosen(ids)
     if not parts:
-        return "no part"
+        return NO_PART
     if parts == PART_IDS:
         return WHOLE_BODY
     words, left = [], list(parts)

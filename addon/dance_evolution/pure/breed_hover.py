@@ -1,8 +1,9 @@
 """What the viewport's breeding tool (operators/breed_tool.py) shows as the mouse moves, without Blender:
 which dancer's drawn box holds the mouse, the hover state, and the words of the header, the status bar
-and the highlight, which say what a click changes (the body parts chosen in the Breed panel)."""
+and the highlight, which say what a click changes (the body parts chosen in the Breed panel). With some
+parts chosen (not the whole body), Ctrl+click grafts them: the words say so only then."""
 
-from .body_parts import WHOLE_BODY
+from .body_parts import NO_PART, WHOLE_BODY
 
 PICK_MARGIN_PX = 6       # room around a dancer's projected bounds that still counts as that dancer
 
@@ -41,22 +42,32 @@ def _mutate_words(parts):
     return "mutate" if parts == WHOLE_BODY else f"mutate its {parts}"
 
 
+def can_graft(parts):
+    """Whether Ctrl+click grafts: a graft gives some parts, never none nor the whole body (the others
+    would be copies); body_parts.why_not_graft says why not, from the panel's choice."""
+    return parts not in (WHOLE_BODY, NO_PART)
+
+
 def header(number, parts):
     """The 3D View's header while the tool runs: what a click does, to the dancer under the mouse."""
     if number is None:
-        return (f"Breeding ({parts}): point at a dancer  ·  click: mutate  ·  right-click: cross over  ·  "
+        graft = "  ·  Ctrl+click: graft" if can_graft(parts) else ""
+        return (f"Breeding ({parts}): point at a dancer  ·  click: mutate{graft}  ·  right-click: cross over  ·  "
                 "Esc: done")
-    return (f"Dancer {number}  ·  click: {_mutate_words(parts)} (the others become its mutants)  ·  "
+    graft = f"  ·  Ctrl+click: give the others its {parts}" if can_graft(parts) else ""
+    return (f"Dancer {number}  ·  click: {_mutate_words(parts)} (the others become its mutants){graft}  ·  "
             "right-click: cross it over with the others  ·  Esc: done")
 
 
 def status(parts):
     """The status bar while the tool runs."""
     changed = "" if parts == WHOLE_BODY else f" (only the {parts} change)"
-    return (f"Click a dancer: mutate{changed}  ·  Right-click a dancer: cross over  ·  "
+    graft = f"  ·  Ctrl+click a dancer: graft its {parts} onto the others" if can_graft(parts) else ""
+    return (f"Click a dancer: mutate{changed}{graft}  ·  Right-click a dancer: cross over  ·  "
             "Esc or right-click on empty space: leave  ·  Middle mouse / wheel: look around")
 
 
 def highlight_lines(number, parts):
     """The lines written under the highlighted dancer."""
-    return [f"Dancer {number}", f"click: {_mutate_words(parts)}", "right-click: cross over"]
+    graft = [f"Ctrl+click: graft its {parts}"] if can_graft(parts) else []
+    return [f"Dancer {number}", f"click: {_mutate_words(parts)}", *graft, "right-click: cross over"]
