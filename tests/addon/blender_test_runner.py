@@ -31,6 +31,23 @@ def _load(path, number):
     return module
 
 
+class _ResultSayingWhyAtOnce(unittest.TextTestResult):
+    """Prints a failure's or an error's traceback as soon as it happens, under its test's line, as well
+    as in the summary at the end: a log cut short (CI keeps a part of a long one) still says why."""
+
+    def addFailure(self, test, err):
+        super().addFailure(test, err)
+        self._say_why(test, err)
+
+    def addError(self, test, err):
+        super().addError(test, err)
+        self._say_why(test, err)
+
+    def _say_why(self, test, err):
+        self.stream.writeln(self._exc_info_to_string(err, test))
+        self.stream.flush()
+
+
 def main():
     files = _test_files()
     if not files:
@@ -46,7 +63,7 @@ def main():
             load_failures += 1
             print(f"could not load {path}:", file=sys.stderr)
             traceback.print_exc()
-    result = unittest.TextTestRunner(stream=sys.stdout, verbosity=2).run(suite)
+    result = unittest.TextTestRunner(stream=sys.stdout, verbosity=2, resultclass=_ResultSayingWhyAtOnce).run(suite)
     failed = len(result.failures) + len(result.errors) + len(result.unexpectedSuccesses) + load_failures
     passed = result.testsRun - len(result.failures) - len(result.errors) - len(result.skipped) \
         - len(result.unexpectedSuccesses)
