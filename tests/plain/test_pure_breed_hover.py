@@ -58,6 +58,16 @@ class WordsTests(unittest.TestCase):
                       *breed_hover.highlight_lines(3, whole)):
             self.assertNotIn("Ctrl", words)
 
+    def test_the_report_after_a_click_says_what_was_bred(self):
+        arms, whole = body_parts.describe({"ARM_L", "ARM_R"}), body_parts.describe(body_parts.PART_IDS)
+        self.assertEqual(breed_hover.bred(2, breed_hover.MUTATE, whole), "Dancer 2 mutated: the other four are new")
+        self.assertEqual(breed_hover.bred(2, breed_hover.MUTATE, arms),
+                         "Dancer 2 mutated (arms): the other four are new")
+        self.assertEqual(breed_hover.bred(4, breed_hover.GRAFT, arms),
+                         "Dancer 4 grafted: the other four took its arms")
+        self.assertEqual(breed_hover.bred(1, breed_hover.CROSS_OVER, arms),
+                         "Dancer 1 crossed over: the other four are new")
+
     def test_the_whole_body_reads_as_before(self):
         whole = body_parts.describe(body_parts.PART_IDS)
         self.assertIn("Dancer 1  ·  click: mutate (the others", breed_hover.header(1, whole))

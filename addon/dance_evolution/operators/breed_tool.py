@@ -25,9 +25,6 @@ from .breed_picking import pick_dancer, region_contains
 # Draw handles of running tools, so that disabling the add-on can remove them (see unregister).
 _running = {}
 
-# What a click does: the name of the breeding operator it calls (dancevo.<name>).
-MUTATE, GRAFT, CROSS_OVER = "mutate", "graft", "crossover"
-
 NAVIGATION_EVENTS = {'MIDDLEMOUSE', 'WHEELUPMOUSE', 'WHEELDOWNMOUSE', 'WHEELINMOUSE', 'WHEELOUTMOUSE',
                      'TRACKPADPAN', 'TRACKPADZOOM', 'MOUSEROTATE', 'MOUSESMARTZOOM'}
 
@@ -131,14 +128,14 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
             if event.value == 'PRESS':
                 number = self._pick(context, event)
                 if number is not None:
-                    self._breed(context, number, GRAFT if event.ctrl else MUTATE)
+                    self._breed(context, number, breed_hover.GRAFT if event.ctrl else breed_hover.MUTATE)
             return {'RUNNING_MODAL'}  # a click on empty space must not deselect or box-select
         if event.type == 'RIGHTMOUSE':
             if event.value == 'PRESS':
                 number = self._pick(context, event)
                 self.right_press_on_nothing = number is None
                 if number is not None:
-                    self._breed(context, number, CROSS_OVER)
+                    self._breed(context, number, breed_hover.CROSS_OVER)
             elif event.value == 'RELEASE' and self.right_press_on_nothing:
                 return self._finish(context)
             return {'RUNNING_MODAL'}
@@ -182,10 +179,11 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
 
     def _breed(self, context, number, how):
         parts = _parts_words(context)
-        why_not = body_parts.why_not_graft(context.scene.dance_evolution.breed_parts) if how == GRAFT else ""
-        if why_not:
-            self.report({'WARNING'}, why_not)
-            return
+        if how == breed_hover.GRAFT:
+            why_not = body_parts.why_not_graft(context.scene.dance_evolution.breed_parts)
+            if why_not:
+                self.report({'WARNING'}, why_not)
+                return
         try:
             # 'EXEC_DEFAULT', True: with an undo step, which bpy.ops leaves out unless asked (a script's
             # calls are not the user's actions, a click in this tool is). Power and parts unset: the
@@ -194,13 +192,7 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
         except RuntimeError as error:  # the breeding operator's own error report
             self.report({'ERROR'}, str(error).replace("Error: ", "", 1).strip())
             return
-        if how == MUTATE:
-            what = "mutated" + ("" if parts == body_parts.WHOLE_BODY else f" ({parts})") + ": the other four are new"
-        elif how == GRAFT:
-            what = f"grafted: the other four took its {parts}"
-        else:
-            what = "crossed over: the other four are new"
-        self.report({'INFO'}, f"Dancer {number} {what}")
+        self.report({'INFO'}, breed_hover.bred(number, how, parts))
         self.area.tag_redraw()
 
 

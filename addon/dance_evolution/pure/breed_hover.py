@@ -5,6 +5,9 @@ parts chosen (not the whole body), Ctrl+click grafts them: the words say so only
 
 from .body_parts import NO_PART, WHOLE_BODY
 
+# What a click does: the name of the breeding operator it calls (dancevo.<name>).
+MUTATE, GRAFT, CROSS_OVER = "mutate", "graft", "crossover"
+
 PICK_MARGIN_PX = 6       # room around a dancer's projected bounds that still counts as that dancer
 
 
@@ -71,3 +74,13 @@ def highlight_lines(number, parts):
     """The lines written under the highlighted dancer."""
     graft = [f"Ctrl+click: graft its {parts}"] if can_graft(parts) else []
     return [f"Dancer {number}", f"click: {_mutate_words(parts)}", *graft, "right-click: cross over"]
+
+
+def bred(number, how, parts):
+    """The report after a click bred: how (MUTATE, GRAFT or CROSS_OVER) with the panel's parts in words."""
+    if how == MUTATE:
+        changed = "" if parts == WHOLE_BODY else f" ({parts})"
+        return f"Dancer {number} mutated{changed}: the other four are new"
+    if how == GRAFT:
+        return f"Dancer {number} grafted: the other four took its {parts}"
+    return f"Dancer {number} crossed over: the other four are new"
