@@ -25,6 +25,10 @@ using motion::Quaternion;
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 constexpr double kAtLimit = 1e-6;  // degrees
+// How many times a held ankle is moved to put its sole back where it came down:
+// two leave the sole within half a millimetre in most frames (a third round
+// made the grounding 10% dearer for a few thousandths of a m/s of slide).
+constexpr int kSoleHoldRounds = 2;
 const char* const kSource = "<channel map>";
 
 Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -237,6 +241,23 @@ double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const
   double low = std::min(std::min(low0[0], low0[1]), std::min(low1[0], low1[1]));
   for (; i < n; ++i) low = std::min(low, mx * px[i] + my * py[i] + mz * pz[i]);
   return low;
+}
+
+std::array<double, 2> LegPlanter::Soles::patch_offset(std::size_t side, const Quaternion& foot,
+                                                      double patch) const {
+  const auto m = rotation::to_matrix(foot);
+  const double low = lowest(side, foot);
+  const double *px = x[side].data(), *py = y[side].data(), *pz = z[side].data();
+  double wx = 0.0, wy = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < x[side].size(); ++i) {
+    const double height = m[6] * px[i] + m[7] * py[i] + m[8] * pz[i] - low;
+    if (height >= patch) continue;
+    const double w = 1.0 - height / patch;
+    wx += w * (m[0] * px[i] + m[1] * py[i] + m[2] * pz[i]);
+    wy += w * (m[3] * px[i] + m[4] * py[i] + m[5] * pz[i]);
+    total += w;
+  }
+  return {wx / total, wy / total};
 }
 
 Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
@@ -523,12 +544,15 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   // held and by which plant (read only where it is held at all).
   struct Plant {
     Vec3 ankle{}, pointing{};
+    std::array<double, 2> patch{};  // where the sole meets the floor, across it
   };
   const auto plant_of = [&](std::size_t side, std::size_t f) {
     const Vec3& ankle = danced[f].ankle[side];
     const Quaternion& foot = danced[f].foot[side];
+    const auto patch = soles.patch_offset(side, foot, p.patch_height);
     return Plant{{ankle[0], ankle[1], floor - soles.lowest(side, foot)},
-                 rotation::rotate(foot, legs_[side].foot_direction)};
+                 rotation::rotate(foot, legs_[side].foot_direction),
+                 {ankle[0] + patch[0], ankle[1] + patch[1]}};
   };
   // The highest the hips may be at frame f for the leg to reach `plant`, and
   // whether it reaches it without the hips crouching deeper than
@@ -537,9 +561,10 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     const Leg& leg = legs_[side];
     const Vec3& hip = danced[f].hip[side];
     const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
-    const double sideways = std::hypot(plant.ankle[0] - hip[0], plant.ankle[1] - hip[1]);
+    const Vec3& ankle = plant.ankle;
+    const double sideways = std::hypot(ankle[0] - hip[0], ankle[1] - hip[1]);
     if (sideways >= reach) return -std::numeric_limits<double>::infinity();
-    return plant.ankle[2] - hip[2] + std::sqrt(reach * reach - sideways * sideways);
+    return ankle[2] - hip[2] + std::sqrt(reach * reach - sideways * sideways);
   };
   const auto reaches = [&](std::size_t side, const Plant& plant, std::size_t f) {
     return highest_for(side, plant, f) >= z0[f] - p.deepest_crouch;
@@ -606,17 +631,49 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     const Leg& leg = legs_[side];
     const Plant& plant = plants[side][plant_at[side][f]];
     const double* row = degrees.data() + f * motion::kChannelCount;
-    Vec3 at = plant.ankle;
-    bool solved = false;
-    for (int round = 0; round < 2; ++round) {
-      if (!solve(leg, danced[f].thigh[side], danced[f].hips, row, hip, at, plant.pointing, pose))
-        break;
-      solved = true;
-      const double miss = floor - (pose.ankle[2] + soles.lowest(side, pose.foot));
-      if (std::abs(miss) < 1e-3) break;
-      at[2] += miss;
+    const auto solve_at = [&](const Vec3& ankle, LegPose& solved) {
+      return solve(leg, danced[f].thigh[side], danced[f].hips, row, hip, ankle, plant.pointing,
+                   solved);
+    };
+    const auto miss_of = [&](const LegPose& posed) {
+      return floor - (posed.ankle[2] + soles.lowest(side, posed.foot));
+    };
+    if (!solve_at(plant.ankle, pose)) return false;
+    const double first_miss = miss_of(pose);
+    // Held by its ankle and direction alone, a foot still turns about that
+    // direction as the dance turns the leg (the leg has no ankle roll to undo
+    // it) and the sole, centimetres below the ankle, slid across the floor
+    // (measured on the shared songs: a median 0.035 to 0.065 m/s while held).
+    // So the ankle is also moved across the floor by what the sole's contact
+    // patch misses its place at the plant, and that pose kept if its sole is
+    // on the floor; near the leg's reach the move can cost the floor, and then
+    // the foot is held by its ankle alone, sent up or down by what its sole
+    // misses (GROUNDING.md, "The sole held").
+    LegPose moved = pose;
+    Vec3 to = plant.ankle;
+    double miss = first_miss;
+    for (int round = 0; round < kSoleHoldRounds; ++round) {
+      const auto patch = soles.patch_offset(side, moved.foot, p.patch_height);
+      const double dx = plant.patch[0] - (moved.ankle[0] + patch[0]);
+      const double dy = plant.patch[1] - (moved.ankle[1] + patch[1]);
+      if (std::abs(miss) < 1e-3 && std::hypot(dx, dy) < 5e-4) {
+        pose = moved;
+        return true;
+      }
+      to[0] += dx, to[1] += dy, to[2] += miss;
+      if (!solve_at(to, moved)) break;
+      miss = miss_of(moved);
     }
-    return solved;
+    if (std::abs(miss) < 1e-3) {
+      pose = moved;
+      return true;
+    }
+    if (std::abs(first_miss) >= 1e-3) {
+      LegPose again;
+      if (solve_at({plant.ankle[0], plant.ankle[1], plant.ankle[2] + first_miss}, again))
+        pose = again;
+    }
+    return true;
   };
 
   for (std::size_t side = 0; side < 2; ++side) {

@@ -137,11 +137,15 @@ class DancersOnTheFloor(unittest.TestCase):
         for figures in self.figures:
             self.assertGreaterEqual(figures["on_floor"], REACHED_ON_FLOOR, figures["armature"])
 
+    def test_issue_12_slide_aim(self):
+        """The held feet keep their soles where they came down (GROUNDING.md, "The sole held")."""
+        for figures in self.figures:
+            self.assertLessEqual(figures["median_slide"], AIM_SLIDE, figures["armature"])
+
     @unittest.expectedFailure
-    def test_issue_12_floor_and_slide_aims(self):
+    def test_issue_12_floor_aim(self):
         for figures in self.figures:
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, figures["armature"])
-            self.assertLessEqual(figures["median_slide"], AIM_SLIDE, figures["armature"])
 
     def test_a_breed_click_overwrites_the_grounded_keys_in_place(self):
         curves_before = [location_curves(rig, "hips")[1] for rig in self.rigs]

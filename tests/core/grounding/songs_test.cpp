@@ -3,8 +3,9 @@
 // song of ../shared/media at 30 fps, grounded on the dancer's body mesh and, as
 // a bake onto a rig of bone ends would be, on the ends of the bones. Prints the
 // figures of every dancer (GROUNDING.md's Measured tables come from here) and
-// asserts the aims the grounding meets (the floor share: where it meets it, and
-// what it reaches elsewhere); skipped when the media are absent.
+// asserts the aims the grounding meets (depth, pops, the body mesh's slide; the
+// floor share: where it meets it, and what it reaches elsewhere); skipped when
+// the media are absent.
 //
 //   build/tests/core/grounding/grounding_song_tests --gtest_filter='*Songs*'
 #include <gtest/gtest.h>
@@ -94,6 +95,7 @@ void measure(const std::string& song, bool floor_aim_met = false) {
     jump.add(std::max(f.largest_speed_change, r.largest_speed_change));
     rig_floor.add(r.on_floor), rig_slide.add(r.median_slide);
     EXPECT_LE(std::max(f.deepest, r.deepest), kAimDeepest);
+    EXPECT_LE(f.median_slide, kAimSlide);  // the dancers' own soles; a rig's bone ends slide more
     EXPECT_GE(std::min(f.on_floor, r.on_floor), floor_aim_met ? kAimOnFloor : kReachedOnFloor);
     EXPECT_LT(std::max(f.largest_speed_change, r.largest_speed_change), kAimSpeedChange);
   }
