@@ -640,10 +640,10 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     };
     if (!solve_at(plant.ankle, pose)) return false;
     const double first_miss = miss_of(pose);
-    // Held by its ankle and direction alone, a foot still turns about that
-    // direction as the dance turns the leg (the leg has no ankle roll to undo
-    // it) and the sole, centimetres below the ankle, slid across the floor
-    // (measured on the shared songs: a median 0.035 to 0.065 m/s while held).
+    // Held by its ankle and direction alone, a foot's sole still slid across
+    // the floor (measured on the shared songs: a median 0.035 to 0.065 m/s
+    // while held): the foot can still turn about its direction, which the leg
+    // has no ankle roll to undo, and the limits can turn it off its plant.
     // So the ankle is also moved across the floor by what the sole's contact
     // patch misses its place at the plant, and that pose kept if its sole is
     // on the floor; near the leg's reach the move can cost the floor, and then
