@@ -243,7 +243,7 @@ double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const
   return low;
 }
 
-std::array<double, 2> LegPlanter::Soles::patch_offset(std::size_t side, const Quaternion& foot,
+LegPlanter::Soles::Contact LegPlanter::Soles::contact(std::size_t side, const Quaternion& foot,
                                                       double patch) const {
   const auto m = rotation::to_matrix(foot);
   const double low = lowest(side, foot);
@@ -257,7 +257,7 @@ std::array<double, 2> LegPlanter::Soles::patch_offset(std::size_t side, const Qu
     wy += w * (m[3] * px[i] + m[4] * py[i] + m[5] * pz[i]);
     total += w;
   }
-  return {wx / total, wy / total};
+  return {low, {wx / total, wy / total}};
 }
 
 Contacts LegPlanter::contacts(const Body& body, std::span<const double> degrees,
@@ -549,10 +549,10 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   const auto plant_of = [&](std::size_t side, std::size_t f) {
     const Vec3& ankle = danced[f].ankle[side];
     const Quaternion& foot = danced[f].foot[side];
-    const auto patch = soles.patch_offset(side, foot, p.patch_height);
-    return Plant{{ankle[0], ankle[1], floor - soles.lowest(side, foot)},
+    const auto sole = soles.contact(side, foot, p.patch_height);
+    return Plant{{ankle[0], ankle[1], floor - sole.lowest},
                  rotation::rotate(foot, legs_[side].foot_direction),
-                 {ankle[0] + patch[0], ankle[1] + patch[1]}};
+                 {ankle[0] + sole.across[0], ankle[1] + sole.across[1]}};
   };
   // The highest the hips may be at frame f for the leg to reach `plant`, and
   // whether it reaches it without the hips crouching deeper than
@@ -635,11 +635,19 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       return solve(leg, danced[f].thigh[side], danced[f].hips, row, hip, ankle, plant.pointing,
                    solved);
     };
+    // A solved pose's sole: how far it misses the floor (up: > 0), and how
+    // far its contact patch misses the plant's across the floor.
+    struct Miss {
+      double up, dx, dy;
+    };
     const auto miss_of = [&](const LegPose& posed) {
-      return floor - (posed.ankle[2] + soles.lowest(side, posed.foot));
+      const auto sole = soles.contact(side, posed.foot, p.patch_height);
+      return Miss{floor - (posed.ankle[2] + sole.lowest),
+                  plant.patch[0] - (posed.ankle[0] + sole.across[0]),
+                  plant.patch[1] - (posed.ankle[1] + sole.across[1])};
     };
     if (!solve_at(plant.ankle, pose)) return false;
-    const double first_miss = miss_of(pose);
+    const Miss first = miss_of(pose);
     // Held by its ankle and direction alone, a foot's sole still slid across
     // the floor (measured on the shared songs: a median 0.035 to 0.065 m/s
     // while held): the foot can still turn about its direction, which the leg
@@ -651,26 +659,23 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     // misses (GROUNDING.md, "The sole held").
     LegPose moved = pose;
     Vec3 to = plant.ankle;
-    double miss = first_miss;
+    Miss miss = first;
     for (int round = 0; round < kSoleHoldRounds; ++round) {
-      const auto patch = soles.patch_offset(side, moved.foot, p.patch_height);
-      const double dx = plant.patch[0] - (moved.ankle[0] + patch[0]);
-      const double dy = plant.patch[1] - (moved.ankle[1] + patch[1]);
-      if (std::abs(miss) < 1e-3 && std::hypot(dx, dy) < 5e-4) {
+      if (std::abs(miss.up) < 1e-3 && std::hypot(miss.dx, miss.dy) < 5e-4) {
         pose = moved;
         return true;
       }
-      to[0] += dx, to[1] += dy, to[2] += miss;
+      to[0] += miss.dx, to[1] += miss.dy, to[2] += miss.up;
       if (!solve_at(to, moved)) break;
       miss = miss_of(moved);
     }
-    if (std::abs(miss) < 1e-3) {
+    if (std::abs(miss.up) < 1e-3) {
       pose = moved;
       return true;
     }
-    if (std::abs(first_miss) >= 1e-3) {
+    if (std::abs(first.up) >= 1e-3) {
       LegPose again;
-      if (solve_at({plant.ankle[0], plant.ankle[1], plant.ankle[2] + first_miss}, again))
+      if (solve_at({plant.ankle[0], plant.ankle[1], plant.ankle[2] + first.up}, again))
         pose = again;
     }
     return true;

@@ -101,12 +101,15 @@ class LegPlanter {
     }
     // The lowest of them below the ankle when the foot is turned by `foot`.
     double lowest(std::size_t side, const motion::Quaternion& foot) const;
-    // Where the foot meets the floor, across it from the ankle (x, y), when
-    // turned by `foot`: its points within `patch` of the lowest, weighted
-    // from 1 at the lowest to 0 at `patch` above it (as the contacts weigh
-    // them).
-    std::array<double, 2> patch_offset(std::size_t side, const motion::Quaternion& foot,
-                                       double patch) const;
+    // The same lowest, and where the foot then meets the floor across it
+    // from the ankle (x, y): its points within `patch` of the lowest,
+    // weighted from 1 at the lowest to 0 at `patch` above it (as the contacts
+    // weigh them).
+    struct Contact {
+      double lowest = 0.0;
+      std::array<double, 2> across{};
+    };
+    Contact contact(std::size_t side, const motion::Quaternion& foot, double patch) const;
   };
   Soles soles_of(const Body& body) const;
 
