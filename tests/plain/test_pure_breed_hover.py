@@ -37,7 +37,7 @@ class HoverTests(unittest.TestCase):
 
 class WordsTests(unittest.TestCase):
     def test_the_chosen_parts_are_said_wherever_a_click_is_explained(self):
-        arms = body_parts.describe({"ARM_L", "ARM_R"})
+        arms = {"ARM_L", "ARM_R"}
         self.assertIn("Breeding (arms)", breed_hover.header(None, arms))
         self.assertIn("Dancer 2  ·  click: mutate its arms (the others become its mutants)",
                       breed_hover.header(2, arms))
@@ -47,10 +47,10 @@ class WordsTests(unittest.TestCase):
                                                                  "right-click: cross over"])
 
     def test_ctrl_click_grafts_some_parts_and_the_words_say_so_only_then(self):
-        arms, whole = body_parts.describe({"ARM_L", "ARM_R"}), body_parts.describe(body_parts.PART_IDS)
-        self.assertTrue(breed_hover.can_graft(arms))
-        self.assertFalse(breed_hover.can_graft(whole))
-        self.assertFalse(breed_hover.can_graft(body_parts.describe(set())))
+        arms, whole = {"ARM_L", "ARM_R"}, body_parts.PART_IDS
+        self.assertTrue(body_parts.can_graft(arms))
+        self.assertFalse(body_parts.can_graft(whole))
+        self.assertFalse(body_parts.can_graft(set()))
         self.assertIn("Ctrl+click: give the others its arms", breed_hover.header(3, arms))
         self.assertIn("Ctrl+click: graft  ·", breed_hover.header(None, arms))
         self.assertIn("Ctrl+click a dancer: graft its arms onto the others", breed_hover.status(arms))
@@ -59,7 +59,7 @@ class WordsTests(unittest.TestCase):
             self.assertNotIn("Ctrl", words)
 
     def test_the_report_after_a_click_says_what_was_bred(self):
-        arms, whole = body_parts.describe({"ARM_L", "ARM_R"}), body_parts.describe(body_parts.PART_IDS)
+        arms, whole = {"ARM_L", "ARM_R"}, body_parts.PART_IDS
         self.assertEqual(breed_hover.bred(2, breed_hover.MUTATE, whole), "Dancer 2 mutated: the other four are new")
         self.assertEqual(breed_hover.bred(2, breed_hover.MUTATE, arms),
                          "Dancer 2 mutated (arms): the other four are new")
@@ -69,7 +69,7 @@ class WordsTests(unittest.TestCase):
                          "Dancer 1 crossed over: the other four are new")
 
     def test_the_whole_body_reads_as_before(self):
-        whole = body_parts.describe(body_parts.PART_IDS)
+        whole = body_parts.PART_IDS
         self.assertIn("Dancer 1  ·  click: mutate (the others", breed_hover.header(1, whole))
         self.assertTrue(breed_hover.status(whole).startswith("Click a dancer: mutate  ·  Right-click"))
         self.assertEqual(breed_hover.highlight_lines(1, whole)[1], "click: mutate")

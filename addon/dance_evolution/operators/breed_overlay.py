@@ -56,12 +56,12 @@ def _text(context, text, centre_x, y, size=13):
 
 class Highlight:
     """Draws dancer `number`'s box in `region` of a 3D View (a draw handler calls draw()); `parts`: the
-    chosen parts in words, for what a click does."""
+    Breed panel's chosen parts, for what a click does."""
 
     def __init__(self, area, region, rv3d):
         self.area, self.region, self.rv3d = area, region, rv3d
         self.number = None
-        self.parts = ""
+        self.parts = frozenset()
         self.shader = gpu.shader.from_builtin('UNIFORM_COLOR')
 
     def draw(self):

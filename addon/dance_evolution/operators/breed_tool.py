@@ -114,7 +114,7 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
             return self._finish(context)  # the area closed or the population went away (new file)
         if event.type == 'ESC' and event.value == 'PRESS':
             return self._finish(context)
-        if _parts_words(context) != self.highlight.parts:
+        if _parts(context) != self.highlight.parts:
             self._show(context)  # the panel's parts changed while the tool runs
         inside = self._mouse_in_viewport(event)
         if event.type in {'MOUSEMOVE', 'INBETWEEN_MOUSEMOVE'}:
@@ -166,7 +166,7 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
     def _show(self, context):
         """Highlight the hovered dancer (if any) and say in the header and the status bar what a click
         will do, with the parts chosen in the panel."""
-        number, parts = self.hover.number, _parts_words(context)
+        number, parts = self.hover.number, _parts(context)
         self.highlight.number, self.highlight.parts = number, parts
         self.area.header_text_set(breed_hover.header(number, parts))
         if context.workspace is not None:
@@ -178,9 +178,9 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
         self.area.tag_redraw()
 
     def _breed(self, context, number, how):
-        parts = _parts_words(context)
+        parts = _parts(context)
         if how == breed_hover.GRAFT:
-            why_not = body_parts.why_not_graft(context.scene.dance_evolution.breed_parts)
+            why_not = body_parts.why_not_graft(parts)
             if why_not:
                 self.report({'WARNING'}, why_not)
                 return
@@ -196,9 +196,9 @@ class DANCEVO_OT_breed_tool(bpy.types.Operator):
         self.area.tag_redraw()
 
 
-def _parts_words(context):
-    """The Breed panel's parts, in words ("arms", "whole body")."""
-    return body_parts.describe(context.scene.dance_evolution.breed_parts)
+def _parts(context):
+    """The Breed panel's parts, as its property holds them ({'ARM_L', 'ARM_R'})."""
+    return frozenset(context.scene.dance_evolution.breed_parts)
 
 
 def _population(context):

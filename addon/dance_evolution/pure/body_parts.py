@@ -105,10 +105,13 @@ def why_not_mutate(ids):
     return "" if chosen(ids) else "Choose at least one body part in the Breed panel"
 
 
-def why_not_graft(ids):
-    """Why the panel's Graft buttons are greyed for the Breed panel's choice, or ''. Every part would
-    make the others copies of the dancer: a graft gives some parts."""
+def can_graft(ids):
+    """Whether a graft can give this choice: some parts, never none nor every part (that would make the
+    others copies of the dancer)."""
     parts = chosen(ids)
-    if not parts or parts == PART_IDS:
-        return "Choose the parts to graft in the Breed panel (some, not the whole body)"
-    return ""
+    return bool(parts) and parts != PART_IDS
+
+
+def why_not_graft(ids):
+    """Why the panel's Graft buttons are greyed for the Breed panel's choice, or ''."""
+    return "" if can_graft(ids) else "Choose the parts to graft in the Breed panel (some, not the whole body)"

@@ -1,9 +1,10 @@
 """What the viewport's breeding tool (operators/breed_tool.py) shows as the mouse moves, without Blender:
 which dancer's drawn box holds the mouse, the hover state, and the words of the header, the status bar
-and the highlight, which say what a click changes (the body parts chosen in the Breed panel). With some
-parts chosen (not the whole body), Ctrl+click grafts them: the words say so only then."""
+and the highlight, which say what a click changes (`parts`: the body parts chosen in the Breed panel, as
+its property holds them). With some parts chosen (not the whole body), Ctrl+click grafts them: the words
+say so only then (body_parts.can_graft)."""
 
-from .body_parts import NO_PART, WHOLE_BODY
+from .body_parts import WHOLE_BODY, can_graft, describe
 
 # What a click does: the name of the breeding operator it calls (dancevo.<name>).
 MUTATE, GRAFT, CROSS_OVER = "mutate", "graft", "crossover"
@@ -40,47 +41,44 @@ class Hover:
         return changed
 
 
-def _mutate_words(parts):
-    """parts: the chosen parts in words (pure/body_parts.describe)."""
-    return "mutate" if parts == WHOLE_BODY else f"mutate its {parts}"
-
-
-def can_graft(parts):
-    """Whether Ctrl+click grafts: a graft gives some parts, never none nor the whole body (the others
-    would be copies); body_parts.why_not_graft says why not, from the panel's choice."""
-    return parts not in (WHOLE_BODY, NO_PART)
+def _mutate_words(words):
+    return "mutate" if words == WHOLE_BODY else f"mutate its {words}"
 
 
 def header(number, parts):
     """The 3D View's header while the tool runs: what a click does, to the dancer under the mouse."""
+    words = describe(parts)
     if number is None:
         graft = "  ·  Ctrl+click: graft" if can_graft(parts) else ""
-        return (f"Breeding ({parts}): point at a dancer  ·  click: mutate{graft}  ·  right-click: cross over  ·  "
+        return (f"Breeding ({words}): point at a dancer  ·  click: mutate{graft}  ·  right-click: cross over  ·  "
                 "Esc: done")
-    graft = f"  ·  Ctrl+click: give the others its {parts}" if can_graft(parts) else ""
-    return (f"Dancer {number}  ·  click: {_mutate_words(parts)} (the others become its mutants){graft}  ·  "
+    graft = f"  ·  Ctrl+click: give the others its {words}" if can_graft(parts) else ""
+    return (f"Dancer {number}  ·  click: {_mutate_words(words)} (the others become its mutants){graft}  ·  "
             "right-click: cross it over with the others  ·  Esc: done")
 
 
 def status(parts):
     """The status bar while the tool runs."""
-    changed = "" if parts == WHOLE_BODY else f" (only the {parts} change)"
-    graft = f"  ·  Ctrl+click a dancer: graft its {parts} onto the others" if can_graft(parts) else ""
+    words = describe(parts)
+    changed = "" if words == WHOLE_BODY else f" (only the {words} change)"
+    graft = f"  ·  Ctrl+click a dancer: graft its {words} onto the others" if can_graft(parts) else ""
     return (f"Click a dancer: mutate{changed}{graft}  ·  Right-click a dancer: cross over  ·  "
             "Esc or right-click on empty space: leave  ·  Middle mouse / wheel: look around")
 
 
 def highlight_lines(number, parts):
     """The lines written under the highlighted dancer."""
-    graft = [f"Ctrl+click: graft its {parts}"] if can_graft(parts) else []
-    return [f"Dancer {number}", f"click: {_mutate_words(parts)}", *graft, "right-click: cross over"]
+    words = describe(parts)
+    graft = [f"Ctrl+click: graft its {words}"] if can_graft(parts) else []
+    return [f"Dancer {number}", f"click: {_mutate_words(words)}", *graft, "right-click: cross over"]
 
 
 def bred(number, how, parts):
-    """The report after a click bred: how (MUTATE, GRAFT or CROSS_OVER) with the panel's parts in words."""
+    """The report after a click bred: how (MUTATE, GRAFT or CROSS_OVER) with the panel's parts."""
+    words = describe(parts)
     if how == MUTATE:
-        changed = "" if parts == WHOLE_BODY else f" ({parts})"
+        changed = "" if words == WHOLE_BODY else f" ({words})"
         return f"Dancer {number} mutated{changed}: the other four are new"
     if how == GRAFT:
-        return f"Dancer {number} grafted: the other four took its {parts}"
+        return f"Dancer {number} grafted: the other four took its {words}"
     return f"Dancer {number} crossed over: the other four are new"
