@@ -196,13 +196,17 @@ LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> 
   // where the feet that are held no longer dance under the floor. The
   // danced dance's contacts and legs are kept: the frames the first pass
   // leaves as danced are not posed again for the second, nor those the
-  // second leaves as the first had them for the grounding's contacts.
-  planted.degrees = plant_once(degrees, danced, planted.posed_contacts, eye.floor(), soles, fps, p);
+  // second leaves as the first had them for the grounding's contacts. The
+  // first pass holds its feet by the ankle alone (no sole rounds): only
+  // where its feet stand is read, and that costs a tenth less
+  // (GROUNDING.md, "The first pass by the ankle").
+  planted.degrees =
+      plant_once(degrees, danced, planted.posed_contacts, eye.floor(), soles, fps, p, 0);
   planted.legs = danced;
   planted.posed.assign(degrees.begin(), degrees.end());
   planted.posed_on = &eye;
   const Contacts first = planted_contacts(eye, planted, p);
-  planted.degrees = plant_once(degrees, danced, first, eye.floor(), soles, fps, p);
+  planted.degrees = plant_once(degrees, danced, first, eye.floor(), soles, fps, p, kSoleHoldRounds);
   return planted;
 }
 
@@ -518,7 +522,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
                                            const std::vector<LegFrame>& danced,
                                            const Contacts& contacts, double floor,
                                            const Soles& soles, double fps,
-                                           const GroundingParameters& p) const {
+                                           const GroundingParameters& p, int sole_rounds) const {
   std::vector<double> out(degrees.begin(), degrees.end());
   const std::size_t frames = contacts.frames;
   if (frames == 0) return out;
@@ -660,7 +664,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     LegPose moved = pose;
     Vec3 to = plant.ankle;
     Miss miss = first;
-    for (int round = 0; round < kSoleHoldRounds; ++round) {
+    for (int round = 0; round < sole_rounds; ++round) {
       if (std::abs(miss.up) < 1e-3 && std::hypot(miss.dx, miss.dy) < 5e-4) {
         pose = moved;
         return true;

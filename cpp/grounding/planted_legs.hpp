@@ -113,10 +113,12 @@ class LegPlanter {
   };
   Soles soles_of(const Body& body) const;
 
+  // `sole_rounds`: how many times a held ankle is moved to put its sole back
+  // (0: held by its ankle, sent up or down by its sole's miss).
   std::vector<double> plant_once(std::span<const double> degrees,
                                  const std::vector<LegFrame>& frames, const Contacts& seen,
                                  double floor, const Soles& soles, double fps,
-                                 const GroundingParameters& parameters) const;
+                                 const GroundingParameters& parameters, int sole_rounds) const;
 
   struct Leg;
   // A leg's five angles (channel, degrees: thigh pitch, heading, roll, knee,
