@@ -147,6 +147,19 @@ class DancersOnTheFloor(unittest.TestCase):
         for figures in self.figures:
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, figures["armature"])
 
+    def test_the_kept_dancer_is_keyed_as_grounding_it_afresh_gives(self):
+        """A click takes the kept dancer's grounding from the last generation's (grounding/bodies.py)."""
+        self.assertEqual(bpy.ops.dancevo.mutate(dancer=3), {'FINISHED'})
+        degrees = h.state.dances(self.scene).copy()
+        keyed = [rigs.keying.read_keys(rig) for rig in self.rigs]
+        bodies.forget_dances()
+        _, planted, locations = grounding.dancers_root_motion(self.rigs, degrees, FPS)
+        for rig, keys_of_rig, fresh in zip(self.rigs, keyed, planted):
+            np.testing.assert_allclose(keys_of_rig, fresh, atol=1e-4, err_msg=rig.name)
+        heights = np.array([location_curves(self.rigs[2], "hips")[1].evaluate(f) for f in range(1, 200)])
+        np.testing.assert_allclose(heights, locations[2, :199, 1], atol=1e-5)
+        self.scene.frame_set(1)
+
     def test_a_breed_click_overwrites_the_grounded_keys_in_place(self):
         curves_before = [location_curves(rig, "hips")[1] for rig in self.rigs]
         self.assertEqual(bpy.ops.dancevo.mutate(dancer=2), {'FINISHED'})

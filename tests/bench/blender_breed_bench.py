@@ -11,7 +11,9 @@ core's breeding and performance, the in-place overwrite of 5 x 34 F-curves, the 
 the scene), the median of each part measured alone, and once the keyframe_insert baseline for
 `baseline-frames` frames of one rig (blender_keying_bench.bench_keyframe_insert). Nothing extrapolated.
 --motion picks the population's motion model (MUSICAL, the default, dances grounded: each click also
-plants the five dances' feet and keys the hips' root motion; PAPER is the paper's model, not grounded).
+plants the feet of the four new dances, the kept dancer's grounding found in the last generation's, and
+keys the hips' root motion; PAPER is the paper's model, not grounded). The grounding part is timed both
+ways: as a click does it, and all five afresh.
 """
 
 import argparse
@@ -94,26 +96,36 @@ def main():
     assert np.abs(keys - expected[0]).max() < 1e-4  # the timed clicks really keyed
 
     performer, dancers, body = state.choreographer(), rigs.find_dancers(), state.channel_map()
-    buffer = performer.perform(population, song, options.fps)
-    parts = {"perform": [], "ground": [], "write": [], "store": [], "hear (cached)": [], "mutate (plain)": [],
-             "mutate (four of 24)": [], "breed": []}
+    buffer = performer.perform(population, song, options.fps)  # not the add-on's own buffer
+    bred = np.empty_like(buffer)
+    parts = {"perform": [], "ground": [], "ground (five afresh)": [], "write": [], "store": [],
+             "hear (cached)": [], "mutate (plain)": [], "mutate (four of 24)": [], "breed": []}
     for click in range(options.clicks):
-        parts["breed"].append(timed(lambda: state.breed(scene, lambda p: p.mutate(click % 5, 0.5, song=song)))[0])
         population = state.current(scene)
         trial = core.require().Population.from_json(population.to_json())  # the mutates alone, on a copy
         parts["mutate (plain)"].append(timed(lambda: trial.mutate(click % 5, 0.5))[0])
+        trial = core.require().Population.from_json(population.to_json())
         parts["mutate (four of 24)"].append(timed(lambda: trial.mutate(click % 5, 0.5, song=song))[0])
         parts["hear (cached)"].append(timed(lambda: state.heard_song(scene, population))[0])
-        parts["perform"].append(timed(lambda: performer.perform(population, song, options.fps, out=buffer))[0])
-        root, keyed, locations = None, buffer, None
+        parts["perform"].append(timed(lambda: performer.perform(trial, song, options.fps, out=bred))[0])
+        root, keyed, locations = None, bred, None
         if grounded:
+            # As a click grounds: the last generation's dances remembered, the kept dancer's found there.
+            performer.perform(population, song, options.fps, out=buffer)
+            grounding.dancers_root_motion(dancers, buffer, options.fps)
             seconds, (root, keyed, locations) = timed(
-                lambda: grounding.dancers_root_motion(dancers, buffer, options.fps))
+                lambda: grounding.dancers_root_motion(dancers, bred, options.fps))
             parts["ground"].append(seconds)
+            grounding.bodies.forget_dances()
+            parts["ground (five afresh)"].append(
+                timed(lambda: grounding.dancers_root_motion(dancers, bred, options.fps))[0])
+            grounding.dancers_root_motion(dancers, buffer, options.fps)  # the breed below finds its kept one
+        parts["breed"].append(timed(lambda: state.breed(scene, lambda p: p.mutate(click % 5, 0.5, song=song)))[0])
         seconds, modes = timed(lambda: rigs.write_dances(dancers, keyed, body, locations, root))
         assert modes == [rigs.keying.OVERWRITTEN] * 5, modes
         parts["write"].append(seconds)
         parts["store"].append(timed(lambda: storage.write(scene, population))[0])
+    population = state.current(scene)
     state.store(scene, population)
 
     channel_map = state.channel_map()
@@ -137,8 +149,10 @@ def main():
         ("  part: mutate, the four of 24 on the song", "", statistics.median(parts["mutate (four of 24)"]), None),
         ("    (a plain mutate)", "", statistics.median(parts["mutate (plain)"]), None),
         ("  part: core perform (out=buffer)", "5 rigs, whole song", statistics.median(parts["perform"]), None),
-    ] + ([("  part: core grounding (planted feet, root)", "5 rigs, whole song",
-           statistics.median(parts["ground"]), None)] if grounded else []) + [
+    ] + ([("  part: grounding (four new, the kept one kept)", "5 rigs, whole song",
+           statistics.median(parts["ground"]), None),
+          ("    (the core grounding all five afresh)", "5 rigs, whole song",
+           statistics.median(parts["ground (five afresh)"]), None)] if grounded else []) + [
         ("  part: write_dances (overwrite in place)", "5 rigs, whole song", statistics.median(parts["write"]),
          None),
         ("  part: store population JSON", "", statistics.median(parts["store"]), None),

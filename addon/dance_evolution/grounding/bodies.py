@@ -1,11 +1,15 @@
 """The five dancers' root motion: their body mesh at rest (the same for all five, rigs/body.py) goes to the
-core once, then every breed grounds the generation's five dances in one call (GIL released)."""
+core once, then every breed grounds the generation's new dances in one call (GIL released). The dancer a
+click keeps (mutated, crossed or grafted from) dances as it did, so its grounding is taken from the last
+generation's (pure/remembered.py): a click grounds four dances, two rounds on a 2-core machine, not three."""
 
 import numpy as np
 
 from .. import core, rigs
+from ..pure.remembered import LastResults
 
 _grounders = {}  # the body mesh's rest coordinates (bytes) -> _core.Grounder
+_last = LastResults()  # the last generation's grounded dances, found again by their danced angles
 
 
 def body_points(rig):
@@ -47,9 +51,16 @@ def dancers_root_motion(dancer_rigs, degrees, fps):
     if not dancer_rigs or any(not rigs.is_dancer(rig) for rig in dancer_rigs):
         raise ValueError("root motion for the dancers needs the dancer rigs")
     grounder = _grounder(dancer_rigs[0])
-    planted, locations = grounder.ground(np.ascontiguousarray(degrees, dtype=np.float64), fps)
+    planted, locations = _last.results((grounder, float(fps)), np.asarray(degrees, dtype=np.float64),
+                                       lambda new: grounder.ground(new, fps))
     return grounder.root_bone, planted, locations
+
+
+def forget_dances():
+    """Ground every dance afresh from now on (the benchmarks time a click's grounding with and without)."""
+    _last.forget()
 
 
 def forget():
     _grounders.clear()
+    _last.forget()

@@ -10,6 +10,7 @@ io/ beside blender/, so that plain Python tests it (tests/pure/, CTest label `pl
 - body_parts.py: the body parts a breed may change, as the panel names them and as the core does
 - lineage.py: how each generation was bred, where each dancer came from, the tree of branches
 - breed_hover.py: what the viewport's breeding tool shows under the mouse (boxes, hover, its words)
+- remembered.py: the last batch's results found again by their inputs (the kept dancer's grounding)
 
 Rule: a module here imports the standard library, numpy and its siblings (relatively), never bpy and
 nothing from the rest of the add-on.
