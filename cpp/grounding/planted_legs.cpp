@@ -29,6 +29,9 @@ constexpr double kAtLimit = 1e-6;  // degrees
 // two leave the sole within half a millimetre in most frames (a third round
 // made the grounding 10% dearer for a few thousandths of a m/s of slide).
 constexpr int kSoleHoldRounds = 2;
+// Halvings of the twist search's 10-degree step: to 0.04 degrees (four, 0.6
+// degrees, left a held sole jittering by a millimetre).
+constexpr int kHalvings = 8;
 const char* const kSource = "<channel map>";
 
 Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -52,6 +55,19 @@ double angle_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
   const Vec3 pa = minus(a, scaled(axis, dot(a, axis))), pb = minus(b, scaled(axis, dot(b, axis)));
   if (length(pa) < 1e-9 || length(pb) < 1e-9) return 0.0;
   return std::atan2(dot(axis, cross(pa, pb)), dot(pa, pb));
+}
+
+// The same turn as its half-angle's (cos, sin) (the half in (-90, 90]
+// degrees), from the angle's own cosine by the half-angle formulas.
+struct HalfTurn {
+  double c = 1.0, s = 0.0;
+};
+HalfTurn half_turn_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
+  const Vec3 pa = minus(a, scaled(axis, dot(a, axis))), pb = minus(b, scaled(axis, dot(b, axis)));
+  const double x = dot(pa, pb), y = dot(axis, cross(pa, pb)), r = std::hypot(x, y);
+  if (length(pa) < 1e-9 || length(pb) < 1e-9 || r == 0.0) return {};
+  const double cosine = std::clamp(x / r, -1.0, 1.0);
+  return {std::sqrt(0.5 * (1.0 + cosine)), std::copysign(std::sqrt(0.5 * (1.0 - cosine)), y)};
 }
 
 std::size_t channel(const motion::ChannelMap& body, const std::string& name) {
@@ -454,41 +470,47 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
     return Quaternion{c * p[0] + s * q[0], c * p[1] + s * q[1], c * p[2] + s * q[2],
                       c * p[3] + s * q[3]};
   };
-  const auto within_at = [&](double twist) {
-    return thigh_within(leg, local_at(std::cos(0.5 * twist), std::sin(0.5 * twist)));
-  };
-  const double wanted_twist = angle_about(toward, swung_foot, pointing);
-  double twist = wanted_twist;
-  if (!within_at(wanted_twist)) {
-    // Outward from the wanted twist in steps, both ways (each step a turn of
-    // the last by the step), then halving the step between the last turn
-    // past the limits and the first within them. Where no turn is within
-    // them the wanted one is kept (clamped below).
+  // A twist is carried as its half-angle's (cos, sin), the pair the thigh's
+  // turn is made of: the wanted one from the foot's directions by the
+  // half-angle formulas, each step a turn of the last by the step, each
+  // halving the normalised sum of the two ends (the ends are a step apart):
+  // no sine, cosine or arc tangent in the search.
+  using Half = HalfTurn;
+  const auto within_at = [&](const Half& h) { return thigh_within(leg, local_at(h.c, h.s)); };
+  const Half wanted = half_turn_about(toward, swung_foot, pointing);
+  Half twist = wanted;
+  if (!within_at(wanted)) {
+    // Outward from the wanted twist in steps, both ways, then halving the
+    // step between the last turn past the limits and the first within them.
+    // Where no turn is within them the wanted one is kept (clamped below).
     constexpr double kStep = 10.0 / kDegrees;
     const double cd = std::cos(0.5 * kStep), sd = std::sin(0.5 * kStep);
-    double cu = std::cos(0.5 * wanted_twist), su = std::sin(0.5 * wanted_twist);
-    double cl = cu, sl = su;
-    for (int k = 1; k <= 18 && twist == wanted_twist; ++k) {
-      const double cu2 = cu * cd - su * sd, su2 = su * cd + cu * sd;
-      const double cl2 = cl * cd + sl * sd, sl2 = sl * cd - cl * sd;
-      cu = cu2, su = su2, cl = cl2, sl = sl2;
-      for (const double sign : {1.0, -1.0}) {
-        if (!thigh_within(leg, sign > 0.0 ? local_at(cu, su) : local_at(cl, sl))) continue;
-        double inside = wanted_twist + sign * kStep * k, outside = inside - sign * kStep;
-        for (int halving = 0; halving < 4; ++halving) {
-          const double middle = 0.5 * (inside + outside);
+    Half up = wanted, down = wanted;
+    bool found = false;
+    for (int k = 1; k <= 18 && !found; ++k) {
+      const Half up_was = up, down_was = down;
+      up = {up.c * cd - up.s * sd, up.s * cd + up.c * sd};
+      down = {down.c * cd + down.s * sd, down.s * cd - down.c * sd};
+      for (const bool upward : {true, false}) {
+        Half inside = upward ? up : down;
+        if (!within_at(inside)) continue;
+        Half outside = upward ? up_was : down_was;
+        for (int halving = 0; halving < kHalvings; ++halving) {
+          const double c = inside.c + outside.c, s = inside.s + outside.s;
+          const double norm = 1.0 / std::sqrt(c * c + s * s);
+          const Half middle{c * norm, s * norm};
           (within_at(middle) ? inside : outside) = middle;
         }
         twist = inside;
+        found = true;
         break;
       }
     }
   }
-  const double half_cos = std::cos(0.5 * twist), half_sin = std::sin(0.5 * twist);
   Quaternion new_thigh{};
-  for (std::size_t n = 0; n < 4; ++n) new_thigh[n] = half_cos * turned[n] + half_sin * along[n];
+  for (std::size_t n = 0; n < 4; ++n) new_thigh[n] = twist.c * turned[n] + twist.s * along[n];
   const Vec3 euler =
-      rotation::euler_from_matrix(rotation::to_matrix(local_at(half_cos, half_sin)), thigh_order_);
+      rotation::euler_from_matrix(rotation::to_matrix(local_at(twist.c, twist.s)), thigh_order_);
   const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
   // The ankle brings the foot's direction back (about the foot's own pitch axis).
   const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
@@ -499,18 +521,28 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
                  {leg.thigh_roll, euler[2] * kDegrees},
                  {leg.shin_pitch, knee},
                  {leg.foot_pitch, foot_pitch}}};
-  for (auto& [c, angle] : out.angles)
-    angle = std::clamp(angle, map_.channels[c].min_degrees, map_.channels[c].max_degrees);
-  // Where the clamped angles put the foot (the limits may keep it short).
-  const std::array<double, 3> clamped{out.angles[0].second / kDegrees,
-                                      out.angles[1].second / kDegrees,
-                                      out.angles[2].second / kDegrees};
-  const Quaternion thigh_now = rotation::multiply(
-      rotation::multiply(hips, leg.thigh_rest),
-      rotation::multiply(motion::quaternion_from_euler(clamped, map_.rotation_mode),
-                         rotation::conjugate(leg.thigh_rest)));
-  const Quaternion shin_now =
-      rotation::multiply(thigh_now, about(leg.shin_pitch_axis, out.angles[3].second / kDegrees));
+  bool thigh_clamped = false;
+  for (std::size_t k = 0; k < out.angles.size(); ++k) {
+    auto& [c, angle] = out.angles[k];
+    const double clamped =
+        std::clamp(angle, map_.channels[c].min_degrees, map_.channels[c].max_degrees);
+    if (k < 3 && clamped != angle) thigh_clamped = true;
+    angle = clamped;
+  }
+  // Where the clamped angles put the foot (the limits may keep it short);
+  // the thigh and shin as solved when the thigh was within its limits (the
+  // knee was clamped before it was turned).
+  Quaternion thigh_now = new_thigh, shin_now = new_shin;
+  if (thigh_clamped) {
+    const std::array<double, 3> clamped{out.angles[0].second / kDegrees,
+                                        out.angles[1].second / kDegrees,
+                                        out.angles[2].second / kDegrees};
+    thigh_now = rotation::multiply(
+        rotation::multiply(hips, leg.thigh_rest),
+        rotation::multiply(motion::quaternion_from_euler(clamped, map_.rotation_mode),
+                           rotation::conjugate(leg.thigh_rest)));
+    shin_now = rotation::multiply(thigh_now, knee_turn);
+  }
   out.foot =
       rotation::multiply(shin_now, about(leg.foot_pitch_axis, out.angles[4].second / kDegrees));
   out.ankle = plus(plus(hip, rotation::rotate(thigh_now, leg.thigh_to_shin)),
