@@ -77,7 +77,7 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
     // new stretches hanging (where a foot reaching down could not be kept),
     // so this is done touch_rounds times.
     for (int round = 0; round < parameters_.touch_rounds; ++round) {
-      planter_.touch_down(body_, height, parameters_, contacts, planted);
+      planter_.touch_down(body_, height, fps, parameters_, contacts, planted);
       contacts = planter_.planted_contacts(body_, planted, parameters_);
       follow();
     }

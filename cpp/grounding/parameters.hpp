@@ -56,7 +56,7 @@ struct GroundingParameters {
   // How many times the feet reach down, the height found again after each
   // (GROUNDING.md, "Reaching down": each round puts more frames on the floor
   // and lets the feet that reach down slide more).
-  int touch_rounds = 2;
+  int touch_rounds = 4;
   // A foot not held stays this far above the floor while the other foot
   // carries the weight (its leg bends it out; on the floor when neither is
   // held): clear of the contact figures' 2 cm, so that it neither scuffs the

@@ -356,7 +356,7 @@ Contacts LegPlanter::planted_contacts(const Body& body, Planted& planted,
   return planted.posed_contacts;
 }
 
-void LegPlanter::touch_down(const Body& seen, std::span<const double> height,
+void LegPlanter::touch_down(const Body& seen, std::span<const double> height, double fps,
                             const GroundingParameters& p, const Contacts& seen_contacts,
                             Planted& planted) const {
   const std::size_t frames = height.size();
@@ -377,9 +377,12 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height,
     return (part < 2 ? seen_contacts.part_lowest[part][f] : seen_contacts.lowest[f]) + height[f] -
            seen.floor();
   };
-  const double touch = p.touch_gap;
+  // A foot that reached down in an earlier round sits at touch_gap to a
+  // rounding: a micrometre more is hanging (else a rounding would decide
+  // where a stretch starts, and so where its foot is held).
+  const double touch = p.touch_gap, hanging = p.touch_gap + 1e-6;
   for (std::size_t f = 0; f < frames;) {
-    if (gap(2, f) <= touch) {
+    if (gap(2, f) <= hanging) {
       ++f;
       continue;
     }
@@ -387,15 +390,22 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height,
     // from where its own gap first exceeds touch_gap to where it last does, so
     // that the reach starts and ends at nothing.
     std::size_t last = f;
-    while (last + 1 < frames && gap(2, last + 1) > touch) ++last;
+    while (last + 1 < frames && gap(2, last + 1) > hanging) ++last;
     double sum[2] = {0.0, 0.0};
     for (std::size_t k = f; k <= last; ++k)
       for (std::size_t side = 0; side < 2; ++side) sum[side] += gap(side, k);
     const std::size_t side = sum[0] <= sum[1] ? 0 : 1;
     std::size_t first = f;
-    while (first > 0 && gap(side, first - 1) > touch) --first;
-    while (last + 1 < frames && gap(side, last + 1) > touch) ++last;
+    while (first > 0 && gap(side, first - 1) > hanging) --first;
+    while (last + 1 < frames && gap(side, last + 1) > hanging) ++last;
     const Leg& leg = legs_[side];
+    // The foot that reaches down stays where it was when the stretch began
+    // (it is on the floor: it does not slide), going back to its danced
+    // place over the stretch's last `ease` frames.
+    const Vec3 held = now[first].ankle[side];
+    const Vec3 held_pointing = rotation::rotate(now[first].foot[side], leg.foot_direction);
+    const std::size_t ease = std::min<std::size_t>(
+        std::max<std::size_t>(1, std::lround(p.plant_out_seconds * fps)), (last - first) / 2 + 1);
     for (std::size_t k = first; k <= last; ++k) {
       double* row = planted.degrees.data() + k * motion::kChannelCount;
       const LegFrame& frame = now[k];
@@ -405,7 +415,30 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height,
       const double sole = frame.ankle[side][2] + soles.lowest(side, frame.foot[side]);
       Vec3 at = frame.ankle[side];
       at[2] -= down;
-      const Vec3 pointing = rotation::rotate(frame.foot[side], leg.foot_direction);
+      const double back = k + ease > last
+                              ? static_cast<double>(k + ease - last) / static_cast<double>(ease + 1)
+                              : 0.0;
+      for (std::size_t d = 0; d < 2; ++d) at[d] = held[d] + back * (at[d] - held[d]);
+      // Out of the leg's reach straight down (a foot swung out and up), it
+      // reaches in toward the hip across the floor, as far as needed to
+      // touch it (or as near as the straight leg takes it).
+      {
+        const Vec3& hip = frame.hip[side];
+        const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
+        const double dz = at[2] - hip[2];
+        const double across = std::hypot(at[0] - hip[0], at[1] - hip[1]);
+        const double room = std::sqrt(std::max(0.0, reach * reach - dz * dz));
+        if (across > room && across > 0.0) {
+          const double keep = room / across;
+          at[0] = hip[0] + keep * (at[0] - hip[0]);
+          at[1] = hip[1] + keep * (at[1] - hip[1]);
+        }
+      }
+      const Vec3 danced_pointing = rotation::rotate(frame.foot[side], leg.foot_direction);
+      Vec3 pointing = held_pointing;
+      for (std::size_t d = 0; d < 3; ++d)
+        pointing[d] += back * (danced_pointing[d] - held_pointing[d]);
+      pointing = scaled(pointing, 1.0 / length(pointing));
       LegPose pose;
       bool solved = false;
       double lowered = 0.0;

@@ -82,7 +82,7 @@ class LegPlanter {
   // over that stretch) reaches down to touch_gap above it, so that it stays
   // on the floor where the hips could not follow. Changes planted.degrees.
   // `seen_contacts` are planted_contacts(seen, planted, ...).
-  void touch_down(const Body& seen, std::span<const double> height,
+  void touch_down(const Body& seen, std::span<const double> height, double fps,
                   const GroundingParameters& parameters, const Contacts& seen_contacts,
                   Planted& planted) const;
 

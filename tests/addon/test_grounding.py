@@ -5,8 +5,9 @@ keys on their root bones, exports that carry the translation (glTF-Validator, as
 Blender's own evaluated meshes and bones, frame by frame (grounding/check.py), not the core's numbers.
 
 New populations dance with the `musical` model, grounded (the flag the files carry); the test of dances
-as before starts a `paper` population, which is not. Issue 12's aims that the grounding does not reach yet are kept as expected
-failures (an unexpected success fails the run, so they must be turned into plain tests when met).
+as before starts a `paper` population, which is not. Issue 12's aims that the grounding does not reach yet on a song are kept as
+expected failures on that song (short_of_the_aim_on: an unexpected success fails the run, so they must be
+turned into plain tests when met), plain tests on the songs where they are met.
 
     blender -b --factory-startup --python-exit-code 1 \
         --python tests/addon/blender_test_runner.py -- tests/addon/test_grounding.py
@@ -42,9 +43,16 @@ BAKE_FRAMES = (1, 1 + 20 * FPS)
 MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.23, 4.85, 0.29
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
 # What the grounding reaches short of the aim, with a margin (GROUNDING.md, Measured: on chipdisko the
-# dancers are on the floor in 87 to 93% of frames, the baked rigs in 85 to 93%; 84 to 94% and 88 to 93% on
-# the other songs, DANCEVO_GROUND_SONG).
-REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.8, 0.8
+# dancers are on the floor in 95.8 to 97.3% of frames, the baked rigs in 94.3 to 97.8%; 95.8 to 99.7% and
+# 96.2 to 99.8% on the other songs, DANCEVO_GROUND_SONG).
+REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.9, 0.9
+
+
+def short_of_the_aim_on(*songs):
+    """An aim of issue 12 the grounding does not meet yet on these songs: an expected failure there (an
+    unexpected success fails the run, so it is turned into a plain test when met), a plain test on any other
+    song DANCEVO_GROUND_SONG names, so that a song where it is met is held to it."""
+    return unittest.expectedFailure if os.path.basename(SONG) in songs else (lambda test: test)
 
 
 def grounded_scene(song, seed, mutations=4):
@@ -142,7 +150,7 @@ class DancersOnTheFloor(unittest.TestCase):
         for figures in self.figures:
             self.assertLessEqual(figures["median_slide"], AIM_SLIDE, figures["armature"])
 
-    @unittest.expectedFailure
+    @short_of_the_aim_on("supertux_chipdisko.ogg", "ttsong_iii_imuh3.render.flac")
     def test_issue_12_floor_aim(self):
         for figures in self.figures:
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, figures["armature"])
@@ -225,7 +233,7 @@ class BakesOnTheFloor(unittest.TestCase):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], REACHED_RIG_ON_FLOOR, name)
 
-    @unittest.expectedFailure
+    @short_of_the_aim_on("supertux_chipdisko.ogg", "midnight_snow_run.render.flac")
     def test_issue_12_floor_and_slide_aims(self):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, name)

@@ -34,9 +34,9 @@ constexpr double kFps = 30.0;
 constexpr std::size_t kFrames = 1 + 60 * 30;  // a minute, as the Blender test
 // Issue 12's aims.
 constexpr double kAimOnFloor = 0.98, kAimDeepest = 0.01, kAimSlide = 0.05, kAimSpeedChange = 0.5;
-// What the grounding reaches short of the floor aim, with a margin (GROUNDING.md, Measured: 84 to
-// 94% of frames on the mesh, 88 to 96% on the bone ends, on a minute of the three songs).
-constexpr double kReachedOnFloor = 0.8;
+// What the grounding reaches short of the floor aim, with a margin (GROUNDING.md, Measured: 95 to
+// 99% of frames on the mesh, 97 to 99% on the bone ends, on a minute of the three songs).
+constexpr double kReachedOnFloor = 0.9;
 
 std::vector<std::vector<double>> musical_dances(const std::filesystem::path& song) {
   const song::Heard heard = song::listen(song);
