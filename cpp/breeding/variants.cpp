@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/parallel.hpp"
 #include "dance/choreographer.hpp"
 #include "measure/mutation_distance.hpp"
 #include "motion/builtin_channel_maps.hpp"
@@ -88,19 +89,23 @@ const neat::Generation& mutate_worth_looking(neat::Population& population, std::
   if (clips.front().inputs.kind != population.kind() ||
       clips.front().inputs.channels() != population.shape().inputs)
     throw std::invalid_argument("the clips are of another kind of song than the population hears");
-  dance::Choreographer choreographer(motion::humanoid_34());
   const auto choose = [&](const neat::Genome& parent, std::span<const neat::Genome> candidates) {
-    std::vector<measure::ClipDances> dances;
-    dances.reserve(candidates.size() + 1);
-    dances.push_back(measure::dance_clips(choreographer, parent, clips, motion, options.fps));
-    for (const neat::Genome& candidate : candidates)
-      dances.push_back(measure::dance_clips(choreographer, candidate, clips, motion, options.fps));
-    const std::size_t size = dances.size();
+    // The parent and every candidate dance the clips, spread over the cores
+    // (each job its own choreographer: it keeps buffers), then every pair's
+    // distance, a row of pairs a job.
+    const std::size_t size = candidates.size() + 1;
+    std::vector<measure::ClipDances> dances(size);
+    for_each_in_parallel(size, [&](std::size_t i) {
+      dance::Choreographer choreographer(motion::humanoid_34());
+      dances[i] = measure::dance_clips(choreographer, i == 0 ? parent : candidates[i - 1], clips,
+                                       motion, options.fps);
+    });
     std::vector<double> distances(size * size, 0.0);
-    for (std::size_t i = 0; i < size; ++i)
+    for_each_in_parallel(size, [&](std::size_t i) {
       for (std::size_t j = i + 1; j < size; ++j)
         distances[i * size + j] = distances[j * size + i] =
             measure::clip_difference(dances[i], dances[j]);
+    });
     return most_different_variants(distances, size, neat::kPopulationSize - 1,
                                    options.reach_quantile.value_or(reach_quantile_of(motion)));
   };
