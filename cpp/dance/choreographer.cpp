@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/parallel.hpp"
 #include "neat/network.hpp"
 
 namespace dancevo::dance {
@@ -33,15 +34,23 @@ void Choreographer::perform_into(std::span<const neat::Genome> dancers, const In
                                 " angles, expected " +
                                 std::to_string(dancers.size() * frames_per_dancer * channels));
   if (outputs_.size() < dancers.size()) outputs_.resize(dancers.size());
-  std::vector<std::span<const float>> outputs;
-  for (std::size_t d = 0; d < dancers.size(); ++d)
-    outputs.push_back(hear(neat::Network(dancers[d]), d, song));
+  // Checked in order (the first dancer that does not fit is the one named),
+  // then heard over the cores, each into its own buffer.
+  std::vector<neat::Network> networks;
+  networks.reserve(dancers.size());
+  for (std::size_t d = 0; d < dancers.size(); ++d) {
+    networks.emplace_back(dancers[d]);
+    check_fits(networks.back(), d, song);
+  }
+  std::vector<std::span<const float>> outputs(dancers.size());
+  for_each_in_parallel(dancers.size(),
+                       [&](std::size_t d) { outputs[d] = hear(networks[d], d, song); });
   motion::perform_all_into(outputs, song.steps(), song.step_seconds, fps, map_, motion, rhythm,
                            degrees);
 }
 
-std::span<const float> Choreographer::hear(const neat::Network& network, std::size_t slot,
-                                           const InputMatrix& song) {
+void Choreographer::check_fits(const neat::Network& network, std::size_t slot,
+                               const InputMatrix& song) const {
   const std::size_t channels = map_.channels.size();
   if (network.output_count() != channels)
     throw std::invalid_argument("dancer " + std::to_string(slot + 1) + " drives " +
@@ -51,6 +60,12 @@ std::span<const float> Choreographer::hear(const neat::Network& network, std::si
     throw std::invalid_argument("dancer " + std::to_string(slot + 1) + " hears " +
                                 std::to_string(network.input_count()) + " inputs, the song gives " +
                                 std::to_string(song.channels()));
+}
+
+std::span<const float> Choreographer::hear(const neat::Network& network, std::size_t slot,
+                                           const InputMatrix& song) {
+  check_fits(network, slot, song);
+  const std::size_t channels = map_.channels.size();
   if (outputs_.size() <= slot) outputs_.resize(slot + 1);
   outputs_[slot].resize(song.steps() * channels);
   neat::evaluate_into(network, song, outputs_[slot]);
