@@ -388,7 +388,7 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height, do
     }
     // A stretch hanging above the floor: the foot lower over it reaches down,
     // from where its own gap first exceeds touch_gap to where it last does, so
-    // that the reach starts and ends at nothing.
+    // that the reach starts and ends at nothing (GROUNDING.md, "Reaching down").
     std::size_t last = f;
     while (last + 1 < frames && gap(2, last + 1) > hanging) ++last;
     double sum[2] = {0.0, 0.0};
@@ -438,7 +438,9 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height, do
       Vec3 pointing = held_pointing;
       for (std::size_t d = 0; d < 3; ++d)
         pointing[d] += back * (danced_pointing[d] - held_pointing[d]);
-      pointing = scaled(pointing, 1.0 / length(pointing));
+      // (Halfway between opposite directions there is none: the danced one.)
+      const double norm = length(pointing);
+      pointing = norm > 1e-9 ? scaled(pointing, 1.0 / norm) : danced_pointing;
       LegPose pose;
       bool solved = false;
       double lowered = 0.0;
