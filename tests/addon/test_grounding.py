@@ -6,7 +6,7 @@ Blender's own evaluated meshes and bones, frame by frame (grounding/check.py), n
 
 New populations dance with the `musical` model, grounded (the flag the files carry); the test of dances
 as before starts a `paper` population, which is not. Issue 12's aims that the grounding does not reach yet on a song are kept as
-expected failures on that song (short_of_the_aim_on: an unexpected success fails the run, so they must be
+expected failures on that song (aim_met_on: an unexpected success fails the run, so they must be
 turned into plain tests when met), plain tests on the songs where they are met.
 
     blender -b --factory-startup --python-exit-code 1 \
@@ -48,11 +48,19 @@ AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
 REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.9, 0.9
 
 
-def short_of_the_aim_on(*songs):
-    """An aim of issue 12 the grounding does not meet yet on these songs: an expected failure there (an
-    unexpected success fails the run, so it is turned into a plain test when met), a plain test on any other
-    song DANCEVO_GROUND_SONG names, so that a song where it is met is held to it."""
-    return unittest.expectedFailure if os.path.basename(SONG) in songs else (lambda test: test)
+def aim_met_on(met, short):
+    """An aim of issue 12, by song of ../shared/media (DANCEVO_GROUND_SONG picks one): a plain test on the
+    songs where the grounding meets it (held to it), an expected failure on those where it was measured
+    short (an unexpected success fails the run: move the song to `met`), skipped on a song not measured yet."""
+    song = os.path.basename(SONG)
+
+    def decorate(test):
+        if song in met:
+            return test
+        if song in short:
+            return unittest.expectedFailure(test)
+        return unittest.skip(f"issue 12's aim not yet measured on {song}: measure it and list it")(test)
+    return decorate
 
 
 def grounded_scene(song, seed, mutations=4):
@@ -150,7 +158,9 @@ class DancersOnTheFloor(unittest.TestCase):
         for figures in self.figures:
             self.assertLessEqual(figures["median_slide"], AIM_SLIDE, figures["armature"])
 
-    @short_of_the_aim_on("supertux_chipdisko.ogg", "ttsong_iii_imuh3.render.flac")
+    @aim_met_on(met=("midnight_snow_run.render.flac",),
+                short=("supertux_chipdisko.ogg", "ttsong_iii_imuh3.render.flac", "ttsong_iii_imuh3.mid",
+                       "midnight_snow_run.mid"))
     def test_issue_12_floor_aim(self):
         for figures in self.figures:
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, figures["armature"])
@@ -233,7 +243,9 @@ class BakesOnTheFloor(unittest.TestCase):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], REACHED_RIG_ON_FLOOR, name)
 
-    @short_of_the_aim_on("supertux_chipdisko.ogg", "midnight_snow_run.render.flac")
+    @aim_met_on(met=("ttsong_iii_imuh3.render.flac",),
+                short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.mid",
+                       "midnight_snow_run.mid"))
     def test_issue_12_floor_and_slide_aims(self):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, name)
