@@ -54,8 +54,8 @@ struct GroundingParameters {
   // 2 cm).
   double touch_gap = 0.015;
   // How many times the feet reach down, the height found again after each
-  // (GROUNDING.md, "Reaching down": each round puts more frames on the floor
-  // and lets the feet that reach down slide more).
+  // (GROUNDING.md, "Reaching down": each round puts more frames on the floor,
+  // fewer each time: four gave 95-99% of frames, six half a point more).
   int touch_rounds = 4;
   // A foot not held stays this far above the floor while the other foot
   // carries the weight (its leg bends it out; on the floor when neither is
