@@ -49,23 +49,30 @@ Quaternion about(const Vec3& axis, double radians) {
   return {std::cos(0.5 * radians), s * axis[0], s * axis[1], s * axis[2]};
 }
 
-// The signed angle about unit `axis` from a to b, both seen across the axis
-// (0 when either lies along it).
-double angle_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
+// The turn about unit `axis` from a to b, both seen across the axis, as the
+// cosine and sine sides (x, y) of its angle, unnormalised; (1, 0), no turn,
+// when either lies along the axis.
+std::array<double, 2> turn_sides_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
   const Vec3 pa = minus(a, scaled(axis, dot(a, axis))), pb = minus(b, scaled(axis, dot(b, axis)));
-  if (length(pa) < 1e-9 || length(pb) < 1e-9) return 0.0;
-  return std::atan2(dot(axis, cross(pa, pb)), dot(pa, pb));
+  if (length(pa) < 1e-9 || length(pb) < 1e-9) return {1.0, 0.0};
+  return {dot(pa, pb), dot(axis, cross(pa, pb))};
 }
 
-// The same turn as its half-angle's (cos, sin) (the half in (-90, 90]
-// degrees), from the angle's own cosine by the half-angle formulas.
+// That turn's signed angle.
+double angle_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
+  const auto [x, y] = turn_sides_about(axis, a, b);
+  return std::atan2(y, x);
+}
+
+// That turn as its half-angle's (cos, sin) (the half in (-90, 90] degrees),
+// from the angle's own cosine by the half-angle formulas.
 struct HalfTurn {
   double c = 1.0, s = 0.0;
 };
 HalfTurn half_turn_about(const Vec3& axis, const Vec3& a, const Vec3& b) {
-  const Vec3 pa = minus(a, scaled(axis, dot(a, axis))), pb = minus(b, scaled(axis, dot(b, axis)));
-  const double x = dot(pa, pb), y = dot(axis, cross(pa, pb)), r = std::hypot(x, y);
-  if (length(pa) < 1e-9 || length(pb) < 1e-9 || r == 0.0) return {};
+  const auto [x, y] = turn_sides_about(axis, a, b);
+  const double r = std::hypot(x, y);
+  if (r == 0.0) return {};
   const double cosine = std::clamp(x / r, -1.0, 1.0);
   return {std::sqrt(0.5 * (1.0 + cosine)), std::copysign(std::sqrt(0.5 * (1.0 - cosine)), y)};
 }
@@ -510,30 +517,29 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   // half-angle formulas, each step a turn of the last by the step, each
   // halving the normalised sum of the two ends (the ends are a step apart):
   // no sine, cosine or arc tangent in the search.
-  using Half = HalfTurn;
-  const auto within_at = [&](const Half& h) { return thigh_within(leg, local_at(h.c, h.s)); };
-  const Half wanted = half_turn_about(toward, swung_foot, pointing);
-  Half twist = wanted;
+  const auto within_at = [&](const HalfTurn& h) { return thigh_within(leg, local_at(h.c, h.s)); };
+  const HalfTurn wanted = half_turn_about(toward, swung_foot, pointing);
+  HalfTurn twist = wanted;
   if (!within_at(wanted)) {
     // Outward from the wanted twist in steps, both ways, then halving the
     // step between the last turn past the limits and the first within them.
     // Where no turn is within them the wanted one is kept (clamped below).
     constexpr double kStep = 10.0 / kDegrees;
     const double cd = std::cos(0.5 * kStep), sd = std::sin(0.5 * kStep);
-    Half up = wanted, down = wanted;
+    HalfTurn up = wanted, down = wanted;
     bool found = false;
     for (int k = 1; k <= 18 && !found; ++k) {
-      const Half up_was = up, down_was = down;
+      const HalfTurn up_was = up, down_was = down;
       up = {up.c * cd - up.s * sd, up.s * cd + up.c * sd};
       down = {down.c * cd + down.s * sd, down.s * cd - down.c * sd};
       for (const bool upward : {true, false}) {
-        Half inside = upward ? up : down;
+        HalfTurn inside = upward ? up : down;
         if (!within_at(inside)) continue;
-        Half outside = upward ? up_was : down_was;
+        HalfTurn outside = upward ? up_was : down_was;
         for (int halving = 0; halving < kHalvings; ++halving) {
           const double c = inside.c + outside.c, s = inside.s + outside.s;
           const double norm = 1.0 / std::sqrt(c * c + s * s);
-          const Half middle{c * norm, s * norm};
+          const HalfTurn middle{c * norm, s * norm};
           (within_at(middle) ? inside : outside) = middle;
         }
         twist = inside;
