@@ -64,7 +64,6 @@ void Choreographer::check_fits(const neat::Network& network, std::size_t slot,
 
 std::span<const float> Choreographer::hear(const neat::Network& network, std::size_t slot,
                                            const InputMatrix& song) {
-  check_fits(network, slot, song);
   const std::size_t channels = map_.channels.size();
   if (outputs_.size() <= slot) outputs_.resize(slot + 1);
   outputs_[slot].resize(song.steps() * channels);
@@ -80,6 +79,7 @@ motion::Performance Choreographer::perform(const neat::Network& network, const I
   result.channels = map_.channels.size();
   result.fps = fps;
   result.degrees.resize(result.frames * result.channels);
+  check_fits(network, 0, song);
   const std::span<const float> outputs = hear(network, 0, song);
   motion::perform_all_into(std::span<const std::span<const float>>(&outputs, 1), song.steps(),
                            song.step_seconds, fps, map_, motion, rhythm, result.degrees);

@@ -52,8 +52,8 @@ class Choreographer {
   // Throws std::invalid_argument when the dancer `slot` does not hear this song
   // or drive this body.
   void check_fits(const neat::Network& network, std::size_t slot, const InputMatrix& song) const;
-  // The checks and evaluation of one dancer into outputs_[slot] (safe for
-  // different slots at once when outputs_ holds them all).
+  // The evaluation of one dancer that check_fits passed into outputs_[slot]
+  // (safe for different slots at once when outputs_ holds them all).
   std::span<const float> hear(const neat::Network& network, std::size_t slot,
                               const InputMatrix& song);
 
