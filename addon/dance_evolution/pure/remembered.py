@@ -20,12 +20,12 @@ _SAMPLE = 4099  # a stride through a row: unequal rows almost always differ ther
 
 class LastResults:
     def __init__(self):
+        self.forget()
+
+    def forget(self):
         self._key = None
         self._rows = []     # the last call's input rows (copies)
         self._outputs = []  # per row: a tuple of its result rows (copies)
-
-    def forget(self):
-        self.__init__()
 
     def _find(self, key, row):
         if key != self._key:
@@ -45,27 +45,16 @@ class LastResults:
             return tuple(compute(np.ascontiguousarray(dances)))
         found = [self._find(key, row) for row in dances]
         missing = [index for index, outputs in enumerate(found) if outputs is None]
-        computed = compute(np.ascontiguousarray(dances[missing])) if missing else None
-        if computed is not None:
-            computed = tuple(np.asarray(result) for result in computed)
+        if missing:
+            computed = tuple(np.asarray(result) for result in compute(np.ascontiguousarray(dances[missing])))
             for result in computed:
                 if result.shape[:1] != (len(missing),):
                     raise ValueError(f"compute gave {result.shape[:1]} rows for {len(missing)} dances")
-        # One row of each result, to size the arrays by.
-        models = [result[0] for result in computed] if computed is not None else list(found[0])
-        combined = []
-        if len(missing) == len(dances):
-            combined = list(computed)
-            models = []
-        for k, model in enumerate(models):
-            out = np.empty((len(dances),) + model.shape, dtype=model.dtype)
-            for index, outputs in enumerate(found):
-                if outputs is not None:
-                    out[index] = outputs[k]
-            if computed is not None:
-                out[missing] = computed[k]
-            combined.append(out)
+            for place, index in enumerate(missing):
+                found[index] = tuple(result[place] for result in computed)
+        # Every row's results stacked anew: the caller's arrays and the memory's never share values.
+        combined = tuple(np.stack([outputs[k] for outputs in found]) for k in range(len(found[0])))
         self._key = key
         self._rows = [row.copy() for row in dances]
         self._outputs = [tuple(out[index].copy() for out in combined) for index in range(len(dances))]
-        return tuple(combined)
+        return combined
