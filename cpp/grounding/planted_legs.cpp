@@ -431,7 +431,7 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height, do
       // touch it (or as near as the straight leg takes it).
       {
         const Vec3& hip = frame.hip[side];
-        const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
+        const double reach = leg.reach(p);
         const double dz = at[2] - hip[2];
         const double across = std::hypot(at[0] - hip[0], at[1] - hip[1]);
         const double room = std::sqrt(std::max(0.0, reach * reach - dz * dz));
@@ -637,7 +637,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   const auto highest_for = [&](std::size_t side, const Plant& plant, std::size_t f) {
     const Leg& leg = legs_[side];
     const Vec3& hip = danced[f].hip[side];
-    const double reach = p.planted_reach * (leg.thigh_length + leg.shin_length);
+    const double reach = leg.reach(p);
     const Vec3& ankle = plant.ankle;
     const double sideways = std::hypot(ankle[0] - hip[0], ankle[1] - hip[1]);
     if (sideways >= reach) return -std::numeric_limits<double>::infinity();

@@ -147,6 +147,11 @@ class LegPlanter {
     motion::Quaternion thigh_rest{}, shin_rest{}, foot_rest{};
     Vec3 thigh_to_shin{}, shin_to_foot{}, foot_along{};  // rest offsets, metres
     double thigh_length = 0.0, shin_length = 0.0;
+    // How far from the hip joint a held or reaching foot's ankle may be: the
+    // planted_reach share of the leg (a little bend left at the knee).
+    double reach(const GroundingParameters& p) const {
+      return p.planted_reach * (thigh_length + shin_length);
+    }
     // The thigh's limits by Euler axis (radians), and as thigh_within
     // compares them (the middle axis's sines, the outer ones' tangents;
     // fast_limits: every outer limit within 90 degrees, else the angles are
