@@ -8,6 +8,7 @@
 #include "common/parallel.hpp"
 #include "dance/choreographer.hpp"
 #include "measure/mutation_distance.hpp"
+#include "motion/body_parts.hpp"
 #include "motion/builtin_channel_maps.hpp"
 
 namespace dancevo::breeding {
@@ -71,6 +72,28 @@ std::vector<std::size_t> most_different_variants(std::span<const double> distanc
   return best;
 }
 
+std::vector<neat::Population::Candidate> candidates_of(double power,
+                                                       std::span<const std::size_t> outputs,
+                                                       std::size_t count, bool regions) {
+  std::vector<neat::Population::Candidate> candidates(
+      count, {std::vector<std::size_t>(outputs.begin(), outputs.end()), power});
+  if (!outputs.empty() || !regions) return candidates;
+  const motion::ChannelMap& map = motion::humanoid_34();
+  const std::vector<std::size_t> region[] = {motion::part_channels(map, "torso,head"),
+                                             motion::part_channels(map, "arms"),
+                                             motion::part_channels(map, "legs")};
+  const double stronger = std::min(1.0, kRegionPowerFactor * power);
+  // In turns (whole, torso and head, arms, legs, whole, ...), so that any
+  // count draws about as many of each.
+  for (std::size_t c = 0; c < count; ++c)
+    if (const std::size_t turn = c % 4; turn > 0) candidates[c] = {region[turn - 1], stronger};
+  return candidates;
+}
+
+bool regions_of(const motion::Motion& motion) noexcept {
+  return motion.model == motion::MotionModel::musical;
+}
+
 double reach_quantile_of(const motion::Motion& motion) noexcept {
   return motion.model == motion::MotionModel::paper ? 0.7 : 1.0;
 }
@@ -109,9 +132,8 @@ const neat::Generation& mutate_worth_looking(neat::Population& population, std::
     return most_different_variants(distances, size, neat::kPopulationSize - 1,
                                    options.reach_quantile.value_or(reach_quantile_of(motion)));
   };
-  // Every candidate changes what the click asked for (its parts, or all).
-  const std::vector<std::vector<std::size_t>> candidates(
-      options.candidates, std::vector<std::size_t>(outputs.begin(), outputs.end()));
+  const auto candidates = candidates_of(power, outputs, options.candidates,
+                                        options.regions.value_or(regions_of(motion)));
   return population.mutate_choosing(pick, power, candidates, choose);
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // Variants worth looking at (issue 16): a mutate click shows only four
 // variants, so each should show something new. A mutate draws many candidates
-// at the chosen power and shows the four that differ most from each other and
-// from the parent. How, and why, in README.md ("Variants worth looking at").
+// (of the whole body, and for `musical` dancers also of one region at a time:
+// candidates_of) and shows the four that differ most from each other and from
+// the parent. How, and why, in README.md ("Variants worth looking at").
 //
 // The distance of two dancers is the clip measure (measure/mutation_distance.hpp):
 // each dances the song's clips from the rest pose, and the distance is the mean
@@ -32,6 +33,9 @@ namespace dancevo::breeding {
 
 struct VariantOptions {
   std::size_t candidates = 24;  // drawn per click
+  // Whether a whole-body click also draws candidates that change one region
+  // (candidates_of); none: the motion model's (regions_of).
+  std::optional<bool> regions = std::nullopt;
   // Candidates farther from the parent than this quantile of the candidates'
   // distances are not shown; none: the motion model's (reach_quantile_of).
   std::optional<double> reach_quantile;
@@ -44,6 +48,33 @@ struct VariantOptions {
 // plain mutants already sit near the top of the band at the default power (the
 // same weight step moves them about a third more), the nearest 70% (0.7).
 double reach_quantile_of(const motion::Motion& motion) noexcept;
+
+// The candidates a click draws. A click of chosen parts (`outputs` not empty):
+// every candidate changes those parts at `power`. A whole-body click with
+// `regions`: the candidates take turns at changing the whole body at `power`
+// and one region each (torso and head, the arms, the legs) at
+// kRegionPowerFactor times it (at most 1). Two variants of different regions
+// differ by the sum of their distances to the parent (they change different
+// channels), so the four that differ most are found among them, while a
+// region's candidate, at the stronger power, moves the dance about as far from
+// the parent as a whole-body one. The factor was measured
+// (tests/bench/variant_figures.py, medians over seeds 1-5 on every shared
+// song, the shown four against plain mutants at the default power 0.5): 1.0
+// gave 1.09-1.12 times the plain mutants' spread (worse than whole-body
+// candidates alone, 1.23-1.29: a region is a third of the body), 1.8
+// 1.45-1.82, 1.9 1.51-1.91 and 2.0 1.56-2.00, the shown four at 0.19-0.25,
+// 0.28-0.31, 0.30-0.32 and 0.32-0.34 of unrelated dancers (the band is
+// 0.15-0.35): 1.9 is the least that gives 1.5 times on every song.
+constexpr double kRegionPowerFactor = 1.9;
+std::vector<neat::Population::Candidate> candidates_of(double power,
+                                                       std::span<const std::size_t> outputs,
+                                                       std::size_t count, bool regions);
+
+// Whether a whole-body click of `motion` draws region candidates: `musical`
+// dancers do; `paper` dancers, whose plain mutants already sit near the top of
+// the power's band, do not (their region candidates would be left out by the
+// reach quantile, and at full power the shown four fell below the band).
+bool regions_of(const motion::Motion& motion) noexcept;
 
 // The choice above on a distance matrix of the parent (row and column 0) and
 // the candidates (1..n): returns `count` distinct candidate indices (0-based,

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -30,6 +32,7 @@ struct EvalMutationOptions {
   measure::MutationMeasureOptions measure;
   bool json = false;
   bool plain_only = false;
+  std::optional<std::string> regions;  // on or off
   breeding::VariantOptions variants;
 };
 
@@ -37,7 +40,8 @@ nlohmann::json finite(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-void run(const EvalMutationOptions& o) {
+void run(EvalMutationOptions o) {
+  if (o.regions) o.variants.regions = *o.regions == "on";
   const auto file = formats::read_population_file(o.population);
   const motion::Motion motion = o.motion.resolve(file.motion);
   const song::Heard heard =
@@ -151,6 +155,11 @@ void add_eval_mutation_command(CLI::App& app) {
                    "Quantile of the candidates' distances to the parent beyond which none is shown "
                    "(default: 1 for musical dancers, 0.7 for paper ones)")
       ->check(CLI::Range(0.0, 1.0));
+  command
+      ->add_option("--regions", options->regions,
+                   "Whether a whole-body click also draws candidates of one region: on or off "
+                   "(default: on for musical dancers, off for paper ones)")
+      ->check(CLI::IsMember({"on", "off"}));
   command->add_flag("--plain", options->plain_only,
                     "Measure plain mutants only, not also the four a click shows");
   command->callback([options] { run(*options); });

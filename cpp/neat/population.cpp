@@ -278,7 +278,9 @@ const Generation& Population::mutate(std::size_t pick) {
 
 const Generation& Population::mutate(std::size_t pick, double power) {
   const std::array<const MutationScope*, kPopulationSize - 1> whole{};
-  return mutate_scoped(pick, power, whole, nullptr, {});
+  std::array<double, kPopulationSize - 1> powers{};
+  powers.fill(power);
+  return mutate_scoped(pick, power, whole, powers, nullptr, {});
 }
 
 const Generation& Population::mutate(std::size_t pick, double power,
@@ -288,11 +290,14 @@ const Generation& Population::mutate(std::size_t pick, double power,
   const auto scope = scope_of(pick, outputs);
   std::array<const MutationScope*, kPopulationSize - 1> scopes{};
   scopes.fill(scope ? &*scope : nullptr);
-  return mutate_scoped(pick, power, scopes, nullptr, scope ? ascending(outputs) : Outputs{});
+  std::array<double, kPopulationSize - 1> powers{};
+  powers.fill(power);
+  return mutate_scoped(pick, power, scopes, powers, nullptr,
+                       scope ? ascending(outputs) : Outputs{});
 }
 
 const Generation& Population::mutate_choosing(std::size_t pick, double power,
-                                              std::span<const std::vector<std::size_t>> candidates,
+                                              std::span<const Candidate> candidates,
                                               const VariantChooser& choose) {
   check_pick(pick);
   if (candidates.size() < kPopulationSize - 1)
@@ -300,21 +305,25 @@ const Generation& Population::mutate_choosing(std::size_t pick, double power,
                                 " candidates are needed");
   // One scope per distinct list of outputs (a scope walks the whole network).
   std::map<std::vector<std::size_t>, std::optional<MutationScope>> distinct;
-  for (const auto& outputs : candidates)
-    if (!outputs.empty() && !distinct.contains(outputs))
-      distinct.emplace(outputs, scope_of(pick, outputs));
+  for (const Candidate& candidate : candidates)
+    if (!candidate.outputs.empty() && !distinct.contains(candidate.outputs))
+      distinct.emplace(candidate.outputs, scope_of(pick, candidate.outputs));
   std::vector<const MutationScope*> scopes;
+  std::vector<double> powers;
   scopes.reserve(candidates.size());
-  for (const auto& outputs : candidates) {
-    const auto found = distinct.find(outputs);
+  powers.reserve(candidates.size());
+  for (const Candidate& candidate : candidates) {
+    const auto found = distinct.find(candidate.outputs);
     scopes.push_back(found == distinct.end() || !found->second ? nullptr : &*found->second);
+    powers.push_back(candidate.power);
   }
   // The generation records what its candidates changed when they all changed
   // the same parts (a click's parts); candidates of different parts record none.
-  const bool same = std::all_of(candidates.begin(), candidates.end(),
-                                [&](const auto& o) { return o == candidates.front(); });
-  return mutate_scoped(pick, power, scopes, &choose,
-                       same && scopes.front() ? ascending(candidates.front()) : Outputs{});
+  const bool same = std::all_of(candidates.begin(), candidates.end(), [&](const Candidate& c) {
+    return c.outputs == candidates.front().outputs;
+  });
+  return mutate_scoped(pick, power, scopes, powers, &choose,
+                       same && scopes.front() ? ascending(candidates.front().outputs) : Outputs{});
 }
 
 std::optional<MutationScope> Population::scope_of(std::size_t pick,
@@ -333,14 +342,15 @@ std::optional<MutationScope> Population::scope_of(std::size_t pick,
 
 const Generation& Population::mutate_scoped(std::size_t pick, double power,
                                             std::span<const MutationScope* const> scopes,
+                                            std::span<const double> powers,
                                             const VariantChooser* choose,
                                             std::vector<std::size_t> changed_outputs) {
   check_pick(pick);
-  if (!(power >= 0.0 && power <= 1.0)) {
+  const auto valid = [](double p) { return p >= 0.0 && p <= 1.0; };
+  if (!valid(power) || !std::all_of(powers.begin(), powers.end(), valid)) {
     throw std::invalid_argument("mutation power must be between 0 and 1");
   }
   MutationParameters mutation = parameters_.mutation;
-  mutation.power = power;
   Generation next = begin_child(Breeding::mutation, pick);
   const Genome& picked = current().dancers[pick].genome;
   next.power = power;
@@ -349,8 +359,10 @@ const Generation& Population::mutate_scoped(std::size_t pick, double power,
   // exactly the mutants a plain mutate() makes.
   std::vector<Genome> drawn;
   drawn.reserve(scopes.size());
-  for (const MutationScope* scope : scopes)
-    drawn.push_back(mutant_of(picked, history_, random_, mutation, scope));
+  for (std::size_t c = 0; c < scopes.size(); ++c) {
+    mutation.power = powers[c];
+    drawn.push_back(mutant_of(picked, history_, random_, mutation, scopes[c]));
+  }
   std::vector<std::size_t> shown(kPopulationSize - 1);
   for (std::size_t k = 0; k < shown.size(); ++k) shown[k] = k;
   if (choose) shown = (*choose)(picked, drawn);

@@ -150,16 +150,23 @@ class Population {
   using VariantChooser = std::function<std::vector<std::size_t>(
       const Genome& parent, std::span<const Genome> candidates)>;
 
+  // One candidate of mutate_choosing: the outputs it may change (empty: the
+  // whole body, else a parts-mutation as above) and the power it is drawn at.
+  struct Candidate {
+    std::vector<std::size_t> outputs;
+    double power = 0.5;
+  };
+
   // mutate() with a choice: draws one mutant of the pick per entry of
   // `candidates`, one after the other with this population's generator exactly
   // as mutate() draws its four, and keeps the four `choose` names (the breeding
-  // layer's variants.hpp chooses the four that differ most). Each entry is the
-  // outputs that candidate may change: empty for the whole body, otherwise a
-  // parts-mutation as above. With 4 empty entries and choose() = {0, 1, 2, 3}
-  // this is mutate() exactly. Throws as mutate(), and std::invalid_argument
-  // for fewer than 4 candidates or a choice that is not 4 distinct candidates.
+  // layer's variants.hpp chooses the four that differ most). The generation
+  // records `power` (the click's). With 4 whole-body entries at `power` and
+  // choose() = {0, 1, 2, 3} this is mutate() exactly. Throws as mutate() (also
+  // for a candidate's power), and std::invalid_argument for fewer than 4
+  // candidates or a choice that is not 4 distinct candidates.
   const Generation& mutate_choosing(std::size_t pick, double power,
-                                    std::span<const std::vector<std::size_t>> candidates,
+                                    std::span<const Candidate> candidates,
                                     const VariantChooser& choose);
 
   // The picked dancer stays; every other slot gets the child of the picked
@@ -194,11 +201,12 @@ class Population {
   // Scope of a parts-mutation of `outputs` (none: every output, the whole body).
   std::optional<MutationScope> scope_of(std::size_t pick,
                                         std::span<const std::size_t> outputs) const;
-  // Draws one mutant per scope (null: the whole body) and keeps the four
+  // Draws one mutant per scope (null: the whole body) at its power (`powers`,
+  // one per scope; the generation records `power`) and keeps the four
   // `choose` names (null: the first four).
   const Generation& mutate_scoped(std::size_t pick, double power,
                                   std::span<const MutationScope* const> scopes,
-                                  const VariantChooser* choose,
+                                  std::span<const double> powers, const VariantChooser* choose,
                                   std::vector<std::size_t> changed_outputs);
   // A new generation bred from the current one (its dancers still to fill).
   Generation begin_child(Breeding breeding, std::size_t pick);

@@ -2,7 +2,7 @@
 
     python3 tests/bench/variant_figures.py [--dancevo build/cpp/cli/dancevo] [--media ../shared/media]
                                            [--seeds 1 2 3 4 5] [--power 0.1 0.5 1.0] [--motion paper]
-                                           [--reach Q] [--json OUT.json]
+                                           [--reach Q] [--regions on|off] [--json OUT.json]
 
 For each song and seed, a new population of the song's kind (`dancevo population new --seed S`) is
 measured by `dancevo eval-mutation --rounds 1` (the clip measure: eight 3-second clips; five picks,
@@ -25,6 +25,8 @@ def main():
     parser.add_argument("--power", type=float, nargs="+", default=[0.1, 0.5, 1.0])
     parser.add_argument("--motion", choices=("musical", "paper"), help="dance with this model (default: the file's)")
     parser.add_argument("--reach", type=float, help="eval-mutation --reach: try another choice")
+    parser.add_argument("--regions", choices=("on", "off"),
+                        help="eval-mutation --regions: whole-body clicks with or without candidates of one region")
     parser.add_argument("--json", help="also write every figure here")
     args = parser.parse_args()
     songs = songs_in(args.media, "variant_figures")
@@ -39,6 +41,8 @@ def main():
                 motion = ["--motion", args.motion] if args.motion else []
                 if args.reach is not None:
                     motion += ["--reach", str(args.reach)]
+                if args.regions:
+                    motion += ["--regions", args.regions]
                 out = json.loads(run([args.dancevo, "eval-mutation", path, song, "--rounds", "1", "--json",
                                       *motion, "--power", *map(str, args.power)]))
                 for p in out["powers"]:

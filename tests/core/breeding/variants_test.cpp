@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -84,7 +85,7 @@ TEST(MutateChoosing, FourCandidatesTakenInOrderAreAPlainMutate) {
   auto plain = midi_population().population;
   auto chosen = plain;
   plain.mutate(2, 0.5);
-  const std::vector<std::vector<std::size_t>> whole(4);
+  const std::vector<neat::Population::Candidate> whole(4, {{}, 0.5});
   chosen.mutate_choosing(2, 0.5, whole, [](const neat::Genome&, auto) {
     return std::vector<std::size_t>{0, 1, 2, 3};
   });
@@ -94,14 +95,90 @@ TEST(MutateChoosing, FourCandidatesTakenInOrderAreAPlainMutate) {
 TEST(MutateChoosing, RefusesTooFewCandidatesAndABadChoice) {
   auto population = midi_population().population;
   const auto none = [](const neat::Genome&, auto) { return std::vector<std::size_t>{}; };
-  const std::vector<std::vector<std::size_t>> three(3), eight(8);
+  const std::vector<neat::Population::Candidate> three(3), eight(8);
   EXPECT_THROW(population.mutate_choosing(0, 0.5, three, none), std::invalid_argument);
+  const auto first = [](const neat::Genome&, auto) { return std::vector<std::size_t>{0, 1, 2, 3}; };
+  std::vector<neat::Population::Candidate> too_strong(8);
+  too_strong[5].power = 1.2;
+  EXPECT_THROW(population.mutate_choosing(0, 0.5, too_strong, first), std::invalid_argument);
   const auto twice = [](const neat::Genome&, auto) { return std::vector<std::size_t>{0, 1, 1, 2}; };
   EXPECT_THROW(population.mutate_choosing(0, 0.5, eight, twice), std::invalid_argument);
   const auto beyond = [](const neat::Genome&, auto) {
     return std::vector<std::size_t>{0, 1, 2, 8};
   };
   EXPECT_THROW(population.mutate_choosing(0, 0.5, eight, beyond), std::invalid_argument);
+}
+
+TEST(CandidatesOf, AWholeBodyClickTakesTurnsAtTheWholeBodyAndEachRegion) {
+  const motion::ChannelMap& map = motion::humanoid_34();
+  const auto candidates = candidates_of(0.5, {}, 9, true);
+  ASSERT_EQ(candidates.size(), 9u);
+  const std::vector<std::size_t> turns[] = {{},
+                                            motion::part_channels(map, "torso,head"),
+                                            motion::part_channels(map, "arms"),
+                                            motion::part_channels(map, "legs")};
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    EXPECT_EQ(candidates[c].outputs, turns[c % 4]) << c;
+    EXPECT_DOUBLE_EQ(candidates[c].power, c % 4 == 0 ? 0.5 : 0.5 * kRegionPowerFactor) << c;
+  }
+  // Never beyond full power.
+  EXPECT_DOUBLE_EQ(candidates_of(0.8, {}, 4, true)[1].power, 1.0);
+}
+
+TEST(CandidatesOf, ChosenPartsOrNoRegionsAreAllAlike) {
+  const auto arms = motion::part_channels(motion::humanoid_34(), "arms");
+  for (const auto& c : candidates_of(0.3, arms, 6, true)) {
+    EXPECT_EQ(c.outputs, arms);
+    EXPECT_DOUBLE_EQ(c.power, 0.3);
+  }
+  for (const auto& c : candidates_of(0.3, {}, 6, false)) {
+    EXPECT_TRUE(c.outputs.empty());
+    EXPECT_DOUBLE_EQ(c.power, 0.3);
+  }
+  EXPECT_TRUE(regions_of(motion::motion_with_defaults(motion::MotionModel::musical)));
+  EXPECT_FALSE(regions_of(kPaper));
+}
+
+TEST(CandidatesOf, ARegionCandidateChangesItsRegionAloneAndTheWholeBodyOneMore) {
+  // (Danced by the paper model, which needs no rhythm: which channels a
+  // mutation changes is the network's, whatever the model.)
+  const InputMatrix song = made_up_song();
+  auto file = midi_population(4);
+  // Shown in the slots around the pick (2): candidates 1, 2, 3 (torso and
+  // head, arms, legs) and 4 (the whole body again).
+  const auto& generation = file.population.mutate_choosing(
+      2, 0.5, candidates_of(0.5, {}, 8, true), [](const neat::Genome&, auto) {
+        return std::vector<std::size_t>{1, 2, 3, 4};
+      });
+  EXPECT_TRUE(generation.outputs.empty());  // candidates of different parts record none
+  ASSERT_TRUE(generation.power);
+  EXPECT_DOUBLE_EQ(*generation.power, 0.5);  // the click's
+  const motion::ChannelMap& map = motion::humanoid_34();
+  const std::vector<std::size_t> regions[] = {motion::part_channels(map, "torso,head"),
+                                              motion::part_channels(map, "arms"),
+                                              motion::part_channels(map, "legs")};
+  dance::Choreographer choreographer(map);
+  const auto parent =
+      choreographer.perform(generation.dancers[2].genome, song, Rhythm{}, kPaper, 30);
+  const std::size_t slots[] = {0, 1, 3, 4};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto variant =
+        choreographer.perform(generation.dancers[slots[k]].genome, song, Rhythm{}, kPaper, 30);
+    std::vector<bool> moved(parent.channels, false);
+    for (std::size_t i = 0; i < parent.degrees.size(); ++i)
+      if (parent.degrees[i] != variant.degrees[i]) moved[i % parent.channels] = true;
+    std::vector<bool> region_moved;
+    for (const auto& region : regions)
+      region_moved.push_back(
+          std::any_of(region.begin(), region.end(), [&](std::size_t c) { return moved[c]; }));
+    const auto count = std::count(region_moved.begin(), region_moved.end(), true);
+    if (k < 3) {
+      EXPECT_TRUE(region_moved[k]) << "slot " << slots[k];
+      EXPECT_EQ(count, 1) << "slot " << slots[k];
+    } else {
+      EXPECT_GT(count, 1) << "the whole-body variant";
+    }
+  }
 }
 
 TEST(MutateWorthLooking, KeepsTheParentAndIsReproducible) {

@@ -3,10 +3,13 @@
 // 0.02-0.12 of what unrelated dancers do at power 0.1, 0.15-0.35 at 0.5 and
 // 0.45-0.80 at 1.0, for both motion models, on the songs of ../shared/media
 // (skipped where they are absent); and so do the four variants a click shows
-// (breeding/variants.hpp), which differ more from each other than plain mutants.
+// (breeding/variants.hpp), which differ more from each other than plain mutants,
+// for musical dancers half again as much at the default power (issue 16).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -84,17 +87,60 @@ TEST_P(MutationCalibration, ShownVariantsStayWithinTheBandsAndDifferMoreFromEach
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SharedSongs, MutationCalibration,
-    ::testing::Combine(::testing::Values("supertux_chipdisko.ogg", "midnight_snow_run.render.flac",
-                                         "midnight_snow_run.mid", "ttsong_iii_imuh3.mid"),
-                       ::testing::Values(motion::MotionModel::musical, motion::MotionModel::paper)),
-    [](const auto& test) {
-      std::string name = std::get<0>(test.param);
-      for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      return name + "_" + std::string(motion::motion_model_name(std::get<1>(test.param)));
-    });
+// Issue 16's aim for the default power: the four a click shows differ from
+// each other at least 1.5 times as much as four plain mutants, median over
+// populations 1-5 (as tests/bench/variant_figures.py measures it: one round).
+// Only `musical` dancers, the default, are held to it (README.md, "Variants
+// worth looking at": paper dancers' choice leaves their farthest out).
+class ShownSpread : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShownSpread, HalfAgainAsMuchAsPlainMutantsAtTheDefaultPower) {
+  const char* const name = GetParam();
+  const motion::MotionModel model = motion::MotionModel::musical;
+  const auto song = kMedia / name;
+  if (!std::filesystem::exists(song)) GTEST_SKIP() << "no shared media at " << kMedia;
+  const InputKind kind = song::is_midi_file(song) ? InputKind::midi : InputKind::audio;
+  const auto heard = song::listen(song);
+  const auto clips = cut_clips(heard.inputs, heard.rhythm);
+  std::vector<double> gains;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto file = breeding::new_population(
+        {.seed = seed, .kind = kind, .motion = motion::motion_with_defaults(model)});
+    MutationMeasureOptions plain, shown;
+    plain.rounds = shown.rounds = 1;
+    shown.breed = [&](neat::Population& p, std::size_t pick,
+                      double power) -> const neat::Generation& {
+      return breeding::mutate_worth_looking(p, pick, power, {}, clips, file.motion);
+    };
+    const auto a = measure_mutation(file.population, clips, file.motion, 0.5, plain);
+    const auto b = measure_mutation(file.population, clips, file.motion, 0.5, shown);
+    gains.push_back(b.sibling_difference / a.sibling_difference);
+  }
+  std::sort(gains.begin(), gains.end());
+  RecordProperty("median_sibling_gain_at_0.5", std::to_string(gains[2]));
+  EXPECT_GE(gains[2], 1.5) << "populations 1-5 spread " << gains.front() << " to " << gains.back();
+}
+
+const char* const kSongs[] = {"supertux_chipdisko.ogg", "midnight_snow_run.render.flac",
+                              "midnight_snow_run.mid", "ttsong_iii_imuh3.mid"};
+
+std::string test_name(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedSongs, ShownSpread, ::testing::ValuesIn(kSongs),
+                         [](const auto& test) { return test_name(test.param); });
+
+INSTANTIATE_TEST_SUITE_P(SharedSongs, MutationCalibration,
+                         ::testing::Combine(::testing::ValuesIn(kSongs),
+                                            ::testing::Values(motion::MotionModel::musical,
+                                                              motion::MotionModel::paper)),
+                         [](const auto& test) {
+                           return test_name(std::get<0>(test.param)) + "_" +
+                                  std::string(motion::motion_model_name(std::get<1>(test.param)));
+                         });
 
 }  // namespace
 }  // namespace dancevo::measure
