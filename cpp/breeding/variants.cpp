@@ -83,10 +83,12 @@ std::vector<neat::Population::Candidate> candidates_of(double power,
                                              motion::part_channels(map, "arms"),
                                              motion::part_channels(map, "legs")};
   const double stronger = std::min(1.0, kRegionPowerFactor * power);
+  const double around = kRegionWholeBodyShare * power;
   // In turns (whole, torso and head, arms, legs, whole, ...), so that any
   // count draws about as many of each.
   for (std::size_t c = 0; c < count; ++c)
-    if (const std::size_t turn = c % 4; turn > 0) candidates[c] = {region[turn - 1], stronger};
+    if (const std::size_t turn = c % 4; turn > 0)
+      candidates[c] = {region[turn - 1], stronger, around};
   return candidates;
 }
 

@@ -52,20 +52,18 @@ double reach_quantile_of(const motion::Motion& motion) noexcept;
 // The candidates a click draws. A click of chosen parts (`outputs` not empty):
 // every candidate changes those parts at `power`. A whole-body click with
 // `regions`: the candidates take turns at changing the whole body at `power`
-// and one region each (torso and head, the arms, the legs) at
-// kRegionPowerFactor times it (at most 1). Two variants of different regions
-// differ by the sum of their distances to the parent (they change different
-// channels), so the four that differ most are found among them, while a
-// region's candidate, at the stronger power, moves the dance about as far from
-// the parent as a whole-body one. The factor was measured
-// (tests/bench/variant_figures.py, medians over seeds 1-5 on every shared
-// song, the shown four against plain mutants at the default power 0.5): 1.0
-// gave 1.09-1.12 times the plain mutants' spread (worse than whole-body
-// candidates alone, 1.23-1.29: a region is a third of the body), 1.8
-// 1.45-1.82, 1.9 1.51-1.91 and 2.0 1.56-2.00, the shown four at 0.19-0.25,
-// 0.28-0.31, 0.30-0.32 and 0.32-0.34 of unrelated dancers (the band is
-// 0.15-0.35): 1.9 is the least that gives 1.5 times on every song.
-constexpr double kRegionPowerFactor = 1.9;
+// and at accenting one region (torso and head, the arms, the legs): its
+// weights a little everywhere (kRegionWholeBodyShare of the power, weights
+// only), then the region at kRegionPowerFactor times the power (at most 1).
+// Two variants accenting different regions differ in each region by about
+// what its accent changed, which whole-body mutants of the same distance to
+// the parent never do (the dance is not linear in the weights), so the four
+// that differ most are found among them; the little change everywhere keeps
+// every joint of a variant its own over a whole song (the five must still
+// dance differently: issue 11's variety). README.md ("Variants worth looking
+// at") has the figures of the factors tried.
+constexpr double kRegionPowerFactor = 1.7;
+constexpr double kRegionWholeBodyShare = 0.5;
 std::vector<neat::Population::Candidate> candidates_of(double power,
                                                        std::span<const std::size_t> outputs,
                                                        std::size_t count, bool regions);

@@ -278,9 +278,8 @@ const Generation& Population::mutate(std::size_t pick) {
 
 const Generation& Population::mutate(std::size_t pick, double power) {
   const std::array<const MutationScope*, kPopulationSize - 1> whole{};
-  std::array<double, kPopulationSize - 1> powers{};
-  powers.fill(power);
-  return mutate_scoped(pick, power, whole, powers, nullptr, {});
+  const std::vector<Candidate> candidates(kPopulationSize - 1, {{}, power});
+  return mutate_scoped(pick, power, candidates, whole, nullptr, {});
 }
 
 const Generation& Population::mutate(std::size_t pick, double power,
@@ -290,9 +289,9 @@ const Generation& Population::mutate(std::size_t pick, double power,
   const auto scope = scope_of(pick, outputs);
   std::array<const MutationScope*, kPopulationSize - 1> scopes{};
   scopes.fill(scope ? &*scope : nullptr);
-  std::array<double, kPopulationSize - 1> powers{};
-  powers.fill(power);
-  return mutate_scoped(pick, power, scopes, powers, nullptr,
+  const std::vector<Candidate> candidates(
+      kPopulationSize - 1, {std::vector<std::size_t>(outputs.begin(), outputs.end()), power});
+  return mutate_scoped(pick, power, candidates, scopes, nullptr,
                        scope ? ascending(outputs) : Outputs{});
 }
 
@@ -309,20 +308,17 @@ const Generation& Population::mutate_choosing(std::size_t pick, double power,
     if (!candidate.outputs.empty() && !distinct.contains(candidate.outputs))
       distinct.emplace(candidate.outputs, scope_of(pick, candidate.outputs));
   std::vector<const MutationScope*> scopes;
-  std::vector<double> powers;
   scopes.reserve(candidates.size());
-  powers.reserve(candidates.size());
   for (const Candidate& candidate : candidates) {
     const auto found = distinct.find(candidate.outputs);
     scopes.push_back(found == distinct.end() || !found->second ? nullptr : &*found->second);
-    powers.push_back(candidate.power);
   }
   // The generation records what its candidates changed when they all changed
   // the same parts (a click's parts); candidates of different parts record none.
   const bool same = std::all_of(candidates.begin(), candidates.end(), [&](const Candidate& c) {
     return c.outputs == candidates.front().outputs;
   });
-  return mutate_scoped(pick, power, scopes, powers, &choose,
+  return mutate_scoped(pick, power, candidates, scopes, &choose,
                        same && scopes.front() ? ascending(candidates.front().outputs) : Outputs{});
 }
 
@@ -341,16 +337,23 @@ std::optional<MutationScope> Population::scope_of(std::size_t pick,
 }
 
 const Generation& Population::mutate_scoped(std::size_t pick, double power,
+                                            std::span<const Candidate> candidates,
                                             std::span<const MutationScope* const> scopes,
-                                            std::span<const double> powers,
                                             const VariantChooser* choose,
                                             std::vector<std::size_t> changed_outputs) {
   check_pick(pick);
   const auto valid = [](double p) { return p >= 0.0 && p <= 1.0; };
-  if (!valid(power) || !std::all_of(powers.begin(), powers.end(), valid)) {
+  if (!valid(power) || !std::all_of(candidates.begin(), candidates.end(), [&](const Candidate& c) {
+        return valid(c.power) && valid(c.whole_body_power);
+      })) {
     throw std::invalid_argument("mutation power must be between 0 and 1");
   }
   MutationParameters mutation = parameters_.mutation;
+  // The whole body's weights alone (no structural change), for a candidate
+  // that is first perturbed everywhere.
+  MutationParameters weights_only = mutation;
+  weights_only.add_node_probability = weights_only.add_connection_probability = 0.0;
+  weights_only.toggle_enable_probability = 0.0;
   Generation next = begin_child(Breeding::mutation, pick);
   const Genome& picked = current().dancers[pick].genome;
   next.power = power;
@@ -358,10 +361,17 @@ const Generation& Population::mutate_scoped(std::size_t pick, double power,
   // Drawn in slot order, so that four candidates taken as they come are
   // exactly the mutants a plain mutate() makes.
   std::vector<Genome> drawn;
-  drawn.reserve(scopes.size());
-  for (std::size_t c = 0; c < scopes.size(); ++c) {
-    mutation.power = powers[c];
-    drawn.push_back(mutant_of(picked, history_, random_, mutation, scopes[c]));
+  drawn.reserve(candidates.size());
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    mutation.power = candidates[c].power;
+    if (candidates[c].whole_body_power > 0.0) {
+      // The same nodes and links as the pick's, so the pick's scope holds.
+      weights_only.power = candidates[c].whole_body_power;
+      const Genome perturbed = mutant_of(picked, history_, random_, weights_only);
+      drawn.push_back(mutant_of(perturbed, history_, random_, mutation, scopes[c]));
+    } else {
+      drawn.push_back(mutant_of(picked, history_, random_, mutation, scopes[c]));
+    }
   }
   std::vector<std::size_t> shown(kPopulationSize - 1);
   for (std::size_t k = 0; k < shown.size(); ++k) shown[k] = k;

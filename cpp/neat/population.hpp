@@ -152,9 +152,13 @@ class Population {
 
   // One candidate of mutate_choosing: the outputs it may change (empty: the
   // whole body, else a parts-mutation as above) and the power it is drawn at.
+  // With `whole_body_power` > 0, every weight of the network may first be
+  // perturbed at that power (a weights-only whole-body mutation: the candidate
+  // still makes one mutation's structural changes, in its outputs).
   struct Candidate {
     std::vector<std::size_t> outputs;
     double power = 0.5;
+    double whole_body_power = 0.0;
   };
 
   // mutate() with a choice: draws one mutant of the pick per entry of
@@ -201,12 +205,13 @@ class Population {
   // Scope of a parts-mutation of `outputs` (none: every output, the whole body).
   std::optional<MutationScope> scope_of(std::size_t pick,
                                         std::span<const std::size_t> outputs) const;
-  // Draws one mutant per scope (null: the whole body) at its power (`powers`,
-  // one per scope; the generation records `power`) and keeps the four
-  // `choose` names (null: the first four).
+  // Draws one mutant per candidate, in the scope given for it (null: the whole
+  // body; the generation records `power`), and keeps the four `choose` names
+  // (null: the first four).
   const Generation& mutate_scoped(std::size_t pick, double power,
+                                  std::span<const Candidate> candidates,
                                   std::span<const MutationScope* const> scopes,
-                                  std::span<const double> powers, const VariantChooser* choose,
+                                  const VariantChooser* choose,
                                   std::vector<std::size_t> changed_outputs);
   // A new generation bred from the current one (its dancers still to fill).
   Generation begin_child(Breeding breeding, std::size_t pick);

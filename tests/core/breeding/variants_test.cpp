@@ -120,6 +120,8 @@ TEST(CandidatesOf, AWholeBodyClickTakesTurnsAtTheWholeBodyAndEachRegion) {
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     EXPECT_EQ(candidates[c].outputs, turns[c % 4]) << c;
     EXPECT_DOUBLE_EQ(candidates[c].power, c % 4 == 0 ? 0.5 : 0.5 * kRegionPowerFactor) << c;
+    EXPECT_DOUBLE_EQ(candidates[c].whole_body_power, c % 4 == 0 ? 0.0 : 0.5 * kRegionWholeBodyShare)
+        << c;
   }
   // Never beyond full power.
   EXPECT_DOUBLE_EQ(candidates_of(0.8, {}, 4, true)[1].power, 1.0);
@@ -130,33 +132,81 @@ TEST(CandidatesOf, ChosenPartsOrNoRegionsAreAllAlike) {
   for (const auto& c : candidates_of(0.3, arms, 6, true)) {
     EXPECT_EQ(c.outputs, arms);
     EXPECT_DOUBLE_EQ(c.power, 0.3);
+    EXPECT_EQ(c.whole_body_power, 0.0);
   }
   for (const auto& c : candidates_of(0.3, {}, 6, false)) {
     EXPECT_TRUE(c.outputs.empty());
     EXPECT_DOUBLE_EQ(c.power, 0.3);
+    EXPECT_EQ(c.whole_body_power, 0.0);
   }
   EXPECT_TRUE(regions_of(motion::motion_with_defaults(motion::MotionModel::musical)));
   EXPECT_FALSE(regions_of(kPaper));
 }
 
-TEST(CandidatesOf, ARegionCandidateChangesItsRegionAloneAndTheWholeBodyOneMore) {
+TEST(MutateChoosing, AnAccentChangesWeightsEverywhereAndStructureOnlyInItsOutputs) {
+  const auto legs = motion::part_channels(motion::humanoid_34(), "legs");
+  // Many picks and draws, so that structural mutations happen: each variant
+  // keeps every link of the pick into a node outside the legs' scope (the
+  // same link, enabled or not as it was), adds links and nodes only into the
+  // scope, and has its weights changed outside it too.
+  auto file = midi_population(6);
+  const neat::Genome parent = file.population.current().dancers[0].genome;
+  const neat::MutationScope scope = neat::scope_of_outputs(parent, legs);
+  // A node the mutation added is in scope (it feeds only a node in scope).
+  const auto in_scope = [&](neat::NodeId node) {
+    return scope.allows(node) || std::none_of(parent.nodes.begin(), parent.nodes.end(),
+                                              [&](const auto& n) { return n.id == node; });
+  };
+  std::size_t weights_outside_changed = 0, structure_changed = 0;
+  for (int round = 0; round < 6; ++round) {
+    file.population.go_to(0);
+    const std::vector<neat::Population::Candidate> accents(4, {legs, 0.9, 0.45});
+    const auto& generation =
+        file.population.mutate_choosing(0, 0.5, accents, [](const neat::Genome&, auto) {
+          return std::vector<std::size_t>{0, 1, 2, 3};
+        });
+    for (std::size_t slot = 1; slot < neat::kPopulationSize; ++slot) {
+      const neat::Genome& variant = generation.dancers[slot].genome;
+      structure_changed += variant.connections.size() != parent.connections.size();
+      for (const auto& link : variant.connections) {
+        const auto was =
+            std::find_if(parent.connections.begin(), parent.connections.end(),
+                         [&](const auto& c) { return c.innovation == link.innovation; });
+        if (was == parent.connections.end()) {
+          EXPECT_TRUE(in_scope(link.target)) << "a new link into " << link.target;
+          continue;
+        }
+        if (!in_scope(link.target)) {
+          EXPECT_EQ(link.enabled, was->enabled);
+          weights_outside_changed += link.weight != was->weight;
+        }
+      }
+      EXPECT_GE(variant.connections.size(), parent.connections.size());
+    }
+  }
+  EXPECT_GT(weights_outside_changed, 0u);
+  EXPECT_GT(structure_changed, 0u);
+}
+
+TEST(MutateChoosing, ARegionCandidateWithoutAnAccentChangesItsRegionAlone) {
   // (Danced by the paper model, which needs no rhythm: which channels a
   // mutation changes is the network's, whatever the model.)
   const InputMatrix song = made_up_song();
   auto file = midi_population(4);
-  // Shown in the slots around the pick (2): candidates 1, 2, 3 (torso and
-  // head, arms, legs) and 4 (the whole body again).
-  const auto& generation = file.population.mutate_choosing(
-      2, 0.5, candidates_of(0.5, {}, 8, true), [](const neat::Genome&, auto) {
-        return std::vector<std::size_t>{1, 2, 3, 4};
-      });
-  EXPECT_TRUE(generation.outputs.empty());  // candidates of different parts record none
-  ASSERT_TRUE(generation.power);
-  EXPECT_DOUBLE_EQ(*generation.power, 0.5);  // the click's
   const motion::ChannelMap& map = motion::humanoid_34();
   const std::vector<std::size_t> regions[] = {motion::part_channels(map, "torso,head"),
                                               motion::part_channels(map, "arms"),
                                               motion::part_channels(map, "legs")};
+  std::vector<neat::Population::Candidate> candidates;
+  for (const auto& region : regions) candidates.push_back({region, 0.9, 0.0});
+  candidates.push_back({{}, 0.5, 0.0});
+  const auto& generation =
+      file.population.mutate_choosing(2, 0.5, candidates, [](const neat::Genome&, auto) {
+        return std::vector<std::size_t>{0, 1, 2, 3};
+      });
+  EXPECT_TRUE(generation.outputs.empty());  // candidates of different parts record none
+  ASSERT_TRUE(generation.power);
+  EXPECT_DOUBLE_EQ(*generation.power, 0.5);  // the click's
   dance::Choreographer choreographer(map);
   const auto parent =
       choreographer.perform(generation.dancers[2].genome, song, Rhythm{}, kPaper, 30);
