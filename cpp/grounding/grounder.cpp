@@ -16,6 +16,8 @@ namespace {
 
 namespace rotation = motion::rotation;
 const char* const kMemory = "<memory>";
+// Rounds of lifting a rig's swinging feet (LegPlanter::lift_swinging).
+constexpr int kSwingLiftRounds = 2;
 
 GroundingParameters checked(const GroundingParameters& parameters,
                             const std::filesystem::path& source) {
@@ -71,6 +73,14 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   };
   follow();
   if (parameters_.plant_feet) {
+    // A rig's swinging feet lifted out of the floor by its own soles (the
+    // planting lifted them by the dancer's), so that they do not send the
+    // hips up: twice, as a lift changes where the rig's feet are.
+    for (int round = 0; round < kSwingLiftRounds; ++round) {
+      if (!planter_.lift_swinging(body_, fps, parameters_, contacts, planted)) break;
+      contacts = planter_.planted_contacts(body_, planted, parameters_);
+      follow();
+    }
     // Where the hips could not follow the lowest point down, a foot reaches
     // down to the floor (planted.degrees, which `degrees` views, changes in
     // place); the height is then found again on that dance, which can leave

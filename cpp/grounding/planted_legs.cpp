@@ -223,13 +223,14 @@ LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> 
   // first pass holds its feet by the ankle alone (no sole rounds): only
   // where its feet stand is read, and that costs a tenth less
   // (GROUNDING.md, "The first pass by the ankle").
-  planted.degrees =
-      plant_once(degrees, danced, planted.posed_contacts, eye.floor(), soles, fps, p, 0);
+  planted.degrees = plant_once(degrees, danced, planted.posed_contacts, eye.floor(), soles, fps, p,
+                               0, planted.held);
   planted.legs = danced;
   planted.posed.assign(degrees.begin(), degrees.end());
   planted.posed_on = &eye;
   const Contacts first = planted_contacts(eye, planted, p);
-  planted.degrees = plant_once(degrees, danced, first, eye.floor(), soles, fps, p, kSoleHoldRounds);
+  planted.degrees =
+      plant_once(degrees, danced, first, eye.floor(), soles, fps, p, kSoleHoldRounds, planted.held);
   return planted;
 }
 
@@ -369,13 +370,8 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height, do
   const std::size_t frames = height.size();
   // On the grounded body's own points when its bones are the planter's (its
   // contacts and legs are at hand), else on the planter's bone ends.
-  const bool own = body_.same_bones(seen) && planted.legs.size() == frames;
+  const bool own = legs_at_hand(seen, p, planted);
   const Soles soles = soles_of(own ? seen : body_);
-  if (!own) {
-    planted.legs.resize(frames);
-    contacts(body_, planted.degrees, planted, p, false,
-             [&](std::size_t f, const Body::Pose& pose) { planted.legs[f] = leg_frame(pose); });
-  }
   const std::vector<LegFrame>& now = planted.legs;
   // How far each foot's lowest point, and the body's, hang above the floor,
   // on the grounded body (a rig's own soles; the legs are the dancer's, so a
@@ -466,6 +462,73 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height, do
     }
     f = last + 1;
   }
+}
+
+bool LegPlanter::legs_at_hand(const Body& seen, const GroundingParameters& p,
+                              Planted& planted) const {
+  const std::size_t frames = planted.degrees.size() / motion::kChannelCount;
+  if (body_.same_bones(seen) && planted.legs.size() == frames) return true;
+  planted.legs.resize(frames);
+  contacts(body_, planted.degrees, planted, p, false,
+           [&](std::size_t f, const Body::Pose& pose) { planted.legs[f] = leg_frame(pose); });
+  return false;
+}
+
+bool LegPlanter::lift_swinging(const Body& seen, double fps, const GroundingParameters& p,
+                               const Contacts& seen_contacts, Planted& planted) const {
+  const std::size_t frames = seen_contacts.frames;
+  if (frames == 0 || planted.held[0].size() != frames) return false;
+  const bool own = legs_at_hand(seen, p, planted);
+  const std::vector<LegFrame>& now = planted.legs;
+  const Soles soles = soles_of(own ? seen : body_);
+  const auto swinging = [&](std::size_t side, std::size_t f) {
+    return planted.held[side][f] < 0.5;
+  };
+  // The hips' height as the rest of the body asks for it: the lowest point
+  // of the parts other than a swinging foot (where both feet swing, the
+  // whole body's), at no more than the vertical acceleration.
+  std::vector<double> wanted(frames), height(frames);
+  for (std::size_t f = 0; f < frames; ++f) {
+    double low = seen_contacts.part_lowest[2][f];
+    for (std::size_t side = 0; side < 2; ++side)
+      if (!swinging(side, f)) low = std::min(low, seen_contacts.part_lowest[side][f]);
+    if (!std::isfinite(low)) low = seen_contacts.lowest[f];
+    wanted[f] = seen.floor() - low;
+  }
+  bounded_bend_above(wanted, p.max_vertical_acceleration / (fps * fps), height);
+  bool lifted_any = false;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const Leg& leg = legs_[side];
+    for (std::size_t f = 0; f < frames; ++f) {
+      if (!swinging(side, f)) continue;
+      // As plant_once clears a swinging foot: the floor, and the swing
+      // clearance while the other foot carries the weight.
+      const double other = std::clamp(2.0 * planted.held[1 - side][f], 0.0, 1.0);
+      const double clear = seen.floor() + p.swing_clearance * other;
+      const double miss = clear - (seen_contacts.part_lowest[side][f] + height[f]);
+      if (!(miss > 1e-4)) continue;
+      const LegFrame& frame = now[f];
+      double* row = planted.degrees.data() + f * motion::kChannelCount;
+      const double sole = frame.ankle[side][2] + soles.lowest(side, frame.foot[side]);
+      const Vec3 pointing = rotation::rotate(frame.foot[side], leg.foot_direction);
+      Vec3 at = frame.ankle[side];
+      at[2] += miss;
+      LegPose pose;
+      bool solved = false;
+      for (int round = 0; round < 2; ++round) {
+        if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side], at, pointing, pose))
+          break;
+        solved = true;
+        const double raised = pose.ankle[2] + soles.lowest(side, pose.foot) - sole;
+        if (std::abs(miss - raised) < 1e-3) break;
+        at[2] += miss - raised;
+      }
+      if (!solved) continue;
+      for (const auto& [c, angle] : pose.angles) row[c] = angle;
+      lifted_any = true;
+    }
+  }
+  return lifted_any;
 }
 
 bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion& hips,
@@ -595,9 +658,11 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
                                            const std::vector<LegFrame>& danced,
                                            const Contacts& contacts, double floor,
                                            const Soles& soles, double fps,
-                                           const GroundingParameters& p, int sole_rounds) const {
+                                           const GroundingParameters& p, int sole_rounds,
+                                           std::array<std::vector<double>, 2>& held_out) const {
   std::vector<double> out(degrees.begin(), degrees.end());
   const std::size_t frames = contacts.frames;
+  held_out = {std::vector<double>(frames, 0.0), std::vector<double>(frames, 0.0)};
   if (frames == 0) return out;
   const auto count = [&](double seconds) {
     return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(seconds * fps)));
@@ -799,6 +864,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
       }
     }
   }
+  held_out = std::move(weight);
   return out;
 }
 

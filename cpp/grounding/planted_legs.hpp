@@ -50,6 +50,9 @@ class LegPlanter {
     std::vector<double> posed;
     Contacts posed_contacts;
     const Body* posed_on = nullptr;
+    // How firmly each foot (0 left, 1 right) is held at each frame, 0 to 1,
+    // by the last pass of the planting (a foot held less than half swings).
+    std::array<std::vector<double>, 2> held;
   };
   // degrees: frames x 34 at `fps`; returns the dance with the legs planted,
   // for hips that stay above their spot across the floor (only their height
@@ -86,6 +89,19 @@ class LegPlanter {
                   const GroundingParameters& parameters, const Contacts& seen_contacts,
                   Planted& planted) const;
 
+  // For a body whose bones are not the planter's (a rig a dance is baked
+  // onto): the swinging feet were lifted out of the floor by the dancer's
+  // proportions, and on the rig's own legs one can still go through it, so
+  // that the hips would rise over it. Where the rig's swinging foot would be
+  // below the floor (plus the swing clearance) with the hips at the height
+  // the rest of the body asks for, the dancer's ankle is lifted by what it
+  // misses (GROUNDING.md, "Swinging feet on a rig"). Changes planted.degrees;
+  // false (nothing done) for the planter's own bones, whose swinging feet the
+  // planting lifted by their own soles. `seen_contacts` are
+  // planted_contacts(seen, planted, ...).
+  bool lift_swinging(const Body& seen, double fps, const GroundingParameters& parameters,
+                     const Contacts& seen_contacts, Planted& planted) const;
+
  private:
   LegFrame leg_frame(const Body::Pose& pose) const;
 
@@ -115,10 +131,18 @@ class LegPlanter {
 
   // `sole_rounds`: how many times a held ankle is moved to put its sole back
   // (0: held by its ankle, sent up or down by its sole's miss).
+  // `held` gets how firmly each foot is held at each frame.
   std::vector<double> plant_once(std::span<const double> degrees,
                                  const std::vector<LegFrame>& frames, const Contacts& seen,
                                  double floor, const Soles& soles, double fps,
-                                 const GroundingParameters& parameters, int sole_rounds) const;
+                                 const GroundingParameters& parameters, int sole_rounds,
+                                 std::array<std::vector<double>, 2>& held) const;
+
+  // The legs of planted.degrees in planted.legs: kept by planted_contacts on
+  // the grounded body's own points when its bones are the planter's (true),
+  // else posed here on the planter's own bones (false).
+  bool legs_at_hand(const Body& seen, const GroundingParameters& parameters,
+                    Planted& planted) const;
 
   struct Leg;
   // A leg's five angles (channel, degrees: thigh pitch, heading, roll, knee,

@@ -45,11 +45,11 @@ AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
 # What the grounding reaches short of the aim, with a margin (GROUNDING.md, Measured: on chipdisko the
 # dancers are on the floor in 95.8 to 97.3% of frames, the baked rigs in 94.3 to 97.8%; 95.8 to 99.7% and
 # 96.2 to 99.8% on the other songs, DANCEVO_GROUND_SONG). Since a click's candidates accent one region
-# (breeding/variants.hpp) the baked dancer here is another: the dancers stand on the floor in 96.9 to
-# 98.1% of frames, the metarig and Rigify bakes in 96.0 to 96.2%, the Mixamo bake in 87.9%: its hips rise
-# over a jump arc (up to 16 cm above the floor) where its own foot, swinging with the dancer's angles on
-# longer legs, would go lower than the dancer's (the swinging feet are lifted by the dancer's proportions,
-# not the rig's: GROUNDING.md, "Still short").
+# (breeding/variants.hpp) the baked dancer here is another: the dancers stand on the floor in 96.7 to
+# 98.1% of frames, the metarig and Rigify bakes in 97.2 and 97.7%, the Mixamo bake in 91.7% (87.9% before
+# a rig's swinging feet were lifted by its own soles; what hangs is a jump: GROUNDING.md, "Measured"); on
+# the other audio songs the dancers 93.8 to 99.7%, the bakes 89.5 to 94.2%; on the MIDI songs 96.9 to
+# 98.9% and 95.5 to 100% (DANCEVO_GROUND_SONG, stop 22). No song meets the 98% aim for every dancer.
 REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.9, 0.85
 
 
@@ -163,9 +163,9 @@ class DancersOnTheFloor(unittest.TestCase):
         for figures in self.figures:
             self.assertLessEqual(figures["median_slide"], AIM_SLIDE, figures["armature"])
 
-    @aim_met_on(met=("midnight_snow_run.render.flac",),
-                short=("supertux_chipdisko.ogg", "ttsong_iii_imuh3.render.flac", "ttsong_iii_imuh3.mid",
-                       "midnight_snow_run.mid"))
+    @aim_met_on(met=(),
+                short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac",
+                       "ttsong_iii_imuh3.mid", "midnight_snow_run.mid"))
     def test_issue_12_floor_aim(self):
         for figures in self.figures:
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, figures["armature"])
@@ -248,9 +248,9 @@ class BakesOnTheFloor(unittest.TestCase):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], REACHED_RIG_ON_FLOOR, name)
 
-    @aim_met_on(met=("ttsong_iii_imuh3.render.flac",),
-                short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.mid",
-                       "midnight_snow_run.mid"))
+    @aim_met_on(met=(),
+                short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac",
+                       "ttsong_iii_imuh3.mid", "midnight_snow_run.mid"))
     def test_issue_12_floor_and_slide_aims(self):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, name)

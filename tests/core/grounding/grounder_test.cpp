@@ -184,6 +184,37 @@ TEST(Grounding, ACentimetreYUpRiggedRigGroundsLikeTheMetreOne) {
   EXPECT_GT(moved, 0.05);  // not a still dance that trivially agrees
 }
 
+TEST(Grounding, ARigWithALongerLegLiftsItsSwingingFootInsteadOfRisingOverIt) {
+  // The dancer's bones with the right shin 20 cm longer, grounded on its bone
+  // ends on the left foot's floor: the right leg swings forward and back with
+  // the knee a little bent, which clears the floor on the dancer's
+  // proportions but would go into it on this rig's; the left leg stands
+  // straight.
+  RestSkeleton longer = dancer_skeleton(body());
+  for (RestBone& bone : longer.bones) {
+    if (bone.name == "shin.R") bone.tail[2] -= 0.20;
+    if (bone.name == "foot.R") bone.head[2] -= 0.20, bone.tail[2] -= 0.20;
+  }
+  const Grounder grounder(body(), dancer_map(), longer, {}, 0.0,
+                          "longer");  // the left foot's floor
+  const auto degrees = dance(120, [](std::size_t f, const SetChannel& set) {
+    const double thigh = -10.0 + 40.0 * swing(f, 60.0);
+    set("thigh.R.pitch", thigh);
+    set("shin.R.pitch", 45.0);
+    set("foot.R.pitch", 45.0 - thigh);  // the sole level
+  });
+  const RootPath path = grounder.ground(degrees, kFps);
+  double low = INFINITY, high = -INFINITY;
+  for (std::size_t f = 0; f < path.frames; ++f) {
+    low = std::min(low, path.translation[3 * f + 2]);
+    high = std::max(high, path.translation[3 * f + 2]);
+  }
+  EXPECT_LT(high - low, 0.01) << "the hips rose over the swinging foot";
+  const FloorFigures figures = figures_of(grounder, degrees, path, kFps, 0.03);
+  EXPECT_EQ(figures.on_floor, 1.0);  // the standing foot never leaves the floor
+  EXPECT_LE(figures.deepest, 1e-9);
+}
+
 TEST(Grounding, ThePathTurnsWithTheFacing) {
   // The same rig turned to face +X (every rest and place turned 90 degrees
   // about +Z), given that facing: the root path turns with it.
