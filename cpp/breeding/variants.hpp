@@ -1,9 +1,10 @@
 #pragma once
 // Variants worth looking at (issue 16): a mutate click shows only four
 // variants, so each should show something new. A mutate draws many candidates
-// (of the whole body, and for `musical` dancers also of one region at a time:
-// candidates_of) and shows the four that differ most from each other and from
-// the parent. How, and why, in README.md ("Variants worth looking at").
+// (of the whole body, and for `musical` dancers also accenting one region at a
+// time: candidates_of) and shows the four that differ most from each other
+// and from the parent. How, and why, in README.md ("Variants worth looking
+// at").
 //
 // The distance of two dancers is the clip measure (measure/mutation_distance.hpp):
 // each dances the song's clips from the rest pose, and the distance is the mean
