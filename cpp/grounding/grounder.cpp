@@ -18,6 +18,8 @@ namespace rotation = motion::rotation;
 const char* const kMemory = "<memory>";
 // Rounds of lifting a rig's swinging feet (LegPlanter::lift_swinging).
 constexpr int kSwingLiftRounds = 2;
+// Rounds of holding the held feet on the body's own soles (LegPlanter::hold_on_soles).
+constexpr int kRigHoldRounds = 2;
 
 GroundingParameters checked(const GroundingParameters& parameters,
                             const std::filesystem::path& source) {
@@ -57,7 +59,12 @@ Grounder::Grounder(const motion::ChannelMap& body, const motion::BoneMap& map,
 RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   const std::size_t frames = checked_frames(danced, fps);
   LegPlanter::Planted planted;
-  if (parameters_.plant_feet) planted = planter_.plant(body_, danced, fps, parameters_);
+  if (parameters_.plant_feet) {
+    planted = planter_.plant(body_, danced, fps, parameters_);
+    // Held feet held on the body's own soles (a rig's were held on the dancer's).
+    for (int round = 0; round < kRigHoldRounds; ++round)
+      if (!planter_.hold_on_soles(body_, parameters_, planted)) break;
+  }
   std::span<const double> degrees =
       parameters_.plant_feet ? std::span<const double>(planted.degrees) : danced;
   Contacts contacts = parameters_.plant_feet

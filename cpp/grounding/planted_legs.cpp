@@ -531,6 +531,53 @@ bool LegPlanter::lift_swinging(const Body& seen, double fps, const GroundingPara
   return lifted_any;
 }
 
+bool LegPlanter::hold_on_soles(const Body& seen, const GroundingParameters& p,
+                               Planted& planted) const {
+  const std::size_t frames = planted.degrees.size() / motion::kChannelCount;
+  if (frames == 0 || planted.held[0].size() != frames) return false;
+  // The legs as the dance now has them: posed with the contacts on the
+  // grounded body when its bones are the planter's, else on the planter's.
+  const bool own = body_.same_bones(seen);
+  if (own) planted.legs.resize(frames);
+  const Contacts rig = contacts(seen, planted.degrees, planted, p, true,
+                                own ? PoseVisitor([&](std::size_t f, const Body::Pose& pose) {
+                                  planted.legs[f] = leg_frame(pose);
+                                })
+                                    : PoseVisitor{});
+  if (!own) legs_at_hand(seen, p, planted);
+  const std::vector<LegFrame>& now = planted.legs;
+  const Soles soles = soles_of(own ? seen : body_);
+  bool moved_any = false;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const Leg& leg = legs_[side];
+    const std::vector<double>& shift = rig.shift[side];
+    double dx = 0.0, dy = 0.0;  // the rig's patch's move since the run began
+    for (std::size_t f = 0; f < frames; ++f) {
+      if (planted.held[side][f] < 0.5) {
+        dx = dy = 0.0;
+        continue;
+      }
+      if (f > 0 && planted.held[side][f - 1] >= 0.5) dx += shift[2 * f], dy += shift[2 * f + 1];
+      if (std::hypot(dx, dy) < 1e-4) continue;
+      const LegFrame& frame = now[f];
+      double* row = planted.degrees.data() + f * motion::kChannelCount;
+      const Vec3& ankle = frame.ankle[side];
+      const Vec3 pointing = rotation::rotate(frame.foot[side], leg.foot_direction);
+      LegPose pose;
+      if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side],
+                 {ankle[0] - dx, ankle[1] - dy, ankle[2]}, pointing, pose))
+        continue;
+      // Kept only where the sole stays at its height (within a millimetre):
+      // near the leg's reach or its limits the move would lift or sink it.
+      const double sole = ankle[2] + soles.lowest(side, frame.foot[side]);
+      if (std::abs(pose.ankle[2] + soles.lowest(side, pose.foot) - sole) >= 1e-3) continue;
+      for (const auto& [c, angle] : pose.angles) row[c] = angle;
+      moved_any = true;
+    }
+  }
+  return moved_any;
+}
+
 bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion& hips,
                        const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
                        LegPose& out) const {

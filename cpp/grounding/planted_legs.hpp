@@ -102,6 +102,16 @@ class LegPlanter {
   bool lift_swinging(const Body& seen, double fps, const GroundingParameters& parameters,
                      const Contacts& seen_contacts, Planted& planted) const;
 
+  // Held feet held on the grounded body's own soles: a rig's were held on
+  // the dancer's bone ends, so on its own legs its soles still move across
+  // the floor (and a dancer's drift a little). Over each run of frames a foot
+  // is held (at least half), its sole patch's move since the run began (read
+  // on `seen`) is taken off the ankle across the floor, where the sole keeps
+  // its height (GROUNDING.md, "Held feet on a rig"). Changes
+  // planted.degrees; false when nothing moved.
+  bool hold_on_soles(const Body& seen, const GroundingParameters& parameters,
+                     Planted& planted) const;
+
  private:
   LegFrame leg_frame(const Body::Pose& pose) const;
 

@@ -215,6 +215,32 @@ TEST(Grounding, ARigWithALongerLegLiftsItsSwingingFootInsteadOfRisingOverIt) {
   EXPECT_LE(figures.deepest, 1e-9);
 }
 
+TEST(Grounding, ARigWithLongerShinsHoldsItsFeetOnItsOwnSoles) {
+  // The crouch above on a rig whose shins are 15 cm longer (feet set lower,
+  // its floor their rest height): the feet are planted on the dancer's bone
+  // ends, and the rig's own feet, turned by the same bending knees on longer
+  // shins, would move across the floor; held on the rig's soles, they stay.
+  RestSkeleton longer = dancer_skeleton(body());
+  for (RestBone& bone : longer.bones) {
+    if (bone.name == "shin.L" || bone.name == "shin.R") bone.tail[2] -= 0.15;
+    if (bone.name == "foot.L" || bone.name == "foot.R") bone.head[2] -= 0.15, bone.tail[2] -= 0.15;
+  }
+  const Grounder grounder(body(), dancer_map(), longer, {}, std::nullopt, "longer shins");
+  const auto degrees = dance(61, [](std::size_t f, const SetChannel& set) {
+    const double bend = swing(f, 120.0);
+    for (const char* side : {"L", "R"}) {
+      set(std::string("thigh.") + side + ".pitch", 40.0 * bend);
+      set(std::string("shin.") + side + ".pitch", 70.0 * bend);
+      set(std::string("foot.") + side + ".pitch", 20.0 * bend);
+    }
+  });
+  const RootPath path = grounder.ground(degrees, kFps);
+  const FloorFigures figures = figures_of(grounder, degrees, path, kFps, 0.03);
+  EXPECT_EQ(figures.on_floor, 1.0);
+  EXPECT_GT(figures.slide_samples, 100u);
+  EXPECT_LT(figures.median_slide, 0.003) << "m/s";
+}
+
 TEST(Grounding, ThePathTurnsWithTheFacing) {
   // The same rig turned to face +X (every rest and place turned 90 degrees
   // about +Z), given that facing: the root path turns with it.
