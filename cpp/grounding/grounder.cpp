@@ -18,8 +18,9 @@ namespace rotation = motion::rotation;
 const char* const kMemory = "<memory>";
 // Rounds of lifting a rig's swinging feet (LegPlanter::lift_swinging).
 constexpr int kSwingLiftRounds = 2;
-// Rounds of holding the held feet on the body's own soles (LegPlanter::hold_on_soles).
-constexpr int kRigHoldRounds = 2;
+// Rounds of holding the held feet on the body's own soles (LegPlanter::hold_on_soles):
+// a second held the bakes a little better but cost a grounded click 0.045 s (GROUNDING.md).
+constexpr int kRigHoldRounds = 1;
 
 GroundingParameters checked(const GroundingParameters& parameters,
                             const std::filesystem::path& source) {

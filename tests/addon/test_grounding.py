@@ -46,11 +46,11 @@ AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
 # dancers are on the floor in 95.8 to 97.3% of frames, the baked rigs in 94.3 to 97.8%; 95.8 to 99.7% and
 # 96.2 to 99.8% on the other songs, DANCEVO_GROUND_SONG). Since a click's candidates accent one region
 # (breeding/variants.hpp) the baked dancer here is another: the dancers stand on the floor in 96.5 to
-# 98.4% of frames, the metarig, Rigify and Mixamo bakes in 97.3, 93.7 and 91.8% (the Mixamo bake was at
+# 98.4% of frames, the metarig, Rigify and Mixamo bakes in 97.8, 93.8 and 91.2% (the Mixamo bake was at
 # 87.9% before a rig's swinging feet were lifted by its own soles; what hangs is a jump: GROUNDING.md,
-# "Measured"); on the other audio songs the dancers 93.7 to 99.7%, the bakes 89.9 to 96.7%; on the MIDI
-# songs 97.3 to 99.0% and 95.3 to 99.8% (DANCEVO_GROUND_SONG, stop 22). No song meets the 98% aim for
-# every dancer.
+# "Measured"); on the other audio songs the dancers 93.4 to 99.7%, the bakes 91.2 to 96.3%; on the MIDI
+# songs 96.9 to 99.0% and 95.2 to 100% (DANCEVO_GROUND_SONG, stop 22). No song meets the 98% aim for
+# every dancer or every bake.
 REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.9, 0.85
 
 
@@ -249,9 +249,9 @@ class BakesOnTheFloor(unittest.TestCase):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], REACHED_RIG_ON_FLOOR, name)
 
-    @aim_met_on(met=("ttsong_iii_imuh3.mid",),
+    @aim_met_on(met=(),
                 short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac",
-                       "midnight_snow_run.mid"))
+                       "ttsong_iii_imuh3.mid", "midnight_snow_run.mid"))
     def test_issue_12_floor_and_slide_aims(self):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, name)
