@@ -104,17 +104,23 @@ TEST(Grounding, AlternatingLegsHandOverWithoutAJump) {
   EXPECT_GT(changed, 5.0);
 }
 
-TEST(Grounding, ACrouchLowersTheHips) {
-  const Grounder grounder = dancer_grounder();
-  const auto degrees = dance(61, [](std::size_t f, const SetChannel& set) {
+// A slow crouch over two seconds: both hips and knees bending to `hip` and
+// `knee` degrees, the ankles to 20, the spine to `spine`.
+std::vector<double> crouch(double hip, double knee, double spine) {
+  return dance(61, [=](std::size_t f, const SetChannel& set) {
     const double bend = swing(f, 120.0);
     for (const char* side : {"L", "R"}) {
-      set(std::string("thigh.") + side + ".pitch", 60.0 * bend);
-      set(std::string("shin.") + side + ".pitch", 100.0 * bend);
+      set(std::string("thigh.") + side + ".pitch", hip * bend);
+      set(std::string("shin.") + side + ".pitch", knee * bend);
       set(std::string("foot.") + side + ".pitch", 20.0 * bend);
     }
-    set("spine.pitch", 25.0 * bend);
+    set("spine.pitch", spine * bend);
   });
+}
+
+TEST(Grounding, ACrouchLowersTheHips) {
+  const Grounder grounder = dancer_grounder();
+  const auto degrees = crouch(60.0, 100.0, 25.0);
   const RootPath path = grounder.ground(degrees, kFps);
   // (Not all the way: with the feet flat the ankle stops at its 20 degrees.)
   EXPECT_LT(path.translation[3 * 60 + 2], path.translation[2] - 0.12);
@@ -216,7 +222,7 @@ TEST(Grounding, ARigWithALongerLegLiftsItsSwingingFootInsteadOfRisingOverIt) {
 }
 
 TEST(Grounding, ARigWithLongerShinsHoldsItsFeetOnItsOwnSoles) {
-  // The crouch above on a rig whose shins are 15 cm longer (feet set lower,
+  // A crouch on a rig whose shins are 15 cm longer (feet set lower,
   // its floor their rest height): the feet are planted on the dancer's bone
   // ends, and the rig's own feet, turned by the same bending knees on longer
   // shins, would move across the floor; held on the rig's soles, they stay.
@@ -226,14 +232,7 @@ TEST(Grounding, ARigWithLongerShinsHoldsItsFeetOnItsOwnSoles) {
     if (bone.name == "foot.L" || bone.name == "foot.R") bone.head[2] -= 0.15, bone.tail[2] -= 0.15;
   }
   const Grounder grounder(body(), dancer_map(), longer, {}, std::nullopt, "longer shins");
-  const auto degrees = dance(61, [](std::size_t f, const SetChannel& set) {
-    const double bend = swing(f, 120.0);
-    for (const char* side : {"L", "R"}) {
-      set(std::string("thigh.") + side + ".pitch", 40.0 * bend);
-      set(std::string("shin.") + side + ".pitch", 70.0 * bend);
-      set(std::string("foot.") + side + ".pitch", 20.0 * bend);
-    }
-  });
+  const auto degrees = crouch(40.0, 70.0, 0.0);
   const RootPath path = grounder.ground(degrees, kFps);
   const FloorFigures figures = figures_of(grounder, degrees, path, kFps, 0.03);
   EXPECT_EQ(figures.on_floor, 1.0);
