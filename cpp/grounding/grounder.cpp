@@ -16,11 +16,11 @@ namespace {
 
 namespace rotation = motion::rotation;
 const char* const kMemory = "<memory>";
-// Rounds of lifting a rig's swinging feet (LegPlanter::lift_swinging).
+// Rounds of lifting the swinging feet by the body's own soles (LegPlanter::lift_swinging).
 constexpr int kSwingLiftRounds = 2;
 // Rounds of holding the held feet on the body's own soles (LegPlanter::hold_on_soles):
 // a second held the bakes a little better but cost a grounded click 0.045 s (GROUNDING.md).
-constexpr int kRigHoldRounds = 1;
+constexpr int kSoleHoldPasses = 1;
 
 GroundingParameters checked(const GroundingParameters& parameters,
                             const std::filesystem::path& source) {
@@ -63,7 +63,7 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   if (parameters_.plant_feet) {
     planted = planter_.plant(body_, danced, fps, parameters_);
     // Held feet held on the body's own soles (a rig's were held on the dancer's).
-    for (int round = 0; round < kRigHoldRounds; ++round)
+    for (int round = 0; round < kSoleHoldPasses; ++round)
       if (!planter_.hold_on_soles(body_, parameters_, planted)) break;
   }
   std::span<const double> degrees =
@@ -81,9 +81,9 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   };
   follow();
   if (parameters_.plant_feet) {
-    // A rig's swinging feet lifted out of the floor by its own soles (the
-    // planting lifted them by the dancer's), so that they do not send the
-    // hips up: twice, as a lift changes where the rig's feet are.
+    // Swinging feet lifted out of the floor by the body's own soles (a rig's
+    // were lifted by the dancer's), so that they do not send the hips up:
+    // twice, as a lift changes where the feet are.
     for (int round = 0; round < kSwingLiftRounds; ++round) {
       if (!planter_.lift_swinging(body_, fps, parameters_, contacts, planted)) break;
       contacts = planter_.planted_contacts(body_, planted, parameters_);

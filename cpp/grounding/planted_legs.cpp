@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "common/errors.hpp"
@@ -445,23 +446,28 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height, do
       const double norm = length(pointing);
       pointing = norm > 1e-9 ? scaled(pointing, 1.0 / norm) : danced_pointing;
       LegPose pose;
-      bool solved = false;
-      double lowered = 0.0;
-      for (int round = 0; round < 2; ++round) {
-        if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side], at, pointing, pose))
-          break;
-        solved = true;
-        lowered = sole - (pose.ankle[2] + soles.lowest(side, pose.foot));
-        if (std::abs(down - lowered) < 1e-3) break;
-        at[2] -= down - lowered;
-      }
+      const auto moved = move_sole(leg, frame, side, row, at, pointing, sole, -down, soles, pose);
       // Only a reach that lowers the foot and leaves it out of the floor is
       // kept (a solve the limits turn aside could do neither).
-      if (solved && lowered > 0.0 && lowered <= gap(side, k))
+      if (moved && -*moved > 0.0 && -*moved <= gap(side, k))
         for (const auto& [c, angle] : pose.angles) row[c] = angle;
     }
     f = last + 1;
   }
+}
+
+std::optional<double> LegPlanter::move_sole(const Leg& leg, const LegFrame& frame, std::size_t side,
+                                            const double* row, Vec3 at, const Vec3& pointing,
+                                            double sole, double by, const Soles& soles,
+                                            LegPose& pose) const {
+  std::optional<double> moved;
+  for (int round = 0; round < 2; ++round) {
+    if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side], at, pointing, pose)) break;
+    moved = pose.ankle[2] + soles.lowest(side, pose.foot) - sole;
+    if (std::abs(by - *moved) < 1e-3) break;
+    at[2] += by - *moved;
+  }
+  return moved;
 }
 
 bool LegPlanter::legs_at_hand(const Body& seen, const GroundingParameters& p,
@@ -514,16 +520,7 @@ bool LegPlanter::lift_swinging(const Body& seen, double fps, const GroundingPara
       Vec3 at = frame.ankle[side];
       at[2] += miss;
       LegPose pose;
-      bool solved = false;
-      for (int round = 0; round < 2; ++round) {
-        if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side], at, pointing, pose))
-          break;
-        solved = true;
-        const double raised = pose.ankle[2] + soles.lowest(side, pose.foot) - sole;
-        if (std::abs(miss - raised) < 1e-3) break;
-        at[2] += miss - raised;
-      }
-      if (!solved) continue;
+      if (!move_sole(leg, frame, side, row, at, pointing, sole, miss, soles, pose)) continue;
       for (const auto& [c, angle] : pose.angles) row[c] = angle;
       lifted_any = true;
     }

@@ -6,6 +6,7 @@
 // every rig a dance is baked onto get the same corrected dance.
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -89,16 +90,15 @@ class LegPlanter {
                   const GroundingParameters& parameters, const Contacts& seen_contacts,
                   Planted& planted) const;
 
-  // For a body whose bones are not the planter's (a rig a dance is baked
-  // onto): the swinging feet were lifted out of the floor by the dancer's
-  // proportions, and on the rig's own legs one can still go through it, so
-  // that the hips would rise over it. Where the rig's swinging foot would be
-  // below the floor (plus the swing clearance) with the hips at the height
-  // the rest of the body asks for, the dancer's ankle is lifted by what it
-  // misses (GROUNDING.md, "Swinging feet on a rig"). Changes planted.degrees;
-  // false (nothing done) for the planter's own bones, whose swinging feet the
-  // planting lifted by their own soles. `seen_contacts` are
-  // planted_contacts(seen, planted, ...).
+  // Swinging feet lifted by the grounded body's own soles: a rig's were
+  // lifted out of the floor by the dancer's proportions, and on the rig's own
+  // legs one can still go through it, so that the hips would rise over it.
+  // Where a swinging foot would be below the floor (plus the swing clearance)
+  // with the hips at the height the rest of the body asks for, the ankle is
+  // lifted by what it misses (GROUNDING.md, "Swinging feet on a rig"); on the
+  // dancers' own points that is rare (the planting lifted them by those).
+  // Changes planted.degrees; false when nothing was lifted. `seen_contacts`
+  // are planted_contacts(seen, planted, ...).
   bool lift_swinging(const Body& seen, double fps, const GroundingParameters& parameters,
                      const Contacts& seen_contacts, Planted& planted) const;
 
@@ -173,6 +173,15 @@ class LegPlanter {
   bool solve(const Leg& leg, const motion::Quaternion& thigh, const motion::Quaternion& hips,
              const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
              LegPose& out) const;
+
+  // The leg solved with its ankle at `at` (hip, thighs and feet of `frame`,
+  // the danced angles `row`), then the ankle sent further up or down until its
+  // sole, at height `sole` before, has moved `by` (up > 0), to a millimetre in
+  // two solves at most; `pose` is the last solve. How far the sole moved, or
+  // nullopt when the leg could not be solved.
+  std::optional<double> move_sole(const Leg& leg, const LegFrame& frame, std::size_t side,
+                                  const double* row, Vec3 at, const Vec3& pointing, double sole,
+                                  double by, const Soles& soles, LegPose& pose) const;
 
   struct Leg {
     std::size_t thigh = 0, shin = 0, foot = 0;  // carriers of body_ (the map's target bones)
