@@ -34,21 +34,46 @@ constexpr Band kBands[] = {{0.1, 0.02, 0.12}, {0.5, 0.15, 0.35}, {1.0, 0.45, 0.8
 using Case = std::tuple<const char*, motion::MotionModel>;
 class MutationCalibration : public ::testing::TestWithParam<Case> {};
 
-// A new population of the song's kind with the case's motion model, and the
-// song's clips; nullopt when the shared media are absent.
+// A shared song's kind and clips; nullopt when the shared media are absent.
+struct SongClips {
+  InputKind kind;
+  std::vector<Clip> clips;
+};
+std::optional<SongClips> clips_of(const char* name) {
+  const auto song = kMedia / name;
+  if (!std::filesystem::exists(song)) return std::nullopt;
+  const auto heard = song::listen(song);
+  return SongClips{song::is_midi_file(song) ? InputKind::midi : InputKind::audio,
+                   cut_clips(heard.inputs, heard.rhythm)};
+}
+
+formats::PopulationFile population_of(InputKind kind, motion::MotionModel model,
+                                      std::uint64_t seed) {
+  return breeding::new_population(
+      {.seed = seed, .kind = kind, .motion = motion::motion_with_defaults(model)});
+}
+
+// The measure of the four a click shows (breeding/variants.hpp) on `clips`.
+MutationMeasureOptions shown_options(const std::vector<Clip>& clips, const motion::Motion& motion) {
+  MutationMeasureOptions shown;
+  shown.breed = [&clips, motion](neat::Population& p, std::size_t pick,
+                                 double power) -> const neat::Generation& {
+    return breeding::mutate_worth_looking(p, pick, power, {}, clips, motion);
+  };
+  return shown;
+}
+
+// A new population (seed 16) of the song's kind with the case's motion model,
+// and the song's clips; nullopt when the shared media are absent.
 struct Setting {
   formats::PopulationFile file;
   std::vector<Clip> clips;
 };
 std::optional<Setting> setting_of(const Case& test) {
   const auto [name, model] = test;
-  const auto song = kMedia / name;
-  if (!std::filesystem::exists(song)) return std::nullopt;
-  const InputKind kind = song::is_midi_file(song) ? InputKind::midi : InputKind::audio;
-  const auto heard = song::listen(song);
-  return Setting{breeding::new_population(
-                     {.seed = 16, .kind = kind, .motion = motion::motion_with_defaults(model)}),
-                 cut_clips(heard.inputs, heard.rhythm)};
+  auto song = clips_of(name);
+  if (!song) return std::nullopt;
+  return Setting{population_of(song->kind, model, 16), std::move(song->clips)};
 }
 
 TEST_P(MutationCalibration, VariantsStayWithinTheBandsOfEachPower) {
@@ -70,11 +95,7 @@ TEST_P(MutationCalibration, ShownVariantsStayWithinTheBandsAndDifferMoreFromEach
   const auto setting = setting_of(GetParam());
   if (!setting) GTEST_SKIP() << "no shared media at " << kMedia;
   const auto& [file, clips] = *setting;
-  MutationMeasureOptions shown;
-  shown.breed = [&](neat::Population& p, std::size_t pick,
-                    double power) -> const neat::Generation& {
-    return breeding::mutate_worth_looking(p, pick, power, {}, clips, file.motion);
-  };
+  const MutationMeasureOptions shown = shown_options(clips, file.motion);
   for (const Band& band : kBands) {
     const auto plain = measure_mutation(file.population, clips, file.motion, band.power);
     const auto m = measure_mutation(file.population, clips, file.motion, band.power, shown);
@@ -95,23 +116,14 @@ TEST_P(MutationCalibration, ShownVariantsStayWithinTheBandsAndDifferMoreFromEach
 class ShownSpread : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShownSpread, HalfAgainAsMuchAsPlainMutantsAtTheDefaultPower) {
-  const char* const name = GetParam();
-  const motion::MotionModel model = motion::MotionModel::musical;
-  const auto song = kMedia / name;
-  if (!std::filesystem::exists(song)) GTEST_SKIP() << "no shared media at " << kMedia;
-  const InputKind kind = song::is_midi_file(song) ? InputKind::midi : InputKind::audio;
-  const auto heard = song::listen(song);
-  const auto clips = cut_clips(heard.inputs, heard.rhythm);
+  const auto song = clips_of(GetParam());
+  if (!song) GTEST_SKIP() << "no shared media at " << kMedia;
+  const auto& clips = song->clips;
   std::vector<double> gains;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const auto file = breeding::new_population(
-        {.seed = seed, .kind = kind, .motion = motion::motion_with_defaults(model)});
-    MutationMeasureOptions plain, shown;
+    const auto file = population_of(song->kind, motion::MotionModel::musical, seed);
+    MutationMeasureOptions plain, shown = shown_options(clips, file.motion);
     plain.rounds = shown.rounds = 1;
-    shown.breed = [&](neat::Population& p, std::size_t pick,
-                      double power) -> const neat::Generation& {
-      return breeding::mutate_worth_looking(p, pick, power, {}, clips, file.motion);
-    };
     const auto a = measure_mutation(file.population, clips, file.motion, 0.5, plain);
     const auto b = measure_mutation(file.population, clips, file.motion, 0.5, shown);
     gains.push_back(b.sibling_difference / a.sibling_difference);
