@@ -10,10 +10,14 @@ namespace dancevo::grounding {
 namespace {
 
 // One pass of the look-ahead follower (GROUNDING.md, "Up and down"): z tracks
-// g frame by frame, its velocity changing by at most `a` per frame, and never
-// takes a step after which it could not stay above g by accelerating upward
-// at `a` from then on. So z >= g and every second difference is in [-a, a].
-std::vector<double> follow_above(const std::vector<double>& g, double a) {
+// g frame by frame, its velocity changing by at most bend.down downward and
+// bend.up upward per frame, and never takes a step after which it could not
+// stay above g by accelerating upward at bend.up from then on. So z >= g and
+// every second difference is in [-bend.down, bend.up]. (Reversed in time a
+// sequence keeps its second differences, so the backward pass takes the same
+// bounds.)
+std::vector<double> follow_above(const std::vector<double>& g, Bend bend) {
+  const double a = bend.up;
   const std::size_t n = g.size();
   std::vector<double> z(n);
   if (n == 0) return z;
@@ -43,7 +47,7 @@ std::vector<double> follow_above(const std::vector<double>& g, double a) {
   velocity += std::max(0.0, least_change(0, z[0], velocity, -INFINITY));
   for (std::size_t f = 0; f + 1 < n; ++f) {
     const double wanted = g[f + 1] - z[f] - velocity;  // lands on g next frame
-    const double u = least_change(f, z[f], velocity, std::clamp(wanted, -a, a));
+    const double u = least_change(f, z[f], velocity, std::clamp(wanted, -bend.down, a));
     if (u == wanted) {
       z[f + 1] = g[f + 1];  // exactly, so that a path along g does not drift by rounding
     } else {
@@ -90,26 +94,28 @@ std::vector<double> concave_cover(const std::vector<double>& y, double a) {
 
 }  // namespace
 
-void bounded_bend_above(std::span<const double> g, double a, std::span<double> out) {
+void bounded_bend_above(std::span<const double> g, Bend bend, std::span<double> out) {
   if (out.size() != g.size()) throw std::invalid_argument("bounded_bend_above: sizes differ");
-  if (!(a >= 0.0)) throw std::invalid_argument("bounded_bend_above: a must be >= 0");
+  if (!(bend.down >= 0.0 && bend.up >= 0.0))
+    throw std::invalid_argument("bounded_bend_above: the bend's bounds must be >= 0");
   if (g.empty()) return;
-  const std::vector<double> ahead = follow_above({g.begin(), g.end()}, a);
-  std::vector<double> behind = follow_above({g.rbegin(), g.rend()}, a);
+  const std::vector<double> ahead = follow_above({g.begin(), g.end()}, bend);
+  std::vector<double> behind = follow_above({g.rbegin(), g.rend()}, bend);
   std::reverse(behind.begin(), behind.end());
   // Both follow g, one looking ahead, one looking back; their higher one is
-  // still above g with second differences >= -a (a maximum never bends down
-  // more than its parts), and the cover bounds them by a from above too.
+  // still above g with second differences >= -bend.down (a maximum never
+  // bends down more than its parts), and the cover bounds them by bend.up from
+  // above too.
   std::vector<double> higher(g.size());
   for (std::size_t f = 0; f < g.size(); ++f) higher[f] = std::max(ahead[f], behind[f]);
-  const std::vector<double> z = concave_cover(higher, a);
+  const std::vector<double> z = concave_cover(higher, bend.up);
   std::copy(z.begin(), z.end(), out.begin());
 }
 
-void bounded_bend_below(std::span<const double> g, double a, std::span<double> out) {
+void bounded_bend_below(std::span<const double> g, Bend bend, std::span<double> out) {
   std::vector<double> negated(g.size());
   for (std::size_t f = 0; f < g.size(); ++f) negated[f] = -g[f];
-  bounded_bend_above(negated, a, out);
+  bounded_bend_above(negated, Bend{bend.up, bend.down}, out);
   for (double& z : out) z = -z;
 }
 

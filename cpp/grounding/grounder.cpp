@@ -73,11 +73,11 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
                           : find_contacts(body_, degrees, parameters_, true);
 
   // Up and down: the lowest point on the floor, the velocity never jumping.
-  const double a = parameters_.max_vertical_acceleration / (fps * fps);
+  const Bend bend = vertical_bend(parameters_, fps);
   std::vector<double> wanted_height(frames), height(frames);
   const auto follow = [&] {
     for (std::size_t f = 0; f < frames; ++f) wanted_height[f] = body_.floor() - contacts.lowest[f];
-    bounded_bend_above(wanted_height, a, height);
+    bounded_bend_above(wanted_height, bend, height);
   };
   follow();
   if (parameters_.plant_feet) {

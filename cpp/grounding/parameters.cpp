@@ -5,11 +5,16 @@
 
 namespace dancevo::grounding {
 
+Bend vertical_bend(const GroundingParameters& p, double fps) {
+  return {p.max_fall_acceleration / (fps * fps), p.max_push_acceleration / (fps * fps)};
+}
+
 std::optional<std::string> find_grounding_problem(const GroundingParameters& p) {
   const std::pair<const char*, double> positive[] = {
       {"contact_band", p.contact_band},
       {"patch_height", p.patch_height},
-      {"max_vertical_acceleration", p.max_vertical_acceleration},
+      {"max_fall_acceleration", p.max_fall_acceleration},
+      {"max_push_acceleration", p.max_push_acceleration},
       {"max_horizontal_acceleration", p.max_horizontal_acceleration},
       {"pull_seconds", p.pull_seconds},
   };

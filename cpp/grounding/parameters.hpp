@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "grounding/envelope.hpp"
+
 namespace dancevo::grounding {
 
 struct GroundingParameters {
@@ -20,10 +22,14 @@ struct GroundingParameters {
   double takeover_margin = 0.005;
   // The weight moves from one foot to the other over this long.
   double handover_seconds = 0.1;
-  // The root's acceleration never exceeds these (m/s^2); at 30 fps its
-  // velocity then changes by at most 0.3 (up and down) and 0.28 + 0.017
-  // (across the floor) m/s from one frame to the next, 0.45 m/s in all.
-  double max_vertical_acceleration = 9.0;
+  // The root's acceleration never exceeds these (m/s^2): downward, about
+  // gravity (hips that drop faster would look pulled down); upward, as hard as
+  // legs catch a fall or push off (hips caught more gently hang in the air
+  // over a quick dip of the body). At 30 fps its velocity then changes by at
+  // most 0.3 down, 0.45 up and 0.28 + 0.017 across the floor m/s from one
+  // frame to the next, under issue 12's 0.5 in all.
+  double max_fall_acceleration = 13.5;
+  double max_push_acceleration = 9.0;
   double max_horizontal_acceleration = 8.5;
   // Without planted feet, the root follows the supporting foot across the
   // floor, and is pulled home: not within `lane_radius` of the dancer's own
@@ -65,6 +71,9 @@ struct GroundingParameters {
 
   friend bool operator==(const GroundingParameters&, const GroundingParameters&) = default;
 };
+
+// The root's vertical bounds per frame squared at `fps` (bounded_bend_above's).
+Bend vertical_bend(const GroundingParameters& parameters, double fps);
 
 // Why the parameters are unusable ("contact_band must be > 0"), or nullopt.
 std::optional<std::string> find_grounding_problem(const GroundingParameters& parameters);

@@ -501,7 +501,7 @@ bool LegPlanter::lift_swinging(const Body& seen, double fps, const GroundingPara
     if (!std::isfinite(low)) low = seen_contacts.lowest[f];
     wanted[f] = seen.floor() - low;
   }
-  bounded_bend_above(wanted, p.max_vertical_acceleration / (fps * fps), height);
+  bounded_bend_above(wanted, vertical_bend(p, fps), height);
   bool lifted_any = false;
   for (std::size_t side = 0; side < 2; ++side) {
     const Leg& leg = legs_[side];
@@ -560,14 +560,16 @@ bool LegPlanter::hold_on_soles(const Body& seen, const GroundingParameters& p,
       double* row = planted.degrees.data() + f * motion::kChannelCount;
       const Vec3& ankle = frame.ankle[side];
       const Vec3 pointing = rotation::rotate(frame.foot[side], leg.foot_direction);
-      LegPose pose;
-      if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side],
-                 {ankle[0] - dx, ankle[1] - dy, ankle[2]}, pointing, pose))
-        continue;
-      // Kept only where the sole stays at its height (within a millimetre):
-      // near the leg's reach or its limits the move would lift or sink it.
+      // The ankle moved across the floor turns the shin, and the foot with it:
+      // it is sent up or down until the sole is back at its height, and the
+      // move kept only where that comes within a millimetre (near the leg's
+      // reach or its limits it would lift or sink the sole).
       const double sole = ankle[2] + soles.lowest(side, frame.foot[side]);
-      if (std::abs(pose.ankle[2] + soles.lowest(side, pose.foot) - sole) >= 1e-3) continue;
+      LegPose pose;
+      const std::optional<double> moved =
+          move_sole(leg, frame, side, row, {ankle[0] - dx, ankle[1] - dy, ankle[2]}, pointing, sole,
+                    0.0, soles, pose);
+      if (!moved || std::abs(*moved) >= 1e-3) continue;
       for (const auto& [c, angle] : pose.angles) row[c] = angle;
       moved_any = true;
     }
@@ -719,10 +721,10 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
   };
 
   // The hips' height as danced: the lowest point on the floor, smoothed.
-  const double a = p.max_vertical_acceleration / (fps * fps);
+  const Bend bend = vertical_bend(p, fps);
   std::vector<double> wanted(frames), height(frames);
   for (std::size_t f = 0; f < frames; ++f) wanted[f] = floor - contacts.lowest[f];
-  bounded_bend_above(wanted, a, height);
+  bounded_bend_above(wanted, bend, height);
   const std::vector<double> z0(height);
 
   // Every foot's plants (where it came down, its lowest point on the floor,
@@ -808,7 +810,7 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     }
     wanted[f] = std::min(height[f], highest);
   }
-  bounded_bend_below(wanted, a, height);
+  bounded_bend_below(wanted, bend, height);
 
   // The held foot at its plant, its lowest point on the floor: where the
   // limits turn the foot from its planted direction its sole meets the floor

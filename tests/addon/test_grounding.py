@@ -42,16 +42,13 @@ BAKE_FRAMES = (1, 1 + 20 * FPS)
 # What main measured (issue 12), and the aims.
 MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.23, 4.85, 0.29
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
-# What the grounding reaches short of the aim, with a margin (GROUNDING.md, Measured: on chipdisko the
-# dancers are on the floor in 95.8 to 97.3% of frames, the baked rigs in 94.3 to 97.8%; 95.8 to 99.7% and
-# 96.2 to 99.8% on the other songs, DANCEVO_GROUND_SONG). Since a click's candidates accent one region
-# (breeding/variants.hpp) the baked dancer here is another: the dancers stand on the floor in 96.5 to
-# 98.4% of frames, the metarig, Rigify and Mixamo bakes in 97.8, 93.8 and 91.2% (the Mixamo bake was at
-# 87.9% before a rig's swinging feet were lifted by its own soles; what hangs is a jump: GROUNDING.md,
-# "Measured"); on the other audio songs the dancers 93.4 to 99.7%, the bakes 91.2 to 96.3%; on the MIDI
-# songs 96.9 to 99.0% and 95.2 to 100% (DANCEVO_GROUND_SONG, stop 22). No song meets the 98% aim for
-# every dancer or every bake.
-REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.9, 0.85
+# What the grounding reaches short of the aim, with a margin (GROUNDING.md, Measured). Since the root may
+# drop faster than it is pushed up (13.5 against 9 m/s^2: the body no longer hangs over a stamp) the
+# dancers stand on the floor in 98.6 to 99.4% of frames on chipdisko, the metarig, Rigify and Mixamo bakes
+# in 99.7, 99.5 and 98.8%; on the other songs the dancers 97.8 to 99.8%, the bakes 96.5 to 100%
+# (DANCEVO_GROUND_SONG, stop 23). The bakes' slide meets the aim on the ttsong songs (0.003 to 0.048 m/s),
+# not on the others (metarig and Rigify 0.049 to 0.125 m/s; Mixamo 0.024 to 0.035).
+REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.95, 0.93
 
 
 def aim_met_on(met, short):
@@ -164,9 +161,9 @@ class DancersOnTheFloor(unittest.TestCase):
         for figures in self.figures:
             self.assertLessEqual(figures["median_slide"], AIM_SLIDE, figures["armature"])
 
-    @aim_met_on(met=(),
-                short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac",
-                       "ttsong_iii_imuh3.mid", "midnight_snow_run.mid"))
+    @aim_met_on(met=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac",
+                     "midnight_snow_run.mid"),
+                short=("ttsong_iii_imuh3.mid",))
     def test_issue_12_floor_aim(self):
         for figures in self.figures:
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, figures["armature"])
@@ -249,12 +246,16 @@ class BakesOnTheFloor(unittest.TestCase):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], REACHED_RIG_ON_FLOOR, name)
 
-    @aim_met_on(met=(),
-                short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac",
-                       "ttsong_iii_imuh3.mid", "midnight_snow_run.mid"))
-    def test_issue_12_floor_and_slide_aims(self):
+    @aim_met_on(met=("supertux_chipdisko.ogg", "ttsong_iii_imuh3.mid", "midnight_snow_run.mid"),
+                short=("midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac"))
+    def test_issue_12_floor_aim(self):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, name)
+
+    @aim_met_on(met=("ttsong_iii_imuh3.render.flac", "ttsong_iii_imuh3.mid"),
+                short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "midnight_snow_run.mid"))
+    def test_issue_12_slide_aim(self):
+        for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertLessEqual(figures["median_slide"], AIM_SLIDE, name)
 
     def test_in_place_bakes_have_no_root_motion(self):

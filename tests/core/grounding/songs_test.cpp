@@ -3,9 +3,9 @@
 // song of ../shared/media at 30 fps, grounded on the dancer's body mesh and, as
 // a bake onto a rig of bone ends would be, on the ends of the bones. Prints the
 // figures of every dancer (GROUNDING.md's Measured tables come from here) and
-// asserts the aims the grounding meets (depth, pops, the body mesh's slide; the
-// floor share: where it meets it, and what it reaches elsewhere); skipped when
-// the media are absent.
+// asserts the aims the grounding meets (depth, pops, the body mesh's slide, the
+// floor share on the mesh and on the bone ends); skipped when the media are
+// absent.
 //
 //   build/tests/core/grounding/grounding_song_tests --gtest_filter='*Songs*'
 #include <gtest/gtest.h>
@@ -32,11 +32,9 @@ using namespace rigs;
 
 constexpr double kFps = 30.0;
 constexpr std::size_t kFrames = 1 + 60 * 30;  // a minute, as the Blender test
-// Issue 12's aims.
+// Issue 12's aims (GROUNDING.md, Measured: 98.6 to 100% of frames on the floor on the mesh, 99 to
+// 100% on the bone ends, on a minute of every song).
 constexpr double kAimOnFloor = 0.98, kAimDeepest = 0.01, kAimSlide = 0.05, kAimSpeedChange = 0.5;
-// What the grounding reaches short of the floor aim, with a margin (GROUNDING.md, Measured: 95 to
-// 99% of frames on the mesh, 97 to 99% on the bone ends, on a minute of the three songs).
-constexpr double kReachedOnFloor = 0.9;
 
 std::vector<std::vector<double>> musical_dances(const std::filesystem::path& song) {
   const song::Heard heard = song::listen(song);
@@ -71,8 +69,7 @@ struct Range {
   void add(double v) { low = std::min(low, v), high = std::max(high, v); }
 };
 
-// `floor_aim_met`: the song where every dancer is on the floor in at least 98% of frames.
-void measure(const std::string& song, bool floor_aim_met = false) {
+void measure(const std::string& song) {
   const std::filesystem::path path = std::filesystem::path(DANCEVO_SHARED_MEDIA) / song;
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path;
   const RestSkeleton skeleton = dancer_skeleton(body());
@@ -96,7 +93,7 @@ void measure(const std::string& song, bool floor_aim_met = false) {
     rig_floor.add(r.on_floor), rig_slide.add(r.median_slide);
     EXPECT_LE(std::max(f.deepest, r.deepest), kAimDeepest);
     EXPECT_LE(f.median_slide, kAimSlide);  // the dancers' own soles; a rig's bone ends slide more
-    EXPECT_GE(std::min(f.on_floor, r.on_floor), floor_aim_met ? kAimOnFloor : kReachedOnFloor);
+    EXPECT_GE(std::min(f.on_floor, r.on_floor), kAimOnFloor);
     EXPECT_LT(std::max(f.largest_speed_change, r.largest_speed_change), kAimSpeedChange);
   }
   std::printf(
@@ -110,9 +107,11 @@ void measure(const std::string& song, bool floor_aim_met = false) {
 
 TEST(GroundingSongs, Chipdisko) { measure("supertux_chipdisko.ogg"); }
 TEST(GroundingSongs, MidnightSnowRunRendered) { measure("midnight_snow_run.render.flac"); }
+TEST(GroundingSongs, MidnightSnowRunMidi) { measure("midnight_snow_run.mid"); }
+TEST(GroundingSongs, SkydiveRendered) { measure("ttsong_iii_imuh3.render.flac"); }
 TEST(GroundingSongs, SkydiveMidi) { measure("ttsong_iii_imuh3.mid"); }
-// A 6.9 s drum loop: the floor aim is met there.
-TEST(GroundingSongs, AmenLoop) { measure("sonicpi_loop_amen_full.flac", true); }
+// A 6.9 s drum loop.
+TEST(GroundingSongs, AmenLoop) { measure("sonicpi_loop_amen_full.flac"); }
 
 }  // namespace
 }  // namespace dancevo::grounding
