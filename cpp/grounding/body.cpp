@@ -82,6 +82,7 @@ Body::Body(const motion::ChannelMap& body, const motion::BoneMap& map, RestSkele
   for (std::size_t c = 0; c < map.channels.size(); ++c)
     for (std::size_t t = 0; t < names.size(); ++t)
       if (map.channels[c].bone == names[t]) dancer_bone[t] = body.channels[c].bone;
+  dances_ = dancer_bone;
   std::vector<std::size_t> carrier_of(skeleton.bones.size(), still);
   for (std::size_t b = 0; b < skeleton.bones.size(); ++b)
     for (int at = static_cast<int>(b); at >= 0;
@@ -327,6 +328,12 @@ void Body::world_points(const Pose& pose, const Vec3& translation, std::span<dou
       for (std::size_t d = 0; d < 3; ++d) slot[d] = world[d] + translation[d];
     }
   }
+}
+
+std::optional<std::size_t> Body::carrier_dancing(std::string_view dancer_bone) const {
+  const auto found = std::find(dances_.begin(), dances_.end(), dancer_bone);
+  if (found == dances_.end()) return std::nullopt;
+  return static_cast<std::size_t>(found - dances_.begin());
 }
 
 bool Body::same_bones(const Body& other) const noexcept {

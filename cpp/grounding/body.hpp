@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "grounding/rest_skeleton.hpp"
@@ -91,6 +92,10 @@ class Body {
   const motion::Quaternion& root_rest() const noexcept { return root_rest_; }
   int root_parent_carrier() const noexcept { return root_parent_carrier_; }
 
+  // The carrier whose turn is the dancer's bone `dancer_bone` (the map's
+  // target of that bone's channels), or nullopt when the map drives none.
+  std::optional<std::size_t> carrier_dancing(std::string_view dancer_bone) const;
+
   // World positions (x, y, z per point, in the order of the points given or
   // made) of every point at a pose, moved by a world translation.
   void world_points(const Pose& pose, const Vec3& translation, std::span<double> out) const;
@@ -116,6 +121,7 @@ class Body {
   std::string root_name_;
   motion::Quaternion root_rest_{1.0, 0.0, 0.0, 0.0};
   int root_parent_carrier_ = -1;
+  std::vector<std::string> dances_;  // per driven carrier, the dancer bone it dances
 };
 
 }  // namespace dancevo::grounding

@@ -55,7 +55,7 @@ Grounder::Grounder(const motion::ChannelMap& body, const motion::BoneMap& map,
                    double facing_degrees, GroundingParameters parameters)
     : body_(body, map, std::move(skeleton), std::move(points), floor, source, facing_degrees),
       parameters_(checked(parameters, source)),
-      planter_(body) {}
+      planter_(body, body_) {}
 
 RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   const std::size_t frames = checked_frames(danced, fps);

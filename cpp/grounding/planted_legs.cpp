@@ -114,9 +114,47 @@ std::vector<std::pair<std::size_t, std::size_t>> stances(const Contacts& c, std:
 
 }  // namespace
 
-LegPlanter::LegPlanter(const motion::ChannelMap& body)
-    : map_(body),
-      body_(body, dancer_map(body), dancer_skeleton(body), {}, std::nullopt, kSource, 0.0) {
+LegPlanter::Shape LegPlanter::shape_for(const motion::ChannelMap& body, const Body& seen) {
+  Shape shape{dancer_skeleton(body), std::nullopt};
+  const Body own(body, dancer_map(body), shape.skeleton, {}, std::nullopt, kSource, 0.0);
+  if (own.same_bones(seen)) return shape;
+  // Where the grounded body's joints are with every channel at 0 (the
+  // dancer's rest: each bone turned by its rest's alignment alone), relative
+  // to its hips: under the same dance its bones turn as the dancer's do, so
+  // a leg solve on these lengths puts its own ankle where it is asked to.
+  const std::vector<double> zero(motion::kChannelCount, 0.0);
+  Body::Pose rest;
+  seen.pose(zero.data(), rest);
+  const auto hips = seen.carrier_dancing(motion::kDancerRootBone);
+  const auto own_hips = shape.skeleton.index(motion::kDancerRootBone);
+  if (!hips || !own_hips) return shape;
+  const Vec3 base = shape.skeleton.bones[*own_hips].head;
+  shape.floor = base[2] + seen.floor() - rest.heads[*hips][2];
+  const auto moved_to = [&](std::size_t carrier) {
+    return plus(base, minus(rest.heads[carrier], rest.heads[*hips]));
+  };
+  for (std::size_t side = 0; side < 2; ++side) {
+    const std::string s = side == 0 ? ".L" : ".R";
+    const auto thigh = seen.carrier_dancing("thigh" + s), shin = seen.carrier_dancing("shin" + s),
+               foot = seen.carrier_dancing("foot" + s);
+    const auto own_thigh = shape.skeleton.index("thigh" + s),
+               own_shin = shape.skeleton.index("shin" + s),
+               own_foot = shape.skeleton.index("foot" + s);
+    if (!thigh || !shin || !foot || !own_thigh || !own_shin || !own_foot) continue;
+    RestBone &t = shape.skeleton.bones[*own_thigh], &k = shape.skeleton.bones[*own_shin],
+             &f = shape.skeleton.bones[*own_foot];
+    const Vec3 along = minus(f.tail, f.head);
+    t.head = moved_to(*thigh), k.head = moved_to(*shin), f.head = moved_to(*foot);
+    t.tail = k.head, k.tail = f.head, f.tail = plus(f.head, along);
+  }
+  return shape;
+}
+
+LegPlanter::LegPlanter(const motion::ChannelMap& body, const Body& seen)
+    : LegPlanter(body, shape_for(body, seen)) {}
+
+LegPlanter::LegPlanter(const motion::ChannelMap& body, Shape shape)
+    : map_(body), body_(body, dancer_map(body), shape.skeleton, {}, shape.floor, kSource, 0.0) {
   const std::vector<std::string> carriers = dancer_map(body).target_bones();
   const auto carrier = [&](const std::string& name) {
     const auto found = std::find(carriers.begin(), carriers.end(), name);
@@ -139,11 +177,15 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body)
     leg.thigh_roll = channel(body, "thigh" + s + ".roll");
     leg.shin_pitch = channel(body, "shin" + s + ".pitch");
     leg.foot_pitch = channel(body, "foot" + s + ".pitch");
-    const motion::Bone &thigh = bone("thigh" + s), &shin = bone("shin" + s),
-                       &foot = bone("foot" + s);
-    leg.thigh_rest = motion::dancer_bone_rest(thigh);
-    leg.shin_rest = motion::dancer_bone_rest(shin);
-    leg.foot_rest = motion::dancer_bone_rest(foot);
+    leg.thigh_rest = motion::dancer_bone_rest(bone("thigh" + s));
+    leg.shin_rest = motion::dancer_bone_rest(bone("shin" + s));
+    leg.foot_rest = motion::dancer_bone_rest(bone("foot" + s));
+    // The lengths are the planter's own shape's (a rig's legs, for a rig).
+    const auto shaped = [&](const std::string& name) -> const RestBone& {
+      return shape.skeleton.bones[*shape.skeleton.index(name)];
+    };
+    const RestBone &thigh = shaped("thigh" + s), &shin = shaped("shin" + s),
+                   &foot = shaped("foot" + s);
     leg.thigh_to_shin = minus(shin.head, thigh.head);
     leg.shin_to_foot = minus(foot.head, shin.head);
     leg.foot_along = minus(foot.tail, foot.head);

@@ -22,8 +22,10 @@ class LegPlanter {
  public:
   // InputError("<channel map>", ...) when `body` lacks a leg of humanoid-34
   // (thigh, shin and foot bones with their pitch channels, the thigh's heading
-  // and roll).
-  explicit LegPlanter(const motion::ChannelMap& body);
+  // and roll). `seen` is the body the plantings will ground: when its bones
+  // are not the dancer's (a rig's), the planter's legs and feet are shaped
+  // like its own (GROUNDING.md, "A rig's own legs").
+  LegPlanter(const motion::ChannelMap& body, const Body& seen);
 
   // What the planting reads of a pose's legs (the hips' turn, the thighs'
   // and feet's, the hip joints and ankles), once per frame.
@@ -113,6 +115,15 @@ class LegPlanter {
                      Planted& planted) const;
 
  private:
+  // The planter's own skeleton and points: the dancer's, with the legs and
+  // soles of the grounded body when its bones are not the dancer's.
+  struct Shape {
+    RestSkeleton skeleton;
+    std::optional<double> floor;  // the grounded body's, where the shape is its
+  };
+  static Shape shape_for(const motion::ChannelMap& body, const Body& seen);
+  LegPlanter(const motion::ChannelMap& body, Shape shape);
+
   LegFrame leg_frame(const Body::Pose& pose) const;
 
   // One pass: the stances and the hips' height found on `seen` (the contacts

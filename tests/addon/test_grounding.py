@@ -43,11 +43,12 @@ BAKE_FRAMES = (1, 1 + 20 * FPS)
 MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.23, 4.85, 0.29
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
 # What the grounding reaches short of the aim, with a margin (GROUNDING.md, Measured). Since the root may
-# drop faster than it is pushed up (13.5 against 9 m/s^2: the body no longer hangs over a stamp) the
-# dancers stand on the floor in 98.6 to 99.4% of frames on chipdisko, the metarig, Rigify and Mixamo bakes
-# in 99.7, 99.5 and 98.8%; on the other songs the dancers 97.8 to 99.8%, the bakes 96.5 to 100%
-# (DANCEVO_GROUND_SONG, stop 23). The bakes' slide meets the aim on the ttsong songs (0.003 to 0.048 m/s),
-# not on the others (metarig and Rigify 0.049 to 0.125 m/s; Mixamo 0.024 to 0.035).
+# drop faster than it is pushed up (13.5 against 9 m/s^2: the body no longer hangs over a stamp) and a
+# rig's legs are solved on its own lengths, on chipdisko the dancers stand on the floor in 98.6 to 99.4% of
+# frames, the metarig, Rigify and Mixamo bakes in 100, 99.8 and 98.7%, sliding 0.025, 0.027 and 0.019 m/s;
+# on the other songs the dancers 97.8 to 99.8% (one dancer short of the aim, on ttsong MIDI), the bakes
+# 98.8 to 100%, sliding 0.002 to 0.042 m/s (DANCEVO_GROUND_SONG, stop 23): the bakes meet both aims on
+# every song, the dancers the floor aim on all but ttsong MIDI.
 REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.95, 0.93
 
 
@@ -246,15 +247,12 @@ class BakesOnTheFloor(unittest.TestCase):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], REACHED_RIG_ON_FLOOR, name)
 
-    @aim_met_on(met=("supertux_chipdisko.ogg", "ttsong_iii_imuh3.mid", "midnight_snow_run.mid"),
-                short=("midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac"))
     def test_issue_12_floor_aim(self):
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, name)
 
-    @aim_met_on(met=("ttsong_iii_imuh3.render.flac", "ttsong_iii_imuh3.mid"),
-                short=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "midnight_snow_run.mid"))
     def test_issue_12_slide_aim(self):
+        """A rig's held feet are held on its own legs' lengths (GROUNDING.md, "A rig's own legs")."""
         for name, (_rig, _map, _action, figures) in self.results.items():
             self.assertLessEqual(figures["median_slide"], AIM_SLIDE, name)
 

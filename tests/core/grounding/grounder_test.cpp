@@ -190,19 +190,19 @@ TEST(Grounding, ACentimetreYUpRiggedRigGroundsLikeTheMetreOne) {
   EXPECT_GT(moved, 0.05);  // not a still dance that trivially agrees
 }
 
-TEST(Grounding, ARigWithALongerLegLiftsItsSwingingFootInsteadOfRisingOverIt) {
-  // The dancer's bones with the right shin 20 cm longer, grounded on its bone
-  // ends on the left foot's floor: the right leg swings forward and back with
-  // the knee a little bent, which clears the floor on the dancer's
-  // proportions but would go into it on this rig's; the left leg stands
-  // straight.
+TEST(Grounding, ARigWithLongerLegsLiftsItsSwingingFootInsteadOfRisingOverIt) {
+  // The dancer's bones with shins 20 cm longer, grounded on their bone ends:
+  // the right leg swings forward and back with the knee a little bent, which
+  // clears the floor on the dancer's proportions but would go into it on this
+  // rig's; the left leg stands straight. (A rig with one leg longer than the
+  // other stands on the longer one where it is the lower: the planter's legs
+  // are the rig's.)
   RestSkeleton longer = dancer_skeleton(body());
   for (RestBone& bone : longer.bones) {
-    if (bone.name == "shin.R") bone.tail[2] -= 0.20;
-    if (bone.name == "foot.R") bone.head[2] -= 0.20, bone.tail[2] -= 0.20;
+    if (bone.name == "shin.R" || bone.name == "shin.L") bone.tail[2] -= 0.20;
+    if (bone.name == "foot.R" || bone.name == "foot.L") bone.head[2] -= 0.20, bone.tail[2] -= 0.20;
   }
-  const Grounder grounder(body(), dancer_map(), longer, {}, 0.0,
-                          "longer");  // the left foot's floor
+  const Grounder grounder(body(), dancer_map(), longer, {}, std::nullopt, "longer");
   const auto degrees = dance(120, [](std::size_t f, const SetChannel& set) {
     const double thigh = -10.0 + 40.0 * swing(f, 60.0);
     set("thigh.R.pitch", thigh);
@@ -222,10 +222,10 @@ TEST(Grounding, ARigWithALongerLegLiftsItsSwingingFootInsteadOfRisingOverIt) {
 }
 
 TEST(Grounding, ARigWithLongerShinsHoldsItsFeetOnItsOwnSoles) {
-  // A crouch on a rig whose shins are 15 cm longer (feet set lower,
-  // its floor their rest height): the feet are planted on the dancer's bone
-  // ends, and the rig's own feet, turned by the same bending knees on longer
-  // shins, would move across the floor; held on the rig's soles, they stay.
+  // A crouch on a rig whose shins are 15 cm longer (feet set lower, its
+  // floor their rest height): the same bending knees on longer shins would
+  // carry the rig's feet across the floor if the legs were solved on the
+  // dancer's lengths; solved on the rig's own, they stay.
   RestSkeleton longer = dancer_skeleton(body());
   for (RestBone& bone : longer.bones) {
     if (bone.name == "shin.L" || bone.name == "shin.R") bone.tail[2] -= 0.15;
@@ -237,8 +237,10 @@ TEST(Grounding, ARigWithLongerShinsHoldsItsFeetOnItsOwnSoles) {
   const FloorFigures figures = figures_of(grounder, degrees, path, kFps, 0.03);
   EXPECT_EQ(figures.on_floor, 1.0);
   EXPECT_GT(figures.slide_samples, 100u);
-  // One round of holding leaves 12 mm/s (a second, under 3); 62 mm/s without.
-  EXPECT_LT(figures.median_slide, 0.02) << "m/s";
+  // The planter's legs are the rig's: its held feet stay to the micrometre
+  // (12 mm/s when they were the dancer's, held again on the rig's soles; 62
+  // without that).
+  EXPECT_LT(figures.median_slide, 1e-6) << "m/s";
 }
 
 TEST(Grounding, ThePathTurnsWithTheFacing) {
