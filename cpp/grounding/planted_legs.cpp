@@ -114,22 +114,23 @@ std::vector<std::pair<std::size_t, std::size_t>> stances(const Contacts& c, std:
 
 }  // namespace
 
-LegPlanter::Shape LegPlanter::shape_for(const motion::ChannelMap& body, const Body& seen) {
-  Shape shape{dancer_skeleton(body), std::nullopt};
-  const Body own(body, dancer_map(body), shape.skeleton, {}, std::nullopt, kSource, 0.0);
-  if (own.same_bones(seen)) return shape;
+RestSkeleton LegPlanter::skeleton_for(const motion::ChannelMap& body, const Body& seen) {
+  RestSkeleton skeleton = dancer_skeleton(body);
+  const Body own(body, dancer_map(body), skeleton, {}, std::nullopt, kSource, 0.0);
+  if (own.same_bones(seen)) return skeleton;
   // Where the grounded body's joints are with every channel at 0 (the
   // dancer's rest: each bone turned by its rest's alignment alone), relative
   // to its hips: under the same dance its bones turn as the dancer's do, so
   // a leg solve on these lengths puts its own ankle where it is asked to.
+  // (Its feet stay the dancer's: planted by a rig's own sole points instead,
+  // a Mixamo-named rig's rolling toes slid more; its floor is its own feet's.)
   const std::vector<double> zero(motion::kChannelCount, 0.0);
   Body::Pose rest;
   seen.pose(zero.data(), rest);
   const auto hips = seen.carrier_dancing(motion::kDancerRootBone);
-  const auto own_hips = shape.skeleton.index(motion::kDancerRootBone);
-  if (!hips || !own_hips) return shape;
-  const Vec3 base = shape.skeleton.bones[*own_hips].head;
-  shape.floor = base[2] + seen.floor() - rest.heads[*hips][2];
+  const auto own_hips = skeleton.index(motion::kDancerRootBone);
+  if (!hips || !own_hips) return skeleton;
+  const Vec3 base = skeleton.bones[*own_hips].head;
   const auto moved_to = [&](std::size_t carrier) {
     return plus(base, minus(rest.heads[carrier], rest.heads[*hips]));
   };
@@ -137,24 +138,23 @@ LegPlanter::Shape LegPlanter::shape_for(const motion::ChannelMap& body, const Bo
     const std::string s = side == 0 ? ".L" : ".R";
     const auto thigh = seen.carrier_dancing("thigh" + s), shin = seen.carrier_dancing("shin" + s),
                foot = seen.carrier_dancing("foot" + s);
-    const auto own_thigh = shape.skeleton.index("thigh" + s),
-               own_shin = shape.skeleton.index("shin" + s),
-               own_foot = shape.skeleton.index("foot" + s);
+    const auto own_thigh = skeleton.index("thigh" + s), own_shin = skeleton.index("shin" + s),
+               own_foot = skeleton.index("foot" + s);
     if (!thigh || !shin || !foot || !own_thigh || !own_shin || !own_foot) continue;
-    RestBone &t = shape.skeleton.bones[*own_thigh], &k = shape.skeleton.bones[*own_shin],
-             &f = shape.skeleton.bones[*own_foot];
+    RestBone &t = skeleton.bones[*own_thigh], &k = skeleton.bones[*own_shin],
+             &f = skeleton.bones[*own_foot];
     const Vec3 along = minus(f.tail, f.head);
     t.head = moved_to(*thigh), k.head = moved_to(*shin), f.head = moved_to(*foot);
     t.tail = k.head, k.tail = f.head, f.tail = plus(f.head, along);
   }
-  return shape;
+  return skeleton;
 }
 
 LegPlanter::LegPlanter(const motion::ChannelMap& body, const Body& seen)
-    : LegPlanter(body, shape_for(body, seen)) {}
+    : LegPlanter(body, skeleton_for(body, seen)) {}
 
-LegPlanter::LegPlanter(const motion::ChannelMap& body, Shape shape)
-    : map_(body), body_(body, dancer_map(body), shape.skeleton, {}, shape.floor, kSource, 0.0) {
+LegPlanter::LegPlanter(const motion::ChannelMap& body, const RestSkeleton& skeleton)
+    : map_(body), body_(body, dancer_map(body), skeleton, {}, std::nullopt, kSource, 0.0) {
   const std::vector<std::string> carriers = dancer_map(body).target_bones();
   const auto carrier = [&](const std::string& name) {
     const auto found = std::find(carriers.begin(), carriers.end(), name);
@@ -180,12 +180,11 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body, Shape shape)
     leg.thigh_rest = motion::dancer_bone_rest(bone("thigh" + s));
     leg.shin_rest = motion::dancer_bone_rest(bone("shin" + s));
     leg.foot_rest = motion::dancer_bone_rest(bone("foot" + s));
-    // The lengths are the planter's own shape's (a rig's legs, for a rig).
-    const auto shaped = [&](const std::string& name) -> const RestBone& {
-      return shape.skeleton.bones[*shape.skeleton.index(name)];
+    // The lengths are the planter's own skeleton's (a rig's legs, for a rig).
+    const auto own = [&](const std::string& name) -> const RestBone& {
+      return skeleton.bones[*skeleton.index(name)];
     };
-    const RestBone &thigh = shaped("thigh" + s), &shin = shaped("shin" + s),
-                   &foot = shaped("foot" + s);
+    const RestBone &thigh = own("thigh" + s), &shin = own("shin" + s), &foot = own("foot" + s);
     leg.thigh_to_shin = minus(shin.head, thigh.head);
     leg.shin_to_foot = minus(foot.head, shin.head);
     leg.foot_along = minus(foot.tail, foot.head);

@@ -115,14 +115,10 @@ class LegPlanter {
                      Planted& planted) const;
 
  private:
-  // The planter's own skeleton and points: the dancer's, with the legs and
-  // soles of the grounded body when its bones are not the dancer's.
-  struct Shape {
-    RestSkeleton skeleton;
-    std::optional<double> floor;  // the grounded body's, where the shape is its
-  };
-  static Shape shape_for(const motion::ChannelMap& body, const Body& seen);
-  LegPlanter(const motion::ChannelMap& body, Shape shape);
+  // The planter's own skeleton: the dancer's, with the hip, knee and ankle
+  // joints of `seen` when its bones are not the dancer's.
+  static RestSkeleton skeleton_for(const motion::ChannelMap& body, const Body& seen);
+  LegPlanter(const motion::ChannelMap& body, const RestSkeleton& skeleton);
 
   LegFrame leg_frame(const Body::Pose& pose) const;
 
