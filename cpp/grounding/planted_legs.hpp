@@ -23,8 +23,8 @@ class LegPlanter {
   // InputError("<channel map>", ...) when `body` lacks a leg of humanoid-34
   // (thigh, shin and foot bones with their pitch channels, the thigh's heading
   // and roll). `seen` is the body the plantings will ground: when its bones
-  // are not the dancer's (a rig's), the planter's legs and feet are shaped
-  // like its own (GROUNDING.md, "A rig's own legs").
+  // are not the dancer's (a rig's), the planter's legs have its lengths, the
+  // feet staying the dancer's (GROUNDING.md, "A rig's own legs").
   LegPlanter(const motion::ChannelMap& body, const Body& seen);
 
   // What the planting reads of a pose's legs (the hips' turn, the thighs'
