@@ -243,6 +243,38 @@ TEST(Grounding, ARigWithLongerShinsHoldsItsFeetOnItsOwnSoles) {
   EXPECT_LT(figures.median_slide, 1e-6) << "m/s";
 }
 
+TEST(Grounding, ARigWithShorterThighsAndWiderHipsHoldsItsFeetAsItSways) {
+  // A rig whose thighs are 8 cm shorter and whose legs hang 4 cm further
+  // out: a crouch with the hips swaying and turning, the feet on the floor
+  // throughout. Its held feet, solved on its own legs, stay where they are.
+  RestSkeleton other = dancer_skeleton(body());
+  for (RestBone& bone : other.bones) {
+    const bool left = bone.name.ends_with(".L"), right = bone.name.ends_with(".R");
+    const bool leg = bone.name.starts_with("thigh") || bone.name.starts_with("shin") ||
+                     bone.name.starts_with("foot");
+    if (!leg || !(left || right)) continue;
+    const double out = left ? 0.04 : -0.04;
+    bone.head[0] += out, bone.tail[0] += out;
+    if (!bone.name.starts_with("thigh")) bone.head[2] += 0.08;
+    bone.tail[2] += 0.08;
+  }
+  const Grounder grounder(body(), dancer_map(), other, {}, std::nullopt, "other legs");
+  const auto degrees = dance(90, [](std::size_t f, const SetChannel& set) {
+    const double bend = swing(f, 90.0);
+    for (const char* side : {"L", "R"}) {
+      set(std::string("thigh.") + side + ".pitch", 40.0 * bend);
+      set(std::string("shin.") + side + ".pitch", 70.0 * bend);
+    }
+    set("hips.roll", 8.0 * std::sin(static_cast<double>(f) / 9.0));
+    set("hips.heading", 10.0 * std::sin(static_cast<double>(f) / 13.0));
+  });
+  const RootPath path = grounder.ground(degrees, kFps);
+  const FloorFigures figures = figures_of(grounder, degrees, path, kFps, 0.03);
+  EXPECT_EQ(figures.on_floor, 1.0);
+  EXPECT_GT(figures.slide_samples, 100u);
+  EXPECT_LT(figures.median_slide, 1e-6) << "m/s";
+}
+
 TEST(Grounding, ThePathTurnsWithTheFacing) {
   // The same rig turned to face +X (every rest and place turned 90 degrees
   // about +Z), given that facing: the root path turns with it.
