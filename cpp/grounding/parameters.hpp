@@ -22,12 +22,14 @@ struct GroundingParameters {
   double takeover_margin = 0.005;
   // The weight moves from one foot to the other over this long.
   double handover_seconds = 0.1;
-  // The root's acceleration never exceeds these (m/s^2): downward, about
-  // gravity (hips that drop faster would look pulled down); upward, as hard as
-  // legs catch a fall or push off (hips caught more gently hang in the air
-  // over a quick dip of the body). At 30 fps its velocity then changes by at
-  // most 0.3 down, 0.45 up and 0.28 + 0.017 across the floor m/s from one
-  // frame to the next, under issue 12's 0.5 in all.
+  // The root's acceleration never exceeds these (m/s^2): downward, 1.4 g (the
+  // hips pulled down by the bending legs, so that after a stamp they come down
+  // on time instead of hanging in the air); upward, about gravity (a harder
+  // push overshoots and hangs coming down). GROUNDING.md, "Up and down". At
+  // 30 fps the vertical velocity then changes by at most 0.45 m/s down and
+  // 0.3 up from one frame to the next, under issue 12's 0.5; with planted
+  // feet the hips do not move across the floor (without them, 0.28 + 0.017
+  // m/s more across it).
   double max_fall_acceleration = 13.5;
   double max_push_acceleration = 9.0;
   double max_horizontal_acceleration = 8.5;
