@@ -13,13 +13,6 @@
 namespace dancevo::grounding {
 namespace {
 
-double largest_bend(const std::vector<double>& z) {
-  double worst = 0.0;
-  for (std::size_t f = 1; f + 1 < z.size(); ++f)
-    worst = std::max(worst, std::abs(z[f - 1] + z[f + 1] - 2.0 * z[f]));
-  return worst;
-}
-
 // The most z bends down and up (its most negative second difference, negated,
 // and its most positive).
 Bend bends_of(const std::vector<double>& z) {
@@ -29,6 +22,12 @@ Bend bends_of(const std::vector<double>& z) {
     most.down = std::max(most.down, -second), most.up = std::max(most.up, second);
   }
   return most;
+}
+
+// The largest second difference either way.
+double largest_bend(const std::vector<double>& z) {
+  const Bend most = bends_of(z);
+  return std::max(most.down, most.up);
 }
 
 Bend even(double a) { return {a, a}; }

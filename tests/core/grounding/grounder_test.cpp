@@ -221,6 +221,19 @@ TEST(Grounding, ARigWithLongerLegsLiftsItsSwingingFootInsteadOfRisingOverIt) {
   EXPECT_LE(figures.deepest, 1e-9);
 }
 
+// A rig of other legs grounded on its bone ends under `degrees`, its feet on
+// the floor throughout: the held feet, solved on the rig's own legs, stay to
+// the micrometre (the rig's soles within its window of 3 cm).
+void expect_feet_held(const RestSkeleton& rig, const std::vector<double>& degrees,
+                      const char* name) {
+  const Grounder grounder(body(), dancer_map(), rig, {}, std::nullopt, name);
+  const RootPath path = grounder.ground(degrees, kFps);
+  const FloorFigures figures = figures_of(grounder, degrees, path, kFps, 0.03);
+  EXPECT_EQ(figures.on_floor, 1.0) << name;
+  EXPECT_GT(figures.slide_samples, 100u) << name;
+  EXPECT_LT(figures.median_slide, 1e-6) << name << ", m/s";
+}
+
 TEST(Grounding, ARigWithLongerShinsHoldsItsFeetOnItsOwnSoles) {
   // A crouch on a rig whose shins are 15 cm longer (feet set lower, its
   // floor their rest height): the same bending knees on longer shins would
@@ -231,16 +244,9 @@ TEST(Grounding, ARigWithLongerShinsHoldsItsFeetOnItsOwnSoles) {
     if (bone.name == "shin.L" || bone.name == "shin.R") bone.tail[2] -= 0.15;
     if (bone.name == "foot.L" || bone.name == "foot.R") bone.head[2] -= 0.15, bone.tail[2] -= 0.15;
   }
-  const Grounder grounder(body(), dancer_map(), longer, {}, std::nullopt, "longer shins");
-  const auto degrees = crouch(40.0, 70.0, 0.0);
-  const RootPath path = grounder.ground(degrees, kFps);
-  const FloorFigures figures = figures_of(grounder, degrees, path, kFps, 0.03);
-  EXPECT_EQ(figures.on_floor, 1.0);
-  EXPECT_GT(figures.slide_samples, 100u);
-  // The planter's legs are the rig's: its held feet stay to the micrometre
-  // (12 mm/s when they were the dancer's, held again on the rig's soles; 62
-  // without that).
-  EXPECT_LT(figures.median_slide, 1e-6) << "m/s";
+  // (12 mm/s when the planter's legs were the dancer's, held again on the
+  // rig's soles; 62 without that.)
+  expect_feet_held(longer, crouch(40.0, 70.0, 0.0), "longer shins");
 }
 
 TEST(Grounding, ARigWithShorterThighsAndWiderHipsHoldsItsFeetAsItSways) {
@@ -258,7 +264,6 @@ TEST(Grounding, ARigWithShorterThighsAndWiderHipsHoldsItsFeetAsItSways) {
     if (!bone.name.starts_with("thigh")) bone.head[2] += 0.08;
     bone.tail[2] += 0.08;
   }
-  const Grounder grounder(body(), dancer_map(), other, {}, std::nullopt, "other legs");
   const auto degrees = dance(90, [](std::size_t f, const SetChannel& set) {
     const double bend = swing(f, 90.0);
     for (const char* side : {"L", "R"}) {
@@ -268,11 +273,7 @@ TEST(Grounding, ARigWithShorterThighsAndWiderHipsHoldsItsFeetAsItSways) {
     set("hips.roll", 8.0 * std::sin(static_cast<double>(f) / 9.0));
     set("hips.heading", 10.0 * std::sin(static_cast<double>(f) / 13.0));
   });
-  const RootPath path = grounder.ground(degrees, kFps);
-  const FloorFigures figures = figures_of(grounder, degrees, path, kFps, 0.03);
-  EXPECT_EQ(figures.on_floor, 1.0);
-  EXPECT_GT(figures.slide_samples, 100u);
-  EXPECT_LT(figures.median_slide, 1e-6) << "m/s";
+  expect_feet_held(other, degrees, "other legs");  // 2.8 mm/s on the dancer's legs
 }
 
 TEST(Grounding, ThePathTurnsWithTheFacing) {
