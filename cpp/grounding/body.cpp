@@ -78,11 +78,10 @@ Body::Body(const motion::ChannelMap& body, const motion::BoneMap& map, RestSkele
   const std::size_t still = names.size();  // the carrier of bones no driven bone is above
 
   // The dancer bone each target follows, and the carrier of every skeleton bone.
-  std::vector<std::string> dancer_bone(names.size());
+  dances_.assign(names.size(), std::string());
   for (std::size_t c = 0; c < map.channels.size(); ++c)
     for (std::size_t t = 0; t < names.size(); ++t)
-      if (map.channels[c].bone == names[t]) dancer_bone[t] = body.channels[c].bone;
-  dances_ = dancer_bone;
+      if (map.channels[c].bone == names[t]) dances_[t] = body.channels[c].bone;
   std::vector<std::size_t> carrier_of(skeleton.bones.size(), still);
   for (std::size_t b = 0; b < skeleton.bones.size(); ++b)
     for (int at = static_cast<int>(b); at >= 0;
@@ -162,7 +161,7 @@ Body::Body(const motion::ChannelMap& body, const motion::BoneMap& map, RestSkele
                                      "\" is not below the root-motion bone \"" + roots.bone +
                                      "\": moving the root would leave the foot behind");
       const std::size_t carrier = carrier_of[moved_by];
-      const std::string dancer = carrier == still ? std::string() : dancer_bone[carrier];
+      const std::string dancer = carrier == still ? std::string() : dances_[carrier];
       const bool on_leg = dancer == "foot" + leg_side || dancer == "shin" + leg_side ||
                           dancer == "thigh" + leg_side;
       if (!on_leg)
