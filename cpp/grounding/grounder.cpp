@@ -66,11 +66,13 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
     for (int round = 0; round < kSoleHoldPasses; ++round)
       if (!planter_.hold_on_soles(body_, parameters_, planted)) break;
   }
-  std::span<const double> degrees =
-      parameters_.plant_feet ? std::span<const double>(planted.degrees) : danced;
-  Contacts contacts = parameters_.plant_feet
-                          ? planter_.planted_contacts(body_, planted, parameters_)
-                          : find_contacts(body_, degrees, parameters_, true);
+  // The contacts of the dance as it now is: with planted feet they are
+  // planted.posed_contacts, which each planted_contacts() below refreshes in
+  // place (only the frames whose angles changed are posed again).
+  Contacts unplanted;
+  if (!parameters_.plant_feet) unplanted = find_contacts(body_, danced, parameters_, true);
+  const Contacts& contacts =
+      parameters_.plant_feet ? planter_.planted_contacts(body_, planted, parameters_) : unplanted;
 
   // Up and down: the lowest point on the floor, the velocity never jumping.
   const Bend bend = vertical_bend(parameters_, fps);
@@ -86,17 +88,17 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
     // twice, as a lift changes where the feet are.
     for (int round = 0; round < kSwingLiftRounds; ++round) {
       if (!planter_.lift_swinging(body_, fps, parameters_, contacts, planted)) break;
-      contacts = planter_.planted_contacts(body_, planted, parameters_);
+      planter_.planted_contacts(body_, planted, parameters_);
       follow();
     }
     // Where the hips could not follow the lowest point down, a foot reaches
-    // down to the floor (planted.degrees, which `degrees` views, changes in
-    // place); the height is then found again on that dance, which can leave
-    // new stretches hanging (where a foot reaching down could not be kept),
-    // so this is done touch_rounds times.
+    // down to the floor (planted.degrees changes in place); the height is
+    // then found again on that dance, which can leave new stretches hanging
+    // (where a foot reaching down could not be kept), so this is done
+    // touch_rounds times.
     for (int round = 0; round < parameters_.touch_rounds; ++round) {
       planter_.touch_down(body_, height, fps, parameters_, contacts, planted);
-      contacts = planter_.planted_contacts(body_, planted, parameters_);
+      planter_.planted_contacts(body_, planted, parameters_);
       follow();
     }
   }
@@ -110,7 +112,7 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
   RootPath path;
   path.frames = frames;
   if (parameters_.plant_feet)
-    path.degrees = std::move(planted.degrees);  // `degrees` is not read after this
+    path.degrees = std::move(planted.degrees);  // (not read after this)
   else
     path.degrees.assign(danced.begin(), danced.end());
   path.location.resize(3 * frames);

@@ -265,14 +265,16 @@ LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> 
   // first pass holds its feet by the ankle alone (no sole rounds): only
   // where its feet stand is read, and that costs a tenth less
   // (GROUNDING.md, "The first pass by the ankle").
-  planted.degrees = plant_once(degrees, danced, planted.posed_contacts, eye.floor(), soles, fps, p,
-                               0, planted.held);
+  plant_once(degrees, danced, planted.posed_contacts, eye.floor(), soles, fps, p, 0,
+             planted.degrees, planted.held);
   planted.legs = danced;
   planted.posed.assign(degrees.begin(), degrees.end());
   planted.posed_on = &eye;
-  const Contacts first = planted_contacts(eye, planted, p);
-  planted.degrees =
-      plant_once(degrees, danced, first, eye.floor(), soles, fps, p, kSoleHoldRounds, planted.held);
+  // (The first pass's contacts, kept in planted.posed_contacts, which the
+  // second pass reads as it writes planted.degrees anew.)
+  const Contacts& first = planted_contacts(eye, planted, p);
+  plant_once(degrees, danced, first, eye.floor(), soles, fps, p, kSoleHoldRounds, planted.degrees,
+             planted.held);
   return planted;
 }
 
@@ -366,12 +368,13 @@ bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
   return outer(i, parity * at(k, j), at(k, k)) && outer(k, parity * at(j, i), at(i, i));
 }
 
-Contacts LegPlanter::planted_contacts(const Body& body, Planted& planted,
-                                      const GroundingParameters& p) const {
+const Contacts& LegPlanter::planted_contacts(const Body& body, Planted& planted,
+                                             const GroundingParameters& p) const {
   if (!body_.same_bones(body)) {
     planted.legs.clear();
     planted.posed_on = nullptr;
-    return contacts(body, planted.degrees, planted, p, false);
+    planted.posed_contacts = contacts(body, planted.degrees, planted, p, false);
+    return planted.posed_contacts;
   }
   const std::size_t frames = planted.degrees.size() / motion::kChannelCount;
   const auto keep_legs = [&](std::size_t f, const Body::Pose& pose) {
@@ -741,16 +744,14 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   return true;
 }
 
-std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
-                                           const std::vector<LegFrame>& danced,
-                                           const Contacts& contacts, double floor,
-                                           const Soles& soles, double fps,
-                                           const GroundingParameters& p, int sole_rounds,
-                                           std::array<std::vector<double>, 2>& held_out) const {
-  std::vector<double> out(degrees.begin(), degrees.end());
+void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<LegFrame>& danced,
+                            const Contacts& contacts, double floor, const Soles& soles, double fps,
+                            const GroundingParameters& p, int sole_rounds, std::vector<double>& out,
+                            std::array<std::vector<double>, 2>& held_out) const {
+  out.assign(degrees.begin(), degrees.end());
   const std::size_t frames = contacts.frames;
   held_out = {std::vector<double>(frames, 0.0), std::vector<double>(frames, 0.0)};
-  if (frames == 0) return out;
+  if (frames == 0) return;
   const auto count = [&](double seconds) {
     return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(seconds * fps)));
   };
@@ -952,7 +953,6 @@ std::vector<double> LegPlanter::plant_once(std::span<const double> degrees,
     }
   }
   held_out = std::move(weight);
-  return out;
 }
 
 }  // namespace dancevo::grounding

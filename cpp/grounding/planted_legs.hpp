@@ -79,8 +79,9 @@ class LegPlanter {
   // (touch_down reads them instead of posing the dance again). Then only the
   // frames whose angles differ from planted.posed are posed, when
   // planted.posed_contacts were found on `body`: the same to the bit.
-  Contacts planted_contacts(const Body& body, Planted& planted,
-                            const GroundingParameters& parameters) const;
+  // Returns planted.posed_contacts, refreshed.
+  const Contacts& planted_contacts(const Body& body, Planted& planted,
+                                   const GroundingParameters& parameters) const;
 
   // The last step of planted feet, once the root's height is known (`height`,
   // frames, for `seen` as plant() took it): wherever the body's lowest point
@@ -122,8 +123,6 @@ class LegPlanter {
 
   LegFrame leg_frame(const Body::Pose& pose) const;
 
-  // One pass: the stances and the hips' height found on `seen` (the contacts
-  // of a dance), the legs of `degrees` (posed in `frames`) planted by them.
   // The points of each foot that can touch the floor, as offsets from the
   // foot bone's rest head (its sole points carried by the foot bone).
   struct Soles {
@@ -146,14 +145,16 @@ class LegPlanter {
   };
   Soles soles_of(const Body& body) const;
 
+  // One pass: the stances and the hips' height found on `seen` (the contacts
+  // of a dance), the legs of `degrees` (posed in `frames`) planted by them.
   // `sole_rounds`: how many times a held ankle is moved to put its sole back
   // (0: held by its ankle, sent up or down by its sole's miss).
-  // `held` gets how firmly each foot is held at each frame.
-  std::vector<double> plant_once(std::span<const double> degrees,
-                                 const std::vector<LegFrame>& frames, const Contacts& seen,
-                                 double floor, const Soles& soles, double fps,
-                                 const GroundingParameters& parameters, int sole_rounds,
-                                 std::array<std::vector<double>, 2>& held) const;
+  // `out` gets the planted dance (its room kept from an earlier pass), `held`
+  // how firmly each foot is held at each frame.
+  void plant_once(std::span<const double> degrees, const std::vector<LegFrame>& frames,
+                  const Contacts& seen, double floor, const Soles& soles, double fps,
+                  const GroundingParameters& parameters, int sole_rounds, std::vector<double>& out,
+                  std::array<std::vector<double>, 2>& held) const;
 
   // The legs of planted.degrees in planted.legs: kept by planted_contacts on
   // the grounded body's own points when its bones are the planter's (true),
