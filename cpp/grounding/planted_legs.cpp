@@ -30,6 +30,13 @@ constexpr double kAtLimit = 1e-6;  // degrees
 // two leave the sole within half a millimetre in most frames (a third round
 // made the grounding 10% dearer for a few thousandths of a m/s of slide).
 constexpr int kSoleHoldRounds = 2;
+// Solves move_sole makes at most to bring a sole within a millimetre of where
+// it is sent: with two steps of the ankle by the sole's miss, a foot reaching
+// down missed by over a centimetre in a few frames (the limits turn its foot
+// as the ankle goes), so the reach went through the floor and was refused,
+// leaving the foot hanging for that frame alone (GROUNDING.md, "Reaching
+// down": four, the secant and the best solve kept).
+constexpr int kSoleMoveSolves = 4;
 // Halvings of the twist search's 10-degree step: to 0.04 degrees (four, 0.6
 // degrees, left a held sole jittering by a millimetre).
 constexpr int kHalvings = 8;
@@ -43,6 +50,18 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 double length(const Vec3& v) { return std::sqrt(dot(v, v)); }
 Vec3 scaled(const Vec3& v, double s) { return {v[0] * s, v[1] * s, v[2] * s}; }
+// `a` moved the share `t` of the way to `b`.
+Vec3 toward(const Vec3& a, const Vec3& b, double t) {
+  return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+}
+// The direction the share `t` of the way from unit `a` to unit `b` (their
+// blend, normalised); `b` halfway between opposite directions, where there is
+// none.
+Vec3 direction_toward(const Vec3& a, const Vec3& b, double t) {
+  const Vec3 v = toward(a, b, t);
+  const double norm = length(v);
+  return norm > 1e-9 ? scaled(v, 1.0 / norm) : b;
+}
 
 // The turn about unit axis `axis` by `radians`.
 Quaternion about(const Vec3& axis, double radians) {
@@ -482,13 +501,8 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height, do
           at[1] = hip[1] + keep * (at[1] - hip[1]);
         }
       }
-      const Vec3 danced_pointing = rotation::rotate(frame.foot[side], leg.foot_direction);
-      Vec3 pointing = held_pointing;
-      for (std::size_t d = 0; d < 3; ++d)
-        pointing[d] += back * (danced_pointing[d] - held_pointing[d]);
-      // (Halfway between opposite directions there is none: the danced one.)
-      const double norm = length(pointing);
-      pointing = norm > 1e-9 ? scaled(pointing, 1.0 / norm) : danced_pointing;
+      const Vec3 pointing = direction_toward(
+          held_pointing, rotation::rotate(frame.foot[side], leg.foot_direction), back);
       LegPose pose;
       const auto moved = move_sole(leg, frame, side, row, at, pointing, sole, -down, soles, pose);
       // Only a reach that lowers the foot and leaves it out of the floor is
@@ -504,12 +518,29 @@ std::optional<double> LegPlanter::move_sole(const Leg& leg, const LegFrame& fram
                                             const double* row, Vec3 at, const Vec3& pointing,
                                             double sole, double by, const Soles& soles,
                                             LegPose& pose) const {
+  // The ankle's height offset is found as a root of moved(offset) = by: the
+  // first step takes the sole to move as the ankle does, later ones the
+  // secant through the last two solves (where its slope is within reason:
+  // the limits can turn the foot as the ankle goes, so that the sole moves
+  // more or less than the ankle, or the other way). The best solve is kept.
   std::optional<double> moved;
-  for (int round = 0; round < 2; ++round) {
-    if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side], at, pointing, pose)) break;
-    moved = pose.ankle[2] + soles.lowest(side, pose.foot) - sole;
-    if (std::abs(by - *moved) < 1e-3) break;
-    at[2] += by - *moved;
+  LegPose trial;
+  double offset = 0.0, last_offset = 0.0, last_moved = 0.0;
+  for (int round = 0; round < kSoleMoveSolves; ++round) {
+    Vec3 target = at;
+    target[2] += offset;
+    if (!solve(leg, frame.thigh[side], frame.hips, row, frame.hip[side], target, pointing, trial))
+      break;
+    const double now = trial.ankle[2] + soles.lowest(side, trial.foot) - sole;
+    if (!moved || std::abs(by - now) < std::abs(by - *moved)) moved = now, pose = trial;
+    if (std::abs(by - now) < 1e-3) break;
+    double next = offset + (by - now);
+    if (round > 0 && now != last_moved) {
+      const double slope = (now - last_moved) / (offset - last_offset);
+      if (slope > 0.2 && slope < 5.0) next = offset + (by - now) / slope;
+    }
+    last_offset = offset, last_moved = now;
+    offset = next;
   }
   return moved;
 }
@@ -945,6 +976,26 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
       const bool holding = held > 0.0 && hold(side, f, hip, planted);
       if (!lifted && !holding) continue;
       double* target = out.data() + f * motion::kChannelCount;
+      // Coming down on its plant or letting go of it, the foot goes that
+      // share of the way from where the free leg has it to where the held one
+      // does, ankle and direction, and the leg is solved there (GROUNDING.md,
+      // "Easing in and out"): blending the two legs' angles instead could
+      // swing the foot through the floor between them.
+      if (holding && held < 1.0) {
+        LegPose eased;
+        const Vec3 free_ankle = lifted ? swung.ankle : shifted(danced[f].ankle[side], f, height[f]);
+        const Quaternion& free_foot = lifted ? swung.foot : danced[f].foot[side];
+        const Vec3 pointing =
+            direction_toward(rotation::rotate(free_foot, leg.foot_direction),
+                             rotation::rotate(planted.foot, leg.foot_direction), held);
+        if (solve(leg, danced[f].thigh[side], danced[f].hips, row, hip,
+                  toward(free_ankle, planted.ankle, held), pointing, eased)) {
+          for (const auto& [c, angle] : eased.angles) target[c] = angle;
+          continue;
+        }
+      }
+      // Held or free outright, or where that solve fails (the ankle at the
+      // hip), each angle is blended.
       for (std::size_t k = 0; k < planted.angles.size(); ++k) {
         const std::size_t c = lifted ? swung.angles[k].first : planted.angles[k].first;
         const double free = lifted ? swung.angles[k].second : row[c];

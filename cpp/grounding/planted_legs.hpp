@@ -185,8 +185,8 @@ class LegPlanter {
   // The leg solved with its ankle at `at` (hip, thighs and feet of `frame`,
   // the danced angles `row`), then the ankle sent further up or down until its
   // sole, at height `sole` before, has moved `by` (up > 0), to a millimetre in
-  // two solves at most; `pose` is the last solve. How far the sole moved, or
-  // nullopt when the leg could not be solved.
+  // four solves at most; `pose` is the solve that came nearest. How far the
+  // sole moved there, or nullopt when the leg could not be solved.
   std::optional<double> move_sole(const Leg& leg, const LegFrame& frame, std::size_t side,
                                   const double* row, Vec3 at, const Vec3& pointing, double sole,
                                   double by, const Soles& soles, LegPose& pose) const;
