@@ -5,9 +5,8 @@ keys on their root bones, exports that carry the translation (glTF-Validator, as
 Blender's own evaluated meshes and bones, frame by frame (grounding/check.py), not the core's numbers.
 
 New populations dance with the `musical` model, grounded (the flag the files carry); the test of dances
-as before starts a `paper` population, which is not. Issue 12's aims that the grounding does not reach yet on a song are kept as
-expected failures on that song (aim_met_on: an unexpected success fails the run, so they must be
-turned into plain tests when met), plain tests on the songs where they are met.
+as before starts a `paper` population, which is not. Issue 12's floor, depth, slide and pop aims are plain
+tests on every song (DANCEVO_GROUND_SONG picks one of ../shared/media; chipdisko by default).
 
     blender -b --factory-startup --python-exit-code 1 \
         --python tests/addon/blender_test_runner.py -- tests/addon/test_grounding.py
@@ -42,29 +41,11 @@ BAKE_FRAMES = (1, 1 + 20 * FPS)
 # What main measured (issue 12), and the aims.
 MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.23, 4.85, 0.29
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
-# What the grounding reaches short of the aim, with a margin (GROUNDING.md, Measured). Since the root may
-# drop faster than it is pushed up (13.5 against 9 m/s^2: the body no longer hangs over a stamp) and a
-# rig's legs are solved on its own lengths, on chipdisko the dancers stand on the floor in 98.6 to 99.4% of
-# frames, the metarig, Rigify and Mixamo bakes in 100, 99.8 and 98.7%, sliding 0.025, 0.027 and 0.019 m/s;
-# on the other songs the dancers 97.8 to 99.8% (one dancer short of the aim, on ttsong MIDI), the bakes
-# 98.8 to 100%, sliding 0.002 to 0.042 m/s (DANCEVO_GROUND_SONG, stop 23): the bakes meet both aims on
-# every song, the dancers the floor aim on all but ttsong MIDI.
+# What the grounding reaches, with a margin below the aim (GROUNDING.md, Measured). Since a foot easing onto
+# or off its plant goes between its two places in space (stop 24), the dancers stand on the floor in 99.4
+# to 100% of frames on the five songs, the metarig, Rigify and Mixamo bakes in 98.8 to 100%, sliding at most
+# 0.028 and 0.037 m/s (DANCEVO_GROUND_SONG, each song).
 REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.95, 0.93
-
-
-def aim_met_on(met, short):
-    """An aim of issue 12, by song of ../shared/media (DANCEVO_GROUND_SONG picks one): a plain test on the
-    songs where the grounding meets it (held to it), an expected failure on those where it was measured
-    short (an unexpected success fails the run: move the song to `met`), skipped on a song not measured yet."""
-    song = os.path.basename(SONG)
-
-    def decorate(test):
-        if song in met:
-            return test
-        if song in short:
-            return unittest.expectedFailure(test)
-        return unittest.skip(f"issue 12's aim not yet measured on {song}: measure it and list it")(test)
-    return decorate
 
 
 def grounded_scene(song, seed, mutations=4):
@@ -162,9 +143,6 @@ class DancersOnTheFloor(unittest.TestCase):
         for figures in self.figures:
             self.assertLessEqual(figures["median_slide"], AIM_SLIDE, figures["armature"])
 
-    @aim_met_on(met=("supertux_chipdisko.ogg", "midnight_snow_run.render.flac", "ttsong_iii_imuh3.render.flac",
-                     "midnight_snow_run.mid"),
-                short=("ttsong_iii_imuh3.mid",))
     def test_issue_12_floor_aim(self):
         for figures in self.figures:
             self.assertGreaterEqual(figures["on_floor"], AIM_ON_FLOOR, figures["armature"])
