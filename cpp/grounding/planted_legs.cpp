@@ -504,7 +504,16 @@ void LegPlanter::touch_down(const Body& seen, std::span<const double> height, do
       const Vec3 pointing = direction_toward(
           held_pointing, rotation::rotate(frame.foot[side], leg.foot_direction), back);
       LegPose pose;
-      const auto moved = move_sole(leg, frame, side, row, at, pointing, sole, -down, soles, pose);
+      auto moved = move_sole(leg, frame, side, row, at, pointing, sole, -down, soles, pose);
+      // A reach the limits send through the floor (they turn the foot as the
+      // ankle goes down) reaches half as far, then a quarter, so that the
+      // frame does not keep its danced leg among frames that reached.
+      for (double share = 0.5; moved && -*moved > gap(side, k) && share >= 0.25; share *= 0.5) {
+        Vec3 nearer = at;
+        nearer[2] += (1.0 - share) * down;
+        moved =
+            move_sole(leg, frame, side, row, nearer, pointing, sole, -share * down, soles, pose);
+      }
       // Only a reach that lowers the foot and leaves it out of the floor is
       // kept (a solve the limits turn aside could do neither).
       if (moved && -*moved > 0.0 && -*moved <= gap(side, k))
