@@ -43,8 +43,8 @@ MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
 # What the grounding reaches, with a margin below the aim (GROUNDING.md, Measured). Since a foot easing onto
 # or off its plant goes between its two places in space (stop 24), the dancers stand on the floor in 99.4
-# to 100% of frames on the five songs, the metarig, Rigify and Mixamo bakes in 98.8 to 100%, sliding at most
-# 0.028 and 0.037 m/s (DANCEVO_GROUND_SONG, each song).
+# to 100% of frames on the five songs, the metarig, Rigify and Mixamo bakes in 99.3 to 100%, sliding at most
+# 0.028 and 0.036 m/s (DANCEVO_GROUND_SONG, each song).
 REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.95, 0.93
 
 
