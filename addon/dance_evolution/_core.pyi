@@ -98,6 +98,7 @@ def check_dancer(text: str, name: str = "<memory>", population: Optional[Populat
     # else a standard dancer of its kind; with song_kind, a song of that kind. Raises InputError naming `name`.
 
 CHANNEL_COUNT: int            # the body's channels (34): the last axis of every dance array
+SNAP_SPEED_CHANGE: float      # m/s: a point's velocity changing more from one frame to the next snaps
 def channel_map_json() -> str: ...
 def part_channels(parts: str) -> List[int]: ...   # "arms,leg.L" -> its channels, ascending
 def part_names(channels: List[int]) -> str: ...   # the inverse: "arms", "all", "" 
@@ -169,4 +170,4 @@ class FloorMeter:
     def add(self, points: np.ndarray, root: Optional[np.ndarray] = None) -> None: ...  # (n, 3), (3,)
     def figures(self) -> dict: ...
         # frames, on_floor, median_height, deepest, highest, median_slide, slide_samples,
-        # largest_root_step, largest_speed_change
+        # largest_root_step, largest_speed_change, largest_point_speed_change, snapping

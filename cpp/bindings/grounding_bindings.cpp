@@ -118,12 +118,15 @@ py::dict figures_dict(const grounding::FloorFigures& f) {
   d["slide_samples"] = f.slide_samples;
   d["largest_root_step"] = f.largest_root_step;
   d["largest_speed_change"] = f.largest_speed_change;
+  d["largest_point_speed_change"] = f.largest_point_speed_change;
+  d["snapping"] = f.snapping;
   return d;
 }
 
 }  // namespace
 
 void bind_grounding(py::module_& m) {
+  m.attr("SNAP_SPEED_CHANGE") = grounding::kSnapSpeedChange;
   py::class_<grounding::Grounder>(m, "Grounder",
                                   R"doc(Root motion that puts a rig's dances on the floor.
 
@@ -219,7 +222,7 @@ armature's units. GIL released; dances spread over the cores.)doc");
           [](const grounding::FloorMeter& meter) { return figures_dict(meter.figures()); },
           R"doc({frames, on_floor (share of frames whose lowest point is within the band),
 median_height, deepest, highest (metres), median_slide (m/s), slide_samples,
-largest_root_step (m), largest_speed_change (m/s)}.)doc");
+largest_root_step (m), largest_speed_change (m/s), largest_point_speed_change (m/s), snapping}.)doc");
 
   m.def("bone_map_root_motion", &root_motion_of, py::arg("text"), py::arg("source") = "<memory>",
         R"doc({bone, left_foot, right_foot} of a bone map: the root-motion bone and the sole

@@ -55,6 +55,18 @@ void FloorMeter::add(std::span<const double> points, std::span<const double> roo
         slides_.push_back(std::hypot(points[i] - previous_[i], points[i + 1] - previous_[i + 1]) *
                           fps_);
   }
+  if (!before_.empty()) {
+    double largest = 0.0;
+    for (std::size_t i = 0; i < points.size(); i += 3)
+      largest =
+          std::max(largest, std::hypot(points[i] - 2.0 * previous_[i] + before_[i],
+                                       points[i + 1] - 2.0 * previous_[i + 1] + before_[i + 1],
+                                       points[i + 2] - 2.0 * previous_[i + 2] + before_[i + 2]) *
+                                fps_);
+    if (largest > kSnapSpeedChange) ++snapping_frames_;
+    largest_point_speed_change_ = std::max(largest_point_speed_change_, largest);
+  }
+  before_.swap(previous_);
   previous_.assign(points.begin(), points.end());
   lowest_.push_back(lowest - floor_);
   roots_.insert(roots_.end(), root.begin(), root.end());
@@ -72,6 +84,10 @@ FloorFigures FloorMeter::figures() const {
   figures.deepest = std::max(0.0, -*std::min_element(lowest_.begin(), lowest_.end()));
   figures.highest = *std::max_element(lowest_.begin(), lowest_.end());
   figures.median_slide = median(slides_);
+  figures.largest_point_speed_change = largest_point_speed_change_;
+  if (lowest_.size() > 2)
+    figures.snapping =
+        static_cast<double>(snapping_frames_) / static_cast<double>(lowest_.size() - 2);
   figures.slide_samples = slides_.size();
   const std::size_t roots = roots_.size() / 3;
   double vx = 0.0, vy = 0.0, vz = 0.0;

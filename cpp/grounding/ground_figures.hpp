@@ -27,7 +27,17 @@ struct FloorFigures {
   // no root was given.
   double largest_root_step = 0.0;
   double largest_speed_change = 0.0;
+  // Every point: the largest change of its velocity from one frame to the
+  // next (m/s), and the share of frames where some point's changes by more
+  // than kSnapSpeedChange: a limb snapping into or out of place (a dance's own
+  // motor turns reverse joints at once too, so compare with the dance before
+  // grounding).
+  double largest_point_speed_change = 0.0;
+  double snapping = 0.0;
 };
+
+// Half a metre a frame at 30 fps: a foot flung across the floor in a frame.
+inline constexpr double kSnapSpeedChange = 15.0;
 
 class FloorMeter {
  public:
@@ -44,7 +54,9 @@ class FloorMeter {
   double fps_, floor_, above_, below_;
   std::size_t count_ = 0;
   std::vector<double> lowest_;
-  std::vector<double> previous_;
+  std::vector<double> previous_, before_;  // the points a frame and two frames before
+  std::size_t snapping_frames_ = 0;
+  double largest_point_speed_change_ = 0.0;
   std::vector<double> slides_;
   std::vector<double> roots_;
 };

@@ -67,7 +67,8 @@ def location_curves(rig, bone, action=None):
 def report(name, figures):
     print(f"{name}: on the floor {100 * figures['on_floor']:.1f}%, median height "
           f"{100 * figures['median_height']:.1f} cm, deepest {100 * figures['deepest']:.2f} cm, slide "
-          f"{figures['median_slide']:.3f} m/s, root speed change {figures['largest_speed_change']:.2f} m/s")
+          f"{figures['median_slide']:.3f} m/s, root speed change {figures['largest_speed_change']:.2f} m/s, "
+          f"snapping {100 * figures['snapping']:.2f}% of frames")
 
 
 class DancerBody(unittest.TestCase):

@@ -146,7 +146,10 @@ def _report(figures):
         f"deepest {100 * figures['deepest']:.1f} cm below",
         f"  contact slide: median {figures['median_slide']:.3f} m/s over {figures['slide_samples']} samples",
         f"  root: largest step {100 * figures['largest_root_step']:.1f} cm per frame, largest speed change "
-        f"{figures['largest_speed_change']:.2f} m/s from one frame to the next"])
+        f"{figures['largest_speed_change']:.2f} m/s from one frame to the next",
+        f"  points: largest speed change {figures['largest_point_speed_change']:.1f} m/s from one frame to the "
+        f"next, snapping (over {core.require().SNAP_SPEED_CHANGE:g} m/s) in {100 * figures['snapping']:.1f}% of "
+        "frames"])
 
 
 def main(argv=None):

@@ -34,6 +34,26 @@ TEST(GroundingFigures, KnownPoints) {
   // grows by 0.002 m per frame, 0.06 m/s.
   EXPECT_NEAR(figures.largest_root_step, 0.009, 1e-12);
   EXPECT_NEAR(figures.largest_speed_change, 0.06, 1e-9);
+  // The sole's height kinks most from frame 2 to 4 (0.05 -> -0.02 -> 0 after
+  // 0 -> 0.05): its velocity changes by 0.12 m in a frame, 3.6 m/s; no snap.
+  EXPECT_NEAR(figures.largest_point_speed_change, 3.6, 1e-9);
+  EXPECT_EQ(figures.snapping, 0.0);
+}
+
+TEST(GroundingFigures, Snapping) {
+  // A foot standing still, then flung across the floor at 0.6 m a frame (18
+  // m/s): its velocity jumps once, over kSnapSpeedChange, in one of the three
+  // frames with a frame either side; a hand moving steadily never snaps.
+  FloorMeter meter(30.0, 0.0, 0.02, 0.01);
+  const double foot[] = {0.0, 0.0, 0.0, 0.6, 1.2};
+  for (std::size_t f = 0; f < 5; ++f) {
+    const double hand = 0.1 * static_cast<double>(f);
+    meter.add(std::vector<double>{foot[f], 0.0, 0.0, hand, 0.0, 1.5});
+  }
+  const FloorFigures figures = meter.figures();
+  EXPECT_NEAR(figures.largest_point_speed_change, 18.0, 1e-9);
+  EXPECT_NEAR(figures.snapping, 1.0 / 3.0, 1e-12);
+  EXPECT_GT(figures.largest_point_speed_change, kSnapSpeedChange);
 }
 
 TEST(GroundingFigures, BadInput) {

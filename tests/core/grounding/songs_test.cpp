@@ -96,19 +96,27 @@ void measure(const std::string& song, Bred bred) {
   const RestSkeleton skeleton = dancer_skeleton(body());
   const Grounder mesh(body(), dancer_map(), skeleton, dancer_mesh(skeleton), 0.0, "dancer");
   const Grounder bones(body(), dancer_map(), skeleton, {}, std::nullopt, "bone ends");
-  Range floor, slide, deepest, jump, rig_floor, rig_slide;
+  Range floor, slide, deepest, jump, rig_floor, rig_slide, snapping, rig_snapping, danced;
   for (const auto& degrees : musical_dances(path, bred)) {
     const RootPath on_mesh = mesh.ground(degrees, kFps), on_bones = bones.ground(degrees, kFps);
     const FloorFigures f = figures_of(mesh, degrees, on_mesh, kFps);
     // A rig's bone-end soles count as on the floor within -1..+3 cm of their rest height.
     const FloorFigures r = figures_of(bones, degrees, on_bones, kFps, 0.03);
+    // The dance as danced, the hips where they were, for its own snaps.
+    RootPath still = on_mesh;
+    still.degrees = degrees;
+    std::fill(still.translation.begin(), still.translation.end(), 0.0);
+    const double danced_snapping = figures_of(mesh, degrees, still, kFps).snapping;
     std::printf("%s, %s: digest %016llx, bone ends %016llx\n", song.c_str(), how,
                 digest_of(on_mesh), digest_of(on_bones));
     std::printf(
         "%s, %s: on the floor %.1f%%, median height %.1f cm, deepest %.2f cm, slide %.3f m/s, "
-        "root speed change %.2f m/s; bone ends: on the floor %.1f%%, slide %.3f m/s\n",
+        "root speed change %.2f m/s, snapping %.2f%% of frames (danced %.2f%%); bone ends: on the "
+        "floor %.1f%%, slide %.3f m/s, snapping %.2f%%\n",
         song.c_str(), how, 100 * f.on_floor, 100 * f.median_height, 100 * f.deepest, f.median_slide,
-        f.largest_speed_change, 100 * r.on_floor, r.median_slide);
+        f.largest_speed_change, 100 * f.snapping, 100 * danced_snapping, 100 * r.on_floor,
+        r.median_slide, 100 * r.snapping);
+    snapping.add(f.snapping), rig_snapping.add(r.snapping), danced.add(danced_snapping);
     floor.add(f.on_floor), slide.add(f.median_slide), deepest.add(f.deepest);
     jump.add(std::max(f.largest_speed_change, r.largest_speed_change));
     rig_floor.add(r.on_floor), rig_slide.add(r.median_slide);
@@ -119,11 +127,12 @@ void measure(const std::string& song, Bred bred) {
   }
   std::printf(
       "%s, five dancers %s: on the floor %.1f-%.1f%% (aim %.0f%%), slide %.3f-%.3f m/s (aim "
-      "%.2f), deepest %.2f cm, speed change %.2f m/s; bone ends on the floor %.1f-%.1f%%, "
-      "slide %.3f-%.3f m/s\n",
+      "%.2f), deepest %.2f cm, speed change %.2f m/s, snapping %.2f-%.2f%% (danced %.2f-%.2f%%); "
+      "bone ends on the floor %.1f-%.1f%%, slide %.3f-%.3f m/s, snapping %.2f-%.2f%%\n",
       song.c_str(), how, 100 * floor.low, 100 * floor.high, 100 * kAimOnFloor, slide.low,
-      slide.high, kAimSlide, 100 * deepest.high, jump.high, 100 * rig_floor.low,
-      100 * rig_floor.high, rig_slide.low, rig_slide.high);
+      slide.high, kAimSlide, 100 * deepest.high, jump.high, 100 * snapping.low, 100 * snapping.high,
+      100 * danced.low, 100 * danced.high, 100 * rig_floor.low, 100 * rig_floor.high, rig_slide.low,
+      rig_slide.high, 100 * rig_snapping.low, 100 * rig_snapping.high);
 }
 
 class GroundingSongs : public testing::TestWithParam<Bred> {};
