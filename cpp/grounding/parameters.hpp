@@ -46,10 +46,12 @@ struct GroundingParameters {
   // where it landed, the hips staying above their spot; the hold comes in
   // over plant_in_seconds and lets go over plant_out_seconds after the foot
   // leaves. Off: the dance's own legs, the root following the supporting foot.
+  // (Let go of over 0.12 s, a foot going back to a danced leg far from its
+  // plant snapped more: GROUNDING.md, "Snapping feet".)
   bool plant_feet = true;
   double shortest_stance_seconds = 0.1;
   double plant_in_seconds = 0.05;
-  double plant_out_seconds = 0.12;
+  double plant_out_seconds = 0.25;
   // The hips stay low enough that a held leg reaches its plant at this share
   // of its full length (a little bend left at the knee).
   double planted_reach = 0.995;

@@ -40,6 +40,14 @@ constexpr int kSoleMoveSolves = 4;
 // Halvings of the twist search's 10-degree step: to 0.04 degrees (four, 0.6
 // degrees, left a held sole jittering by a millimetre).
 constexpr int kHalvings = 8;
+// Narrowings by thirds of the 40 degrees of twist about the one going least
+// past the thigh's limits, where none is within them: seven leave 2.3 degrees.
+constexpr int kExcessThirds = 7;
+// Excesses closer than this are a tie, settled by the order of the search:
+// otherwise the rounding of a rig's scale or axes could choose another turn
+// (tests/core/grounding/grounder_test.cpp, a centimetre rig grounding like a
+// metre one).
+constexpr double kExcessTie = 1e-9;
 const char* const kSource = "<channel map>";
 
 Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -236,6 +244,8 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body, const RestSkeleton& skele
         leg.fast_limits = false;
       leg.low_tangent[axis] = middle ? 0.0 : std::tan(leg.low[axis]);
       leg.high_tangent[axis] = middle ? 0.0 : std::tan(leg.high[axis]);
+      leg.low_outer_sine[axis] = std::sin(leg.low[axis]);
+      leg.high_outer_sine[axis] = std::sin(leg.high[axis]);
       if (middle) {
         leg.low_sine = std::sin(std::max(leg.low[axis], -kRight));
         leg.high_sine = std::sin(std::min(leg.high[axis], kRight));
@@ -634,11 +644,11 @@ bool LegPlanter::hold_on_soles(const Body& seen, const GroundingParameters& p,
     const std::vector<double>& shift = rig.shift[side];
     double dx = 0.0, dy = 0.0;  // the rig's patch's move since the run began
     for (std::size_t f = 0; f < frames; ++f) {
-      if (planted.held[side][f] < 0.5) {
+      if (planted.held[side][f] < 1.0) {
         dx = dy = 0.0;
         continue;
       }
-      if (f > 0 && planted.held[side][f - 1] >= 0.5) dx += shift[2 * f], dy += shift[2 * f + 1];
+      if (f > 0 && planted.held[side][f - 1] >= 1.0) dx += shift[2 * f], dy += shift[2 * f + 1];
       if (std::hypot(dx, dy) < 1e-4) continue;
       const LegFrame& frame = now[f];
       double* row = planted.degrees.data() + f * motion::kChannelCount;
@@ -659,6 +669,34 @@ bool LegPlanter::hold_on_soles(const Body& seen, const GroundingParameters& p,
     }
   }
   return moved_any;
+}
+
+double LegPlanter::thigh_excess(const Leg& leg, const Quaternion& local) const {
+  const auto m = rotation::to_matrix(local);
+  if (!leg.fast_limits) {
+    const Vec3 euler = rotation::euler_from_matrix(m, thigh_order_);
+    double excess = 0.0;
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      excess += std::max({0.0, leg.low[axis] - euler[axis], euler[axis] - leg.high[axis]});
+    return excess;
+  }
+  // As thigh_within reads the angles, without finding them: the middle one
+  // by its sine, each outer one by a pseudo-angle that grows with it over the
+  // whole turn (its sine out to 90 degrees, then 2 less the sine), compared
+  // with the limits' sines.
+  const std::size_t i = thigh_order_[0], j = thigh_order_[1], k = thigh_order_[2];
+  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
+  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
+  const double sine = -parity * at(k, i);
+  double excess = std::max({0.0, leg.low_sine - sine, sine - leg.high_sine});
+  const auto outer = [&](std::size_t axis, double y, double x) {
+    const double r = std::sqrt(x * x + y * y);
+    const double s = r > 0.0 ? y / r : 0.0;
+    const double pseudo = x >= 0.0 ? s : std::copysign(2.0, y) - s;
+    return std::max({0.0, leg.low_outer_sine[axis] - pseudo, pseudo - leg.high_outer_sine[axis]});
+  };
+  excess += outer(i, parity * at(k, j), at(k, k)) + outer(k, parity * at(j, i), at(i, i));
+  return excess;
 }
 
 bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion& hips,
@@ -711,34 +749,79 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   // halving the normalised sum of the two ends (the ends are a step apart):
   // no sine, cosine or arc tangent in the search.
   const auto within_at = [&](const HalfTurn& h) { return thigh_within(leg, local_at(h.c, h.s)); };
-  const HalfTurn wanted = half_turn_about(toward, swung_foot, pointing);
+  const bool keeps_direction = dot(pointing, pointing) > 0.0;
+  const HalfTurn wanted =
+      keeps_direction ? half_turn_about(toward, swung_foot, pointing) : HalfTurn{};
   HalfTurn twist = wanted;
   if (!within_at(wanted)) {
     // Outward from the wanted twist in steps, both ways, then halving the
     // step between the last turn past the limits and the first within them.
-    // Where no turn is within them the wanted one is kept (clamped below).
     constexpr double kStep = 10.0 / kDegrees;
     const double cd = std::cos(0.5 * kStep), sd = std::sin(0.5 * kStep);
-    HalfTurn up = wanted, down = wanted;
+    const auto step = [&](const HalfTurn& h, bool upward) {
+      return upward ? HalfTurn{h.c * cd - h.s * sd, h.s * cd + h.c * sd}
+                    : HalfTurn{h.c * cd + h.s * sd, h.s * cd - h.c * sd};
+    };
+    const auto edge = [&](HalfTurn inside, HalfTurn outside) {
+      for (int halving = 0; halving < kHalvings; ++halving) {
+        const double c = inside.c + outside.c, s = inside.s + outside.s;
+        const double norm = 1.0 / std::sqrt(c * c + s * s);
+        const HalfTurn middle{c * norm, s * norm};
+        (within_at(middle) ? inside : outside) = middle;
+      }
+      return inside;
+    };
+    // The nearest turn within the limits, either way (upward on a tie).
     bool found = false;
+    HalfTurn up = wanted, down = wanted;
     for (int k = 1; k <= 18 && !found; ++k) {
       const HalfTurn up_was = up, down_was = down;
-      up = {up.c * cd - up.s * sd, up.s * cd + up.c * sd};
-      down = {down.c * cd + down.s * sd, down.s * cd - down.c * sd};
-      for (const bool upward : {true, false}) {
-        HalfTurn inside = upward ? up : down;
-        if (!within_at(inside)) continue;
-        HalfTurn outside = upward ? up_was : down_was;
-        for (int halving = 0; halving < kHalvings; ++halving) {
-          const double c = inside.c + outside.c, s = inside.s + outside.s;
-          const double norm = 1.0 / std::sqrt(c * c + s * s);
-          const HalfTurn middle{c * norm, s * norm};
-          (within_at(middle) ? inside : outside) = middle;
-        }
-        twist = inside;
-        found = true;
-        break;
+      up = step(up, true);
+      down = step(down, false);
+      if (within_at(up)) {
+        twist = edge(up, up_was), found = true;
+      } else if (within_at(down)) {
+        twist = edge(down, down_was), found = true;
       }
+    }
+    if (!found) {
+      // No turn is within them: the one that goes least past them (every 20
+      // degrees, then narrowed by thirds), its angles clamped below. Keeping
+      // the wanted turn and clamping its angles instead flipped the leg
+      // where the frames before had found a turn within the limits: a point
+      // of the leg changing its velocity by 62 m/s in a frame (GROUNDING.md,
+      // "The leg solve").
+      const auto excess_at = [&](const HalfTurn& h) {
+        return thigh_excess(leg, local_at(h.c, h.s));
+      };
+      const auto two_steps = [&](const HalfTurn& h, bool upward) {
+        return step(step(h, upward), upward);
+      };
+      const auto between = [](const HalfTurn& a, const HalfTurn& b, double t) {
+        const double c = a.c + t * (b.c - a.c), s = a.s + t * (b.s - a.s);
+        const double norm = 1.0 / std::sqrt(c * c + s * s);
+        return HalfTurn{c * norm, s * norm};
+      };
+      HalfTurn best = wanted, h = wanted;
+      double least = excess_at(wanted);
+      for (int k = 1; k < 18; ++k) {
+        h = two_steps(h, true);
+        if (const double excess = excess_at(h); excess < least - kExcessTie)
+          least = excess, best = h;
+      }
+      HalfTurn low = two_steps(best, false), high = two_steps(best, true);
+      for (int third = 0; third < kExcessThirds; ++third) {
+        const HalfTurn one = between(low, high, 1.0 / 3.0), two = between(low, high, 2.0 / 3.0);
+        const double first = excess_at(one), second = excess_at(two);
+        if (first < second - kExcessTie) {
+          high = two;
+        } else if (second < first - kExcessTie) {
+          low = one;
+        } else {
+          low = one, high = two;
+        }
+      }
+      twist = between(low, high, 0.5);
     }
   }
   Quaternion new_thigh{};
@@ -749,7 +832,9 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   // The ankle brings the foot's direction back (about the foot's own pitch axis).
   const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
   const Vec3 foot_rest_direction = rotation::rotate(new_shin, leg.foot_direction);
-  const double foot_pitch = angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees;
+  const double foot_pitch = keeps_direction
+                                ? angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees
+                                : row[leg.foot_pitch];
   out.angles = {{{leg.thigh_pitch, euler[0] * kDegrees},
                  {leg.thigh_heading, euler[1] * kDegrees},
                  {leg.thigh_roll, euler[2] * kDegrees},
@@ -766,22 +851,33 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   // Where the clamped angles put the foot (the limits may keep it short);
   // the thigh and shin as solved when the thigh was within its limits (the
   // knee was clamped before it was turned).
-  Quaternion thigh_now = new_thigh, shin_now = new_shin;
   if (thigh_clamped) {
-    const std::array<double, 3> clamped{out.angles[0].second / kDegrees,
-                                        out.angles[1].second / kDegrees,
-                                        out.angles[2].second / kDegrees};
-    thigh_now = rotation::multiply(
-        rotation::multiply(hips, leg.thigh_rest),
-        rotation::multiply(motion::quaternion_from_euler(clamped, map_.rotation_mode),
-                           rotation::conjugate(leg.thigh_rest)));
-    shin_now = rotation::multiply(thigh_now, knee_turn);
+    pose_leg(leg, hips, hip, out);
+    return true;
   }
+  out.thigh = new_thigh;
   out.foot =
-      rotation::multiply(shin_now, about(leg.foot_pitch_axis, out.angles[4].second / kDegrees));
-  out.ankle = plus(plus(hip, rotation::rotate(thigh_now, leg.thigh_to_shin)),
-                   rotation::rotate(shin_now, leg.shin_to_foot));
+      rotation::multiply(new_shin, about(leg.foot_pitch_axis, out.angles[4].second / kDegrees));
+  out.ankle = plus(plus(hip, rotation::rotate(new_thigh, leg.thigh_to_shin)),
+                   rotation::rotate(new_shin, leg.shin_to_foot));
   return true;
+}
+
+void LegPlanter::pose_leg(const Leg& leg, const Quaternion& hips, const Vec3& hip,
+                          LegPose& pose) const {
+  const std::array<double, 3> euler{pose.angles[0].second / kDegrees,
+                                    pose.angles[1].second / kDegrees,
+                                    pose.angles[2].second / kDegrees};
+  pose.thigh = rotation::multiply(
+      rotation::multiply(hips, leg.thigh_rest),
+      rotation::multiply(motion::quaternion_from_euler(euler, map_.rotation_mode),
+                         rotation::conjugate(leg.thigh_rest)));
+  const Quaternion shin =
+      rotation::multiply(pose.thigh, about(leg.shin_pitch_axis, pose.angles[3].second / kDegrees));
+  pose.foot =
+      rotation::multiply(shin, about(leg.foot_pitch_axis, pose.angles[4].second / kDegrees));
+  pose.ankle = plus(plus(hip, rotation::rotate(pose.thigh, leg.thigh_to_shin)),
+                    rotation::rotate(shin, leg.shin_to_foot));
 }
 
 void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<LegFrame>& danced,
@@ -842,6 +938,8 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
   std::array<std::vector<double>, 2> weight{std::vector<double>(frames, 0.0),
                                             std::vector<double>(frames, 0.0)};
   std::array<std::vector<Plant>, 2> plants;
+  std::array<std::vector<char>, 2> letting_go{std::vector<char>(frames, 0),
+                                              std::vector<char>(frames, 0)};
   std::array<std::vector<std::uint32_t>, 2> plant_at{std::vector<std::uint32_t>(frames, 0),
                                                      std::vector<std::uint32_t>(frames, 0)};
   for (std::size_t side = 0; side < 2; ++side) {
@@ -872,6 +970,7 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
         weight[side][f] =
             f <= last ? in
                       : 1.0 - static_cast<double>(f - last) / static_cast<double>(ease_out + 1);
+        letting_go[side][f] = f > last;
         plant_at[side][f] = static_cast<std::uint32_t>(r);
       }
     }
@@ -953,6 +1052,8 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
 
   for (std::size_t side = 0; side < 2; ++side) {
     const Leg& leg = legs_[side];
+    LegPose last_held{};
+    bool has_last_held = false;
     for (std::size_t f = 0; f < frames; ++f) {
       const double held = weight[side][f];
       const double* row = degrees.data() + f * motion::kChannelCount;
@@ -982,34 +1083,58 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
           lift += short_by;
         }
       }
-      const bool holding = held > 0.0 && hold(side, f, hip, planted);
-      if (!lifted && !holding) continue;
-      double* target = out.data() + f * motion::kChannelCount;
-      // Coming down on its plant or letting go of it, the foot goes that
-      // share of the way from where the free leg has it to where the held one
-      // does, ankle and direction, and the leg is solved there (GROUNDING.md,
-      // "Easing in and out"): blending the two legs' angles instead could
-      // swing the foot through the floor between them.
-      if (holding && held < 1.0) {
-        LegPose eased;
-        const Vec3 free_ankle = lifted ? swung.ankle : shifted(danced[f].ankle[side], f, height[f]);
-        const Quaternion& free_foot = lifted ? swung.foot : danced[f].foot[side];
-        const Vec3 pointing =
-            direction_toward(rotation::rotate(free_foot, leg.foot_direction),
-                             rotation::rotate(planted.foot, leg.foot_direction), held);
-        if (solve(leg, danced[f].thigh[side], danced[f].hips, row, hip,
-                  toward(free_ankle, planted.ankle, held), pointing, eased)) {
-          for (const auto& [c, angle] : eased.angles) target[c] = angle;
-          continue;
+      // Letting go, the leg leaves from the angles it was last held with: a
+      // hold solved at the plant as the hips and the danced leg move away
+      // could take another turn within the thigh's limits each frame.
+      bool holding = false;
+      if (held > 0.0 && letting_go[side][f] && has_last_held) {
+        planted = last_held;
+        holding = true;
+      } else {
+        holding = held > 0.0 && hold(side, f, hip, planted);
+        if (!letting_go[side][f]) {
+          has_last_held = holding;
+          if (holding) last_held = planted;
         }
       }
-      // Held or free outright, or where that solve fails (the ankle at the
-      // hip), each angle is blended.
-      for (std::size_t k = 0; k < planted.angles.size(); ++k) {
-        const std::size_t c = lifted ? swung.angles[k].first : planted.angles[k].first;
+      if (!lifted && !holding) continue;
+      double* target = out.data() + f * motion::kChannelCount;
+      // Held or free outright each angle is the held or the free one; coming
+      // down on its plant or letting go of it, the two legs' angles are
+      // blended by the hold, so that each frame's leg is near the last's, and
+      // where that takes the foot into the floor its ankle is lifted out of
+      // it, the leg solved from the blended one (GROUNDING.md, "Easing in and
+      // out": easing the foot in space instead flipped the leg across its
+      // limits between frames).
+      LegPose eased = holding ? planted : swung;
+      for (std::size_t k = 0; k < eased.angles.size(); ++k) {
+        const std::size_t c = eased.angles[k].first;
         const double free = lifted ? swung.angles[k].second : row[c];
-        target[c] = holding ? free + held * (planted.angles[k].second - free) : free;
+        eased.angles[k].second = holding ? free + held * (planted.angles[k].second - free) : free;
       }
+      if (holding && held < 1.0) {
+        pose_leg(leg, danced[f].hips, hip, eased);
+        double lift = floor - (eased.ankle[2] + soles.lowest(side, eased.foot));
+        if (lift > 0.0) {
+          std::array<double, motion::kChannelCount> eased_row{};
+          std::copy_n(row, motion::kChannelCount, eased_row.begin());
+          for (const auto& [c, angle] : eased.angles) eased_row[c] = angle;
+          const Vec3 pointing{0.0, 0.0, 0.0};
+          const Vec3 ankle = eased.ankle;
+          const Quaternion thigh = eased.thigh;
+          LegPose out_of;
+          for (int round = 0; round < 3; ++round) {
+            if (!solve(leg, thigh, danced[f].hips, eased_row.data(), hip,
+                       {ankle[0], ankle[1], ankle[2] + lift}, pointing, out_of))
+              break;
+            const double short_by = floor - (out_of.ankle[2] + soles.lowest(side, out_of.foot));
+            eased = out_of;
+            if (short_by < 1e-4) break;
+            lift += short_by;
+          }
+        }
+      }
+      for (const auto& [c, angle] : eased.angles) target[c] = angle;
     }
   }
   held_out = std::move(weight);

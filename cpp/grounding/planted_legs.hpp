@@ -168,16 +168,27 @@ class LegPlanter {
   using LegAngles = std::array<std::pair<std::size_t, double>, 5>;
   struct LegPose {
     LegAngles angles{};
-    Vec3 ankle{};               // where they put the ankle
-    motion::Quaternion foot{};  // and the foot's turn from rest
+    Vec3 ankle{};                // where they put the ankle
+    motion::Quaternion foot{};   // and the foot's turn from rest
+    motion::Quaternion thigh{};  // and the thigh's
   };
-  // The angles that put the leg's ankle at `ankle` with its foot along
-  // `pointing`, the hip joint at `hip`, from the danced thigh turn `thigh`
-  // (hips turned by `hips`, the danced angles `row`); false when the ankle is
-  // at the hip (GROUNDING.md, "The leg solve").
+  // The ankle, foot and thigh of pose.angles, the hips turned by `hips`, the
+  // hip joint at `hip`.
+  void pose_leg(const Leg& leg, const motion::Quaternion& hips, const Vec3& hip,
+                LegPose& pose) const;
   // Whether the thigh's turn `local` (relative to the hips, in its rest
   // axes) has every Euler angle within its limits.
   bool thigh_within(const Leg& leg, const motion::Quaternion& local) const;
+  // How far the thigh's turn `local` goes past its limits, summed over its
+  // Euler angles (radians, or near them: sines and pseudo-angles where the
+  // limits allow thigh_within's fast comparison); 0 within them.
+  double thigh_excess(const Leg& leg, const motion::Quaternion& local) const;
+  // The angles that put the leg's ankle at `ankle` with its foot along
+  // `pointing`, the hip joint at `hip`, from the danced thigh turn `thigh`
+  // (hips turned by `hips`, the danced angles `row`); false when the ankle is
+  // at the hip (GROUNDING.md, "The leg solve"). A zero `pointing` keeps no
+  // direction: the thigh turns the least that takes the ankle there, the
+  // foot keeping its angle of `row`.
   bool solve(const Leg& leg, const motion::Quaternion& thigh, const motion::Quaternion& hips,
              const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
              LegPose& out) const;
@@ -209,6 +220,8 @@ class LegPlanter {
     // found and compared).
     std::array<double, 3> low{}, high{}, low_tangent{}, high_tangent{};
     double low_sine = 0.0, high_sine = 0.0;
+    // The outer axes' limits' sines (thigh_excess's pseudo-angles).
+    std::array<double, 3> low_outer_sine{}, high_outer_sine{};
     bool fast_limits = true;
     // Made once, not per frame: the foot's unit direction at rest, the shin's
     // and the foot's pitch axes (their rest X) in world axes.
