@@ -1114,7 +1114,11 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
       }
       if (holding && held < 1.0) {
         pose_leg(leg, danced[f].hips, hip, eased);
-        double lift = floor - (eased.ankle[2] + soles.lowest(side, eased.foot));
+        // Clear of the floor by the share of the swing clearance it is free:
+        // a foot let go of peels off the floor instead of dragging along it.
+        const double other = std::clamp(2.0 * weight[1 - side][f], 0.0, 1.0);
+        const double clear = floor + (1.0 - held) * p.swing_clearance * other;
+        double lift = clear - (eased.ankle[2] + soles.lowest(side, eased.foot));
         if (lift > 0.0) {
           std::array<double, motion::kChannelCount> eased_row{};
           std::copy_n(row, motion::kChannelCount, eased_row.begin());
@@ -1127,7 +1131,7 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
             if (!solve(leg, thigh, danced[f].hips, eased_row.data(), hip,
                        {ankle[0], ankle[1], ankle[2] + lift}, pointing, out_of))
               break;
-            const double short_by = floor - (out_of.ankle[2] + soles.lowest(side, out_of.foot));
+            const double short_by = clear - (out_of.ankle[2] + soles.lowest(side, out_of.foot));
             eased = out_of;
             if (short_by < 1e-4) break;
             lift += short_by;
