@@ -330,6 +330,11 @@ class FarmAndCheck(unittest.TestCase):
         figures = json.loads(run.stdout[run.stdout.index("["):run.stdout.rindex("]") + 1])[0]
         self.assertEqual((figures["armature"], figures["points"], figures["frames"]), ("Dancer 1", "mesh", 40))
         self.assertLessEqual(figures["deepest"], AIM_DEEPEST)
+        self.assertTrue(0.0 <= figures["snapping"] <= 1.0 and figures["largest_point_speed_change"] > 0.0)
+        run = subprocess.run([GROUND_CHECK, blend, "--armature", "Dancer 1", "--frames", "1:40"],
+                             capture_output=True, text=True, timeout=300, env=environment)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
+        self.assertIn("snapping (over 15 m/s) in", run.stdout)
         run = subprocess.run([GROUND_CHECK, blend, "--armature", "Nobody"], capture_output=True, text=True,
                              timeout=300, env=environment)
         self.assertEqual(run.returncode, 3)
