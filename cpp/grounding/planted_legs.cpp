@@ -1127,14 +1127,20 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
           const Vec3 ankle = eased.ankle;
           const Quaternion thigh = eased.thigh;
           LegPose out_of;
+          double was_short = lift;
           for (int round = 0; round < 3; ++round) {
             if (!solve(leg, thigh, danced[f].hips, eased_row.data(), hip,
                        {ankle[0], ankle[1], ankle[2] + lift}, pointing, out_of))
               break;
             const double short_by = clear - (out_of.ankle[2] + soles.lowest(side, out_of.foot));
+            // (With the knee at its limit a higher target only swings the
+            // thigh up toward it: a solve that does not halve the miss is
+            // not kept.)
+            if (round > 0 && short_by > 0.5 * was_short) break;
             eased = out_of;
             if (short_by < 1e-4) break;
             lift += short_by;
+            was_short = short_by;
           }
         }
       }

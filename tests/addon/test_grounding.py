@@ -42,8 +42,8 @@ BAKE_FRAMES = (1, 1 + 20 * FPS)
 MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.23, 4.85, 0.29
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
 # What the grounding reaches, with a margin below the aim (GROUNDING.md, Measured). Since the feet eased on
-# and off their plants snap less (stop 25), the dancers stand on the floor in 99.9 to 100% of frames on the
-# five songs, the metarig, Rigify and Mixamo bakes in 99.7 to 100%, sliding at most 0.026 and 0.028 m/s
+# and off their plants snap less (stop 25), the dancers stand on the floor in 99.8 to 100% of frames on the
+# five songs, the metarig, Rigify and Mixamo bakes in 98.8 to 100%, sliding at most 0.025 and 0.024 m/s
 # (DANCEVO_GROUND_SONG, each song).
 REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.95, 0.93
 

@@ -36,8 +36,8 @@ using namespace rigs;
 
 constexpr double kFps = 30.0;
 constexpr std::size_t kFrames = 1 + 60 * 30;  // a minute, as the Blender test
-// Issue 12's aims (GROUNDING.md, Measured, "Snapping feet": 99.5 to 100% of frames on the floor on the
-// mesh, 99.8 to 100% on the bone ends, on a minute of every song, both breedings).
+// Issue 12's aims (GROUNDING.md, Measured, "Snapping feet": 99.7 to 100% of frames on the floor on the
+// mesh and on the bone ends, on a minute of every song, both breedings).
 constexpr double kAimOnFloor = 0.98, kAimDeepest = 0.01, kAimSlide = 0.05, kAimSpeedChange = 0.5;
 
 // How the five were bred: four plain mutations of population 1, or four
