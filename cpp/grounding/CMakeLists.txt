@@ -9,6 +9,7 @@ dancevo_library(grounding
   contacts.cpp
   support.cpp
   envelope.cpp
+  leg_solve.cpp
   planted_legs.cpp
   grounder.cpp
   ground_figures.cpp)

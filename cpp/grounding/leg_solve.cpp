@@ -1,0 +1,267 @@
+// The leg solve (GROUNDING.md, "The leg solve"): the angles of a thigh, knee
+// and ankle that put an ankle where it is sent, the foot along a direction,
+// the thigh within its limits; and a leg posed from its angles.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "grounding/leg_geometry.hpp"
+#include "grounding/planted_legs.hpp"
+#include "motion/retarget.hpp"
+#include "motion/retarget_math.hpp"
+
+namespace dancevo::grounding {
+
+namespace {
+
+namespace rotation = motion::rotation;
+using motion::Quaternion;
+using namespace leg_geometry;
+
+// Halvings of the twist search's 10-degree step: to 0.04 degrees (four, 0.6
+// degrees, left a held sole jittering by a millimetre).
+constexpr int kHalvings = 8;
+// Narrowings by thirds of the 40 degrees of twist about the one going least
+// past the thigh's limits, where none is within them: seven leave 2.3 degrees.
+constexpr int kExcessThirds = 7;
+// Excesses closer than this are a tie, settled by the order of the search:
+// otherwise the rounding of a rig's scale or axes could choose another turn
+// (tests/core/grounding/grounder_test.cpp, a centimetre rig grounding like a
+// metre one).
+constexpr double kExcessTie = 1e-9;
+
+}  // namespace
+
+bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
+  const auto m = rotation::to_matrix(local);
+  if (!leg.fast_limits) {
+    const Vec3 euler = rotation::euler_from_matrix(m, thigh_order_);
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      if (euler[axis] < leg.low[axis] || euler[axis] > leg.high[axis]) return false;
+    return true;
+  }
+  // The angles as rotation::euler_from_matrix finds them, compared without
+  // finding them: the middle one is asin(sine) (its sine against the
+  // limits' sines), the outer ones atan2(y, x) with every limit within 90
+  // degrees (x > 0 and y against tan(limit) x).
+  const std::size_t i = thigh_order_[0], j = thigh_order_[1], k = thigh_order_[2];
+  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
+  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
+  const double sine = -parity * at(k, i);
+  if (sine < leg.low_sine || sine > leg.high_sine) return false;
+  const auto outer = [&](std::size_t axis, double y, double x) {
+    return x > 0.0 && y >= leg.low_tangent[axis] * x && y <= leg.high_tangent[axis] * x;
+  };
+  return outer(i, parity * at(k, j), at(k, k)) && outer(k, parity * at(j, i), at(i, i));
+}
+
+double LegPlanter::thigh_excess(const Leg& leg, const Quaternion& local) const {
+  const auto m = rotation::to_matrix(local);
+  if (!leg.fast_limits) {
+    const Vec3 euler = rotation::euler_from_matrix(m, thigh_order_);
+    double excess = 0.0;
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      excess += std::max({0.0, leg.low[axis] - euler[axis], euler[axis] - leg.high[axis]});
+    return excess;
+  }
+  // As thigh_within reads the angles, without finding them: the middle one
+  // by its sine, each outer one by a pseudo-angle that grows with it over the
+  // whole turn (its sine out to 90 degrees, then 2 less the sine), compared
+  // with the limits' sines.
+  const std::size_t i = thigh_order_[0], j = thigh_order_[1], k = thigh_order_[2];
+  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
+  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
+  const double sine = -parity * at(k, i);
+  double excess = std::max({0.0, leg.low_sine - sine, sine - leg.high_sine});
+  const auto outer = [&](std::size_t axis, double y, double x) {
+    const double r = std::sqrt(x * x + y * y);
+    const double s = r > 0.0 ? y / r : 0.0;
+    const double pseudo = x >= 0.0 ? s : std::copysign(2.0, y) - s;
+    return std::max({0.0, leg.low_outer_sine[axis] - pseudo, pseudo - leg.high_outer_sine[axis]});
+  };
+  excess += outer(i, parity * at(k, j), at(k, k)) + outer(k, parity * at(j, i), at(i, i));
+  return excess;
+}
+
+bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion& hips,
+                       const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
+                       LegPose& out) const {
+  const Vec3 reach = minus(ankle, hip);
+  const double distance = length(reach);
+  if (distance < 1e-6) return false;
+  const Vec3 toward = scaled(reach, 1.0 / distance);
+  // The knee from the distance (law of cosines), within its limits.
+  const double l1 = leg.thigh_length, l2 = leg.shin_length;
+  const auto& knee_channel = map_.channels[leg.shin_pitch];
+  const double cosine =
+      std::clamp((distance * distance - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
+  const double knee =
+      std::clamp(std::acos(cosine) * kDegrees, knee_channel.min_degrees, knee_channel.max_degrees);
+  // The danced leg with that knee, swung about the hip onto the target, then
+  // twisted about the hip-to-target line to keep the foot's direction.
+  const Quaternion knee_turn = about(leg.shin_pitch_axis, knee / kDegrees);
+  const Quaternion shin = rotation::multiply(thigh, knee_turn);
+  const Vec3 ankle_now = plus(plus(hip, rotation::rotate(thigh, leg.thigh_to_shin)),
+                              rotation::rotate(shin, leg.shin_to_foot));
+  const Vec3 from = minus(ankle_now, hip);
+  const Quaternion swing = rotation::between(scaled(from, 1.0 / length(from)), toward,
+                                             rotation::rotate(thigh, {1.0, 0.0, 0.0}));
+  const double foot_danced = row[leg.foot_pitch] / kDegrees;
+  const Quaternion foot = rotation::multiply(shin, about(leg.foot_pitch_axis, foot_danced));
+  const Vec3 swung_foot = rotation::rotate(rotation::multiply(swing, foot), leg.foot_direction);
+  // Every turn of the thigh about the hip-to-target line keeps the ankle on
+  // the target; the one wanted keeps the foot's direction. Where that one
+  // takes the thigh past its limits (clamping its angles would move the
+  // ankle off the target), the nearest turn about the line within them is
+  // taken instead, the foot's direction then kept as nearly as it can be.
+  const Quaternion to_thigh =
+      rotation::multiply(rotation::conjugate(leg.thigh_rest), rotation::conjugate(hips));
+  // The thigh turned by `t` about the line (unit u) is (c + s u) T with
+  // (c, s) = (cos t/2, sin t/2), T = swing W_thigh, so its turn in its rest
+  // axes is c P + s Q: one sine and cosine a trial turn, no products.
+  const Quaternion turned = rotation::multiply(swing, thigh);
+  const Quaternion along = rotation::multiply({0.0, toward[0], toward[1], toward[2]}, turned);
+  const Quaternion p = rotation::multiply(rotation::multiply(to_thigh, turned), leg.thigh_rest);
+  const Quaternion q = rotation::multiply(rotation::multiply(to_thigh, along), leg.thigh_rest);
+  const auto local_at = [&](double c, double s) {
+    return Quaternion{c * p[0] + s * q[0], c * p[1] + s * q[1], c * p[2] + s * q[2],
+                      c * p[3] + s * q[3]};
+  };
+  // A twist is carried as its half-angle's (cos, sin), the pair the thigh's
+  // turn is made of: the wanted one from the foot's directions by the
+  // half-angle formulas, each step a turn of the last by the step, each
+  // halving the normalised sum of the two ends (the ends are a step apart):
+  // no sine, cosine or arc tangent in the search.
+  const auto within_at = [&](const HalfTurn& h) { return thigh_within(leg, local_at(h.c, h.s)); };
+  const bool keeps_direction = dot(pointing, pointing) > 0.0;
+  const HalfTurn wanted =
+      keeps_direction ? half_turn_about(toward, swung_foot, pointing) : HalfTurn{};
+  HalfTurn twist = wanted;
+  if (!within_at(wanted)) {
+    // Outward from the wanted twist in steps, both ways, then halving the
+    // step between the last turn past the limits and the first within them.
+    constexpr double kStep = 10.0 / kDegrees;
+    const double cd = std::cos(0.5 * kStep), sd = std::sin(0.5 * kStep);
+    const auto step = [&](const HalfTurn& h, bool upward) {
+      return upward ? HalfTurn{h.c * cd - h.s * sd, h.s * cd + h.c * sd}
+                    : HalfTurn{h.c * cd + h.s * sd, h.s * cd - h.c * sd};
+    };
+    const auto edge = [&](HalfTurn inside, HalfTurn outside) {
+      for (int halving = 0; halving < kHalvings; ++halving) {
+        const double c = inside.c + outside.c, s = inside.s + outside.s;
+        const double norm = 1.0 / std::sqrt(c * c + s * s);
+        const HalfTurn middle{c * norm, s * norm};
+        (within_at(middle) ? inside : outside) = middle;
+      }
+      return inside;
+    };
+    // The nearest turn within the limits, either way (upward on a tie).
+    bool found = false;
+    HalfTurn up = wanted, down = wanted;
+    for (int k = 1; k <= 18 && !found; ++k) {
+      const HalfTurn up_was = up, down_was = down;
+      up = step(up, true);
+      down = step(down, false);
+      if (within_at(up)) {
+        twist = edge(up, up_was), found = true;
+      } else if (within_at(down)) {
+        twist = edge(down, down_was), found = true;
+      }
+    }
+    if (!found) {
+      // No turn is within them: the one that goes least past them (every 20
+      // degrees, then narrowed by thirds), its angles clamped below. Keeping
+      // the wanted turn and clamping its angles instead flipped the leg
+      // where the frames before had found a turn within the limits: a point
+      // of the leg changing its velocity by 62 m/s in a frame (GROUNDING.md,
+      // "The leg solve").
+      const auto excess_at = [&](const HalfTurn& h) {
+        return thigh_excess(leg, local_at(h.c, h.s));
+      };
+      const auto two_steps = [&](const HalfTurn& h, bool upward) {
+        return step(step(h, upward), upward);
+      };
+      const auto between = [](const HalfTurn& a, const HalfTurn& b, double t) {
+        const double c = a.c + t * (b.c - a.c), s = a.s + t * (b.s - a.s);
+        const double norm = 1.0 / std::sqrt(c * c + s * s);
+        return HalfTurn{c * norm, s * norm};
+      };
+      HalfTurn best = wanted, h = wanted;
+      double least = excess_at(wanted);
+      for (int k = 1; k < 18; ++k) {
+        h = two_steps(h, true);
+        if (const double excess = excess_at(h); excess < least - kExcessTie)
+          least = excess, best = h;
+      }
+      HalfTurn low = two_steps(best, false), high = two_steps(best, true);
+      for (int third = 0; third < kExcessThirds; ++third) {
+        const HalfTurn one = between(low, high, 1.0 / 3.0), two = between(low, high, 2.0 / 3.0);
+        const double first = excess_at(one), second = excess_at(two);
+        if (first < second - kExcessTie) {
+          high = two;
+        } else if (second < first - kExcessTie) {
+          low = one;
+        } else {
+          low = one, high = two;
+        }
+      }
+      twist = between(low, high, 0.5);
+    }
+  }
+  Quaternion new_thigh{};
+  for (std::size_t n = 0; n < 4; ++n) new_thigh[n] = twist.c * turned[n] + twist.s * along[n];
+  const Vec3 euler =
+      rotation::euler_from_matrix(rotation::to_matrix(local_at(twist.c, twist.s)), thigh_order_);
+  const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
+  // The ankle brings the foot's direction back (about the foot's own pitch axis).
+  const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
+  const Vec3 foot_rest_direction = rotation::rotate(new_shin, leg.foot_direction);
+  const double foot_pitch = keeps_direction
+                                ? angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees
+                                : row[leg.foot_pitch];
+  out.angles = {{{leg.thigh_pitch, euler[0] * kDegrees},
+                 {leg.thigh_heading, euler[1] * kDegrees},
+                 {leg.thigh_roll, euler[2] * kDegrees},
+                 {leg.shin_pitch, knee},
+                 {leg.foot_pitch, foot_pitch}}};
+  bool thigh_clamped = false;
+  for (std::size_t k = 0; k < out.angles.size(); ++k) {
+    auto& [c, angle] = out.angles[k];
+    const double clamped =
+        std::clamp(angle, map_.channels[c].min_degrees, map_.channels[c].max_degrees);
+    if (k < 3 && clamped != angle) thigh_clamped = true;
+    angle = clamped;
+  }
+  // Where the clamped angles put the foot (the limits may keep it short);
+  // the thigh and shin as solved when the thigh was within its limits (the
+  // knee was clamped before it was turned).
+  if (thigh_clamped) {
+    pose_leg(leg, hips, hip, out);
+    return true;
+  }
+  out.thigh = new_thigh;
+  out.foot =
+      rotation::multiply(new_shin, about(leg.foot_pitch_axis, out.angles[4].second / kDegrees));
+  out.ankle = plus(plus(hip, rotation::rotate(new_thigh, leg.thigh_to_shin)),
+                   rotation::rotate(new_shin, leg.shin_to_foot));
+  return true;
+}
+
+void LegPlanter::pose_leg(const Leg& leg, const Quaternion& hips, const Vec3& hip,
+                          LegPose& pose) const {
+  const std::array<double, 3> euler{pose.angles[0].second / kDegrees,
+                                    pose.angles[1].second / kDegrees,
+                                    pose.angles[2].second / kDegrees};
+  pose.thigh = rotation::multiply(
+      rotation::multiply(hips, leg.thigh_rest),
+      rotation::multiply(motion::quaternion_from_euler(euler, map_.rotation_mode),
+                         rotation::conjugate(leg.thigh_rest)));
+  const Quaternion shin =
+      rotation::multiply(pose.thigh, about(leg.shin_pitch_axis, pose.angles[3].second / kDegrees));
+  pose.foot =
+      rotation::multiply(shin, about(leg.foot_pitch_axis, pose.angles[4].second / kDegrees));
+  pose.ankle = plus(plus(hip, rotation::rotate(pose.thigh, leg.thigh_to_shin)),
+                    rotation::rotate(shin, leg.shin_to_foot));
+}
+
+}  // namespace dancevo::grounding
