@@ -172,6 +172,7 @@ class LegPlanter {
     motion::Quaternion foot{};   // and the foot's turn from rest
     motion::Quaternion thigh{};  // and the thigh's
   };
+  // The leg solve and what it stands on (leg_solve.cpp).
   // The ankle, foot and thigh of pose.angles, the hips turned by `hips`, the
   // hip joint at `hip`.
   void pose_leg(const Leg& leg, const motion::Quaternion& hips, const Vec3& hip,
