@@ -583,6 +583,31 @@ bool LegPlanter::hold_on_soles(const Body& seen, const GroundingParameters& p,
   return moved_any;
 }
 
+bool LegPlanter::lift_clear(const Leg& leg, std::size_t side, const Quaternion& thigh,
+                            const Quaternion& hips, const double* row, const Vec3& hip,
+                            const Vec3& ankle, const Vec3& pointing, const Soles& soles,
+                            double clear, double lift, bool refuse_slow, LegPose& pose) const {
+  // Sent higher by what each solve still misses: a limit can keep the foot
+  // short of where it was sent.
+  bool kept = false;
+  double was_short = lift;
+  LegPose trial;
+  for (int round = 0; round < 3; ++round) {
+    if (!solve(leg, thigh, hips, row, hip, {ankle[0], ankle[1], ankle[2] + lift}, pointing, trial))
+      break;
+    const double short_by = clear - (trial.ankle[2] + soles.lowest(side, trial.foot));
+    // (With the knee at its limit a higher target only swings the thigh up
+    // toward it.)
+    if (refuse_slow && round > 0 && short_by > 0.5 * was_short) break;
+    pose = trial;
+    kept = true;
+    if (short_by < 1e-4) break;
+    lift += short_by;
+    was_short = short_by;
+  }
+  return kept;
+}
+
 void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<LegFrame>& danced,
                             const Contacts& contacts, double floor, const Soles& soles, double fps,
                             const GroundingParameters& p, int sole_rounds, std::vector<double>& out,
@@ -772,19 +797,10 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
         const Quaternion& foot = danced[f].foot[side];
         const double other = std::clamp(2.0 * weight[1 - side][f], 0.0, 1.0);
         const double above = floor + p.swing_clearance * other;
-        double lift = above - (ankle[2] + soles.lowest(side, foot));
-        // Lifted until the clamped angles clear it too (a limit can keep the
-        // foot short of where it was sent: it is sent higher).
+        const double lift = above - (ankle[2] + soles.lowest(side, foot));
         const Vec3 pointing = rotation::rotate(foot, leg.foot_direction);
-        for (int round = 0; lift > 0.0 && round < 3; ++round) {
-          if (!solve(leg, danced[f].thigh[side], danced[f].hips, row, hip,
-                     {ankle[0], ankle[1], ankle[2] + lift}, pointing, swung))
-            break;
-          lifted = true;
-          const double short_by = above - (swung.ankle[2] + soles.lowest(side, swung.foot));
-          if (short_by < 1e-4) break;
-          lift += short_by;
-        }
+        lifted = lift > 0.0 && lift_clear(leg, side, danced[f].thigh[side], danced[f].hips, row,
+                                          hip, ankle, pointing, soles, above, lift, false, swung);
       }
       // Letting go, the leg leaves from the angles it was last held with: a
       // hold solved at the plant as the hips and the danced leg move away
@@ -821,30 +837,16 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
         // a foot let go of peels off the floor instead of dragging along it.
         const double other = std::clamp(2.0 * weight[1 - side][f], 0.0, 1.0);
         const double clear = floor + (1.0 - held) * p.swing_clearance * other;
-        double lift = clear - (eased.ankle[2] + soles.lowest(side, eased.foot));
+        const double lift = clear - (eased.ankle[2] + soles.lowest(side, eased.foot));
         if (lift > 0.0) {
+          // Solved from the blended leg, keeping no direction (the foot keeps
+          // its blended angle): no twist to search.
           std::array<double, motion::kChannelCount> eased_row{};
           std::copy_n(row, motion::kChannelCount, eased_row.begin());
           for (const auto& [c, angle] : eased.angles) eased_row[c] = angle;
-          const Vec3 pointing{0.0, 0.0, 0.0};
-          const Vec3 ankle = eased.ankle;
-          const Quaternion thigh = eased.thigh;
-          LegPose out_of;
-          double was_short = lift;
-          for (int round = 0; round < 3; ++round) {
-            if (!solve(leg, thigh, danced[f].hips, eased_row.data(), hip,
-                       {ankle[0], ankle[1], ankle[2] + lift}, pointing, out_of))
-              break;
-            const double short_by = clear - (out_of.ankle[2] + soles.lowest(side, out_of.foot));
-            // (With the knee at its limit a higher target only swings the
-            // thigh up toward it: a solve that does not halve the miss is
-            // not kept.)
-            if (round > 0 && short_by > 0.5 * was_short) break;
-            eased = out_of;
-            if (short_by < 1e-4) break;
-            lift += short_by;
-            was_short = short_by;
-          }
+          const LegPose blended = eased;
+          lift_clear(leg, side, blended.thigh, danced[f].hips, eased_row.data(), hip, blended.ankle,
+                     Vec3{0.0, 0.0, 0.0}, soles, clear, lift, true, eased);
         }
       }
       for (const auto& [c, angle] : eased.angles) target[c] = angle;

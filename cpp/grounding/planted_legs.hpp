@@ -194,6 +194,17 @@ class LegPlanter {
              const double* row, const Vec3& hip, const Vec3& ankle, const Vec3& pointing,
              LegPose& out) const;
 
+  // The leg solved (from the thigh turn `thigh`, as solve) with its ankle
+  // sent up from `ankle` by `lift` until its lowest sole point clears `clear`:
+  // up to three solves, each sent higher by what the last missed; `pose` gets
+  // the last solve kept, false when none was. With `refuse_slow`, a solve that
+  // does not halve the miss is not kept and ends the rounds (GROUNDING.md,
+  // "Easing in and out").
+  bool lift_clear(const Leg& leg, std::size_t side, const motion::Quaternion& thigh,
+                  const motion::Quaternion& hips, const double* row, const Vec3& hip,
+                  const Vec3& ankle, const Vec3& pointing, const Soles& soles, double clear,
+                  double lift, bool refuse_slow, LegPose& pose) const;
+
   // The leg solved with its ankle at `at` (hip, thighs and feet of `frame`,
   // the danced angles `row`), then the ankle sent further up or down until its
   // sole, at height `sole` before, has moved `by` (up > 0), to a millimetre in
