@@ -30,6 +30,20 @@ constexpr int kExcessThirds = 7;
 // metre one).
 constexpr double kExcessTie = 1e-9;
 
+// A turn's Euler angles (in `order`) as rotation::euler_from_matrix reads
+// them from its matrix, left unfound: the middle one's sine, and the (y, x)
+// whose atan2 is the first and the last.
+struct EulerSides {
+  double sine = 0.0;
+  std::array<double, 2> first{}, last{};
+};
+EulerSides euler_sides(const rotation::Mat3& m, const std::array<std::size_t, 3>& order) {
+  const std::size_t i = order[0], j = order[1], k = order[2];
+  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
+  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
+  return {-parity * at(k, i), {parity * at(k, j), at(k, k)}, {parity * at(j, i), at(i, i)}};
+}
+
 }  // namespace
 
 bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
@@ -44,15 +58,13 @@ bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
   // finding them: the middle one is asin(sine) (its sine against the
   // limits' sines), the outer ones atan2(y, x) with every limit within 90
   // degrees (x > 0 and y against tan(limit) x).
-  const std::size_t i = thigh_order_[0], j = thigh_order_[1], k = thigh_order_[2];
-  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
-  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
-  const double sine = -parity * at(k, i);
-  if (sine < leg.low_sine || sine > leg.high_sine) return false;
-  const auto outer = [&](std::size_t axis, double y, double x) {
+  const EulerSides sides = euler_sides(m, thigh_order_);
+  if (sides.sine < leg.low_sine || sides.sine > leg.high_sine) return false;
+  const auto outer = [&](std::size_t axis, const std::array<double, 2>& yx) {
+    const auto [y, x] = yx;
     return x > 0.0 && y >= leg.low_tangent[axis] * x && y <= leg.high_tangent[axis] * x;
   };
-  return outer(i, parity * at(k, j), at(k, k)) && outer(k, parity * at(j, i), at(i, i));
+  return outer(thigh_order_[0], sides.first) && outer(thigh_order_[2], sides.last);
 }
 
 double LegPlanter::thigh_excess(const Leg& leg, const Quaternion& local) const {
@@ -68,19 +80,16 @@ double LegPlanter::thigh_excess(const Leg& leg, const Quaternion& local) const {
   // by its sine, each outer one by a pseudo-angle that grows with it over the
   // whole turn (its sine out to 90 degrees, then 2 less the sine), compared
   // with the limits' sines.
-  const std::size_t i = thigh_order_[0], j = thigh_order_[1], k = thigh_order_[2];
-  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
-  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
-  const double sine = -parity * at(k, i);
-  double excess = std::max({0.0, leg.low_sine - sine, sine - leg.high_sine});
-  const auto outer = [&](std::size_t axis, double y, double x) {
+  const EulerSides sides = euler_sides(m, thigh_order_);
+  const auto outer = [&](std::size_t axis, const std::array<double, 2>& yx) {
+    const auto [y, x] = yx;
     const double r = std::sqrt(x * x + y * y);
     const double s = r > 0.0 ? y / r : 0.0;
     const double pseudo = x >= 0.0 ? s : std::copysign(2.0, y) - s;
     return std::max({0.0, leg.low_outer_sine[axis] - pseudo, pseudo - leg.high_outer_sine[axis]});
   };
-  excess += outer(i, parity * at(k, j), at(k, k)) + outer(k, parity * at(j, i), at(i, i));
-  return excess;
+  return std::max({0.0, leg.low_sine - sides.sine, sides.sine - leg.high_sine}) +
+         outer(thigh_order_[0], sides.first) + outer(thigh_order_[2], sides.last);
 }
 
 bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion& hips,
