@@ -30,20 +30,6 @@ constexpr int kExcessThirds = 7;
 // metre one).
 constexpr double kExcessTie = 1e-9;
 
-// A turn's Euler angles (in `order`) as rotation::euler_from_matrix reads
-// them from its matrix, left unfound: the middle one's sine, and the (y, x)
-// whose atan2 is the first and the last.
-struct EulerSides {
-  double sine = 0.0;
-  std::array<double, 2> first{}, last{};
-};
-EulerSides euler_sides(const rotation::Mat3& m, const std::array<std::size_t, 3>& order) {
-  const std::size_t i = order[0], j = order[1], k = order[2];
-  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
-  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
-  return {-parity * at(k, i), {parity * at(k, j), at(k, k)}, {parity * at(j, i), at(i, i)}};
-}
-
 }  // namespace
 
 bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
@@ -58,7 +44,7 @@ bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
   // finding them: the middle one is asin(sine) (its sine against the
   // limits' sines), the outer ones atan2(y, x) with every limit within 90
   // degrees (x > 0 and y against tan(limit) x).
-  const EulerSides sides = euler_sides(m, thigh_order_);
+  const rotation::EulerSides sides = rotation::euler_sides(m, thigh_order_);
   if (sides.sine < leg.low_sine || sides.sine > leg.high_sine) return false;
   const auto outer = [&](std::size_t axis, const std::array<double, 2>& yx) {
     const auto [y, x] = yx;
@@ -80,7 +66,7 @@ double LegPlanter::thigh_excess(const Leg& leg, const Quaternion& local) const {
   // by its sine, each outer one by a pseudo-angle that grows with it over the
   // whole turn (its sine out to 90 degrees, then 2 less the sine), compared
   // with the limits' sines.
-  const EulerSides sides = euler_sides(m, thigh_order_);
+  const rotation::EulerSides sides = rotation::euler_sides(m, thigh_order_);
   const auto outer = [&](std::size_t axis, const std::array<double, 2>& yx) {
     const auto [y, x] = yx;
     const double r = std::sqrt(x * x + y * y);

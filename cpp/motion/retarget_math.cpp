@@ -42,17 +42,17 @@ Quaternion between(const Vec3& from, const Vec3& to, const Vec3& fallback_axis) 
 }
 
 Vec3 euler_from_matrix(const Mat3& m, const std::array<std::size_t, 3>& order) noexcept {
-  // R = R_k * R_j * R_i for axes applied in the order i, j, k; `parity` is +1
-  // when (i, j, k) is a cyclic shift of (X, Y, Z) and -1 otherwise.
+  // (euler_sides, in the header, has the matrix entries each angle comes from.)
   const std::size_t i = order[0], j = order[1], k = order[2];
   const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
   const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
+  const EulerSides sides = euler_sides(m, order);
   Vec3 angles{};
-  const double sine = std::clamp(-parity * at(k, i), -1.0, 1.0);
+  const double sine = std::clamp(sides.sine, -1.0, 1.0);
   angles[j] = std::asin(sine);
   if (std::abs(sine) < 1.0 - 1e-12) {
-    angles[i] = std::atan2(parity * at(k, j), at(k, k));
-    angles[k] = std::atan2(parity * at(j, i), at(i, i));
+    angles[i] = std::atan2(sides.first[0], sides.first[1]);
+    angles[k] = std::atan2(sides.last[0], sides.last[1]);
   } else {  // gimbal lock: only the sum (or difference) of the outer angles is known
     angles[i] = std::atan2(-parity * at(j, k), at(j, j));
     angles[k] = 0.0;

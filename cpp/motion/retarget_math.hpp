@@ -46,6 +46,21 @@ Quaternion between(const Vec3& from, const Vec3& to, const Vec3& fallback_axis) 
 // Euler angles (X, Y, Z) of rotation `m` for Blender's `order` (axes in the order
 // they apply), with the middle angle in [-pi/2, pi/2].
 Vec3 euler_from_matrix(const Mat3& m, const std::array<std::size_t, 3>& order) noexcept;
+// What euler_from_matrix reads its angles from, left unfound (the grounding
+// compares them with limits without finding them): the middle angle's sine,
+// and the (y, x) whose atan2 is the first angle and the last (away from gimbal
+// lock). R = R_k R_j R_i for axes applied in the order i, j, k; `parity` is +1
+// when (i, j, k) is a cyclic shift of (X, Y, Z) and -1 otherwise.
+struct EulerSides {
+  double sine = 0.0;
+  std::array<double, 2> first{}, last{};
+};
+inline EulerSides euler_sides(const Mat3& m, const std::array<std::size_t, 3>& order) noexcept {
+  const std::size_t i = order[0], j = order[1], k = order[2];
+  const double parity = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
+  const auto at = [&m](std::size_t row, std::size_t column) { return m[3 * row + column]; };
+  return {-parity * at(k, i), {parity * at(k, j), at(k, k)}, {parity * at(j, i), at(i, i)}};
+}
 // "YXZ" -> {1, 0, 2}; false if `order` is not a permutation of XYZ.
 bool parse_order(std::string_view order, std::array<std::size_t, 3>& axes) noexcept;
 
