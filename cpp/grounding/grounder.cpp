@@ -58,10 +58,16 @@ Grounder::Grounder(const motion::ChannelMap& body, const motion::BoneMap& map,
       planter_(body, body_) {}
 
 RootPath Grounder::ground(std::span<const double> danced, double fps) const {
+  const auto scratch = scratch_->lease();
+  return ground_in(danced, fps, *scratch);  // (a copy: the caller's own)
+}
+
+const RootPath& Grounder::ground_in(std::span<const double> danced, double fps,
+                                    Scratch& scratch) const {
   const std::size_t frames = checked_frames(danced, fps);
-  LegPlanter::Planted planted;
+  LegPlanter::Planted& planted = scratch.planted;
   if (parameters_.plant_feet) {
-    planted = planter_.plant(body_, danced, fps, parameters_);
+    planter_.plant(body_, danced, fps, parameters_, planted);
     // Held feet held on the body's own soles (a rig's were held on the dancer's).
     for (int round = 0; round < kSoleHoldPasses; ++round)
       if (!planter_.hold_on_soles(body_, parameters_, planted)) break;
@@ -109,10 +115,10 @@ RootPath Grounder::ground(std::span<const double> danced, double fps) const {
                                          ? std::vector<double>(2 * frames, 0.0)
                                          : path_across(support.wanted_move, fps, parameters_);
 
-  RootPath path;
+  RootPath& path = scratch.path;
   path.frames = frames;
   if (parameters_.plant_feet)
-    path.degrees = std::move(planted.degrees);  // (not read after this)
+    path.degrees.swap(planted.degrees);  // (not read after this: the next plant() refills it)
   else
     path.degrees.assign(danced.begin(), danced.end());
   path.location.resize(3 * frames);
@@ -148,7 +154,8 @@ void Grounder::ground_into(std::span<const double> degrees, double fps, std::spa
                                   " angles and " + std::to_string(location.size()) +
                                   " locations, expected " + std::to_string(frames) +
                                   " frames x 34 and x 3");
-  const RootPath path = ground(degrees, fps);
+  const auto scratch = scratch_->lease();
+  const RootPath& path = ground_in(degrees, fps, *scratch);
   std::copy(path.location.begin(), path.location.end(), location.begin());
   std::copy(path.degrees.begin(), path.degrees.end(), planted.begin());
 }

@@ -5,11 +5,13 @@
 // grounds any number of dances of that rig.
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "common/reuse_pool.hpp"
 #include "grounding/body.hpp"
 #include "grounding/parameters.hpp"
 #include "grounding/planted_legs.hpp"
@@ -60,9 +62,21 @@ class Grounder {
                    std::span<double> location) const;
 
  private:
+  // One grounding's buffers, kept for the next (ReusePool: the dancers'
+  // grounder grounds five dances a click, each into some 11 MB for a 4-minute
+  // song); as many are kept as groundings ran at once.
+  struct Scratch {
+    LegPlanter::Planted planted;
+    RootPath path;
+  };
+  // The grounding, into scratch.path (ground and ground_into copy it out).
+  const RootPath& ground_in(std::span<const double> degrees, double fps, Scratch& scratch) const;
+
   Body body_;
   GroundingParameters parameters_;
   LegPlanter planter_;
+  // (Shared by the copies of a grounder, which ground alike.)
+  std::shared_ptr<ReusePool<Scratch>> scratch_ = std::make_shared<ReusePool<Scratch>>();
 };
 
 // Several dances of the same rig (e.g. the five dancers): planted dances into

@@ -201,8 +201,8 @@ LegPlanter::LegFrame LegPlanter::leg_frame(const Body::Pose& pose) const {
   return frame;
 }
 
-LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> degrees, double fps,
-                                      const GroundingParameters& p) const {
+void LegPlanter::plant(const Body& seen, std::span<const double> degrees, double fps,
+                       const GroundingParameters& p, Planted& planted) const {
   // The plants and the floor are seen on the grounded body's own points (the
   // dancer's mesh) when its bones are the planter's, so that a held foot's
   // lowest point is where the grounding will find it; else on the bone ends.
@@ -212,9 +212,9 @@ LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> 
   // the turns of the bones the planting leaves alone.
   const std::size_t frames = degrees.size() / motion::kChannelCount;
   const std::size_t bones = legs_from_;  // the turns the planting leaves alone
-  Planted planted;
   planted.danced_turns.resize(frames * bones);
-  std::vector<LegFrame> danced(frames);
+  std::vector<LegFrame>& danced = planted.danced;
+  danced.resize(frames);
   planted.posed_contacts =
       find_contacts(eye, degrees, p, false, [&](std::size_t f, const Body::Pose& pose) {
         danced[f] = leg_frame(pose);
@@ -239,7 +239,6 @@ LegPlanter::Planted LegPlanter::plant(const Body& seen, std::span<const double> 
   const Contacts& first = planted_contacts(eye, planted, p);
   plant_once(degrees, danced, first, eye.floor(), soles, fps, p, kSoleHoldRounds, planted.degrees,
              planted.held);
-  return planted;
 }
 
 LegPlanter::Soles LegPlanter::soles_of(const Body& body) const {

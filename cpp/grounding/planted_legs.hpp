@@ -37,6 +37,8 @@ class LegPlanter {
 
   struct Planted {
     std::vector<double> degrees;  // frames x 34, the legs planted
+    // The legs of the danced dance (both passes of plant() plant them).
+    std::vector<LegFrame> danced;
     // The danced turns of the dancer's own bones before the legs (frames x
     // those bones, the start of a pose's scratch.dancer_world): the planted
     // dance differs from the danced one only in the legs, so it is posed from
@@ -57,14 +59,14 @@ class LegPlanter {
     // by the last pass of the planting (a foot held less than half swings).
     std::array<std::vector<double>, 2> held;
   };
-  // degrees: frames x 34 at `fps`; returns the dance with the legs planted,
-  // for hips that stay above their spot across the floor (only their height
-  // moves).
+  // degrees: frames x 34 at `fps`; the dance with the legs planted, for hips
+  // that stay above their spot across the floor (only their height moves),
+  // into `planted` (its buffers reused: every field is written anew).
   // `seen` is the body being grounded: its points are the ones planted on the
   // floor when its bones are the planter's (Body::same_bones), else the
   // planter's own bone ends are.
-  Planted plant(const Body& seen, std::span<const double> degrees, double fps,
-                const GroundingParameters& parameters) const;
+  void plant(const Body& seen, std::span<const double> degrees, double fps,
+             const GroundingParameters& parameters, Planted& planted) const;
 
   // find_contacts(body, degrees, ...) of a dance that differs from the danced
   // one of `planted` only in the legs' channels: only the legs are posed

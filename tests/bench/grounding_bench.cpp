@@ -61,10 +61,20 @@ grounding::Grounder dancer_grounder(bool plant) {
       skeleton, grounding::rigs::dancer_mesh(skeleton), 0.0, "bench", 0.0, parameters);
 }
 
+// Into buffers of the caller's, as the add-on grounds (the bindings hand in
+// their arrays): ground() would also time a fresh copy of the result.
+void ground_into_buffers(benchmark::State& state, const grounding::Grounder& grounder,
+                         const std::vector<double>& degrees) {
+  std::vector<double> planted(degrees.size()), location(degrees.size() / 34 * 3);
+  for (auto _ : state) {
+    grounder.ground_into(degrees, kFps, planted, location);
+    benchmark::DoNotOptimize(location.data());
+  }
+}
+
 void BM_GroundOneDancer(benchmark::State& state) {
   const grounding::Grounder grounder = dancer_grounder(state.range(0) != 0);
-  const auto& degrees = dances()[0];
-  for (auto _ : state) benchmark::DoNotOptimize(grounder.ground(degrees, kFps));
+  ground_into_buffers(state, grounder, dances()[0]);
   state.SetLabel(state.range(0) ? "planted feet, 4 min" : "root only, 4 min");
 }
 BENCHMARK(BM_GroundOneDancer)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
@@ -83,8 +93,7 @@ void BM_GroundBakedRig(benchmark::State& state) {
   const grounding::Grounder grounder(
       body, motion::parse_bone_map(motion::bone_map_preset_json("dancer"), "dancer", body),
       grounding::dancer_skeleton(body), {}, std::nullopt, "bench");
-  const auto& degrees = dances()[1];
-  for (auto _ : state) benchmark::DoNotOptimize(grounder.ground(degrees, kFps));
+  ground_into_buffers(state, grounder, dances()[1]);
   state.SetLabel("bone ends, 4 min");
 }
 BENCHMARK(BM_GroundBakedRig)->Unit(benchmark::kMillisecond);

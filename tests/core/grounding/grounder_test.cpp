@@ -351,6 +351,30 @@ TEST(Grounding, DancersStayInTheirLanes) {
   EXPECT_LT(farthest, 0.5);
 }
 
+// A grounder keeps its buffers between groundings (ReusePool): what one
+// grounding leaves in them must not reach the next.
+TEST(Grounding, AGrounderGroundsEachDanceAsAFreshOneWould) {
+  const Grounder used = dancer_grounder();
+  auto longer = wild_dance(240);
+  for (double& angle : longer) angle *= 0.6;
+  const auto degrees = wild_dance(150);
+  const RootPath before = used.ground(degrees, kFps);
+  (void)used.ground(longer, kFps);  // longer: its buffers outgrow the next dance's
+  const RootPath again = used.ground(degrees, kFps);
+  const RootPath fresh = dancer_grounder().ground(degrees, kFps);
+  for (const RootPath* path : {&before, &again}) {
+    ASSERT_EQ(path->frames, fresh.frames);
+    EXPECT_EQ(path->degrees, fresh.degrees);
+    EXPECT_EQ(path->location, fresh.location);
+    EXPECT_EQ(path->translation, fresh.translation);
+    EXPECT_EQ(path->support, fresh.support);
+  }
+  std::vector<double> planted(degrees.size()), location(150 * 3);
+  used.ground_into(degrees, kFps, planted, location);
+  EXPECT_EQ(planted, fresh.degrees);
+  EXPECT_EQ(location, fresh.location);
+}
+
 TEST(Grounding, SeveralDancesAtOnceAreEachAsAlone) {
   const Grounder grounder = dancer_grounder();
   std::vector<std::vector<double>> dances;
