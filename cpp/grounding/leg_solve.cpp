@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
+#include <optional>
 
 #include "grounding/leg_geometry.hpp"
 #include "grounding/planted_legs.hpp"
@@ -30,6 +32,45 @@ constexpr int kExcessThirds = 7;
 // metre one).
 constexpr double kExcessTie = 1e-9;
 
+// An entry of the thigh's turn c P + s Q as the twist t about the
+// hip-to-ankle line goes round: the entries are quadratic in (c, s) =
+// (cos t/2, sin t/2), so each is a + b cos t + c sin t, read off the turn at
+// t = 0, 90 and 180 degrees.
+struct Wave {
+  double a = 0.0, b = 0.0, c = 0.0;
+  double at(double cosine, double sine) const { return a + b * cosine + c * sine; }
+};
+Wave wave(double at_0, double at_90, double at_180) {
+  const double a = 0.5 * (at_0 + at_180);
+  return {a, 0.5 * (at_0 - at_180), at_90 - a};
+}
+
+// The sides the thigh's limits are read from (rotation::euler_sides) for
+// every twist at once: a twist's are then a few products, not its turn's
+// matrix (the search below tries some twenty twists a solve).
+struct TwistSides {
+  Wave sine;
+  std::array<Wave, 2> first, last;  // (y, x)
+  TwistSides(const Quaternion& p, const Quaternion& q, const std::array<std::size_t, 3>& order) {
+    Quaternion r{};
+    for (std::size_t n = 0; n < 4; ++n) r[n] = (p[n] + q[n]) * (0.5 * std::numbers::sqrt2);
+    const rotation::EulerSides at_0 = rotation::euler_sides(rotation::to_matrix(p), order),
+                               at_90 = rotation::euler_sides(rotation::to_matrix(r), order),
+                               at_180 = rotation::euler_sides(rotation::to_matrix(q), order);
+    sine = wave(at_0.sine, at_90.sine, at_180.sine);
+    for (std::size_t k = 0; k < 2; ++k) {
+      first[k] = wave(at_0.first[k], at_90.first[k], at_180.first[k]);
+      last[k] = wave(at_0.last[k], at_90.last[k], at_180.last[k]);
+    }
+  }
+  rotation::EulerSides at(const HalfTurn& h) const {
+    const double cosine = h.c * h.c - h.s * h.s, sine_of = 2.0 * h.c * h.s;
+    return {sine.at(cosine, sine_of),
+            {first[0].at(cosine, sine_of), first[1].at(cosine, sine_of)},
+            {last[0].at(cosine, sine_of), last[1].at(cosine, sine_of)}};
+  }
+};
+
 }  // namespace
 
 bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
@@ -40,11 +81,14 @@ bool LegPlanter::thigh_within(const Leg& leg, const Quaternion& local) const {
       if (euler[axis] < leg.low[axis] || euler[axis] > leg.high[axis]) return false;
     return true;
   }
+  return sides_within(leg, rotation::euler_sides(m, thigh_order_));
+}
+
+bool LegPlanter::sides_within(const Leg& leg, const rotation::EulerSides& sides) const {
   // The angles as rotation::euler_from_matrix finds them, compared without
   // finding them: the middle one is asin(sine) (its sine against the
   // limits' sines), the outer ones atan2(y, x) with every limit within 90
   // degrees (x > 0 and y against tan(limit) x).
-  const rotation::EulerSides sides = rotation::euler_sides(m, thigh_order_);
   if (sides.sine < leg.low_sine || sides.sine > leg.high_sine) return false;
   const auto outer = [&](std::size_t axis, const std::array<double, 2>& yx) {
     const auto [y, x] = yx;
@@ -62,11 +106,14 @@ double LegPlanter::thigh_excess(const Leg& leg, const Quaternion& local) const {
       excess += std::max({0.0, leg.low[axis] - euler[axis], euler[axis] - leg.high[axis]});
     return excess;
   }
-  // As thigh_within reads the angles, without finding them: the middle one
+  return sides_excess(leg, rotation::euler_sides(m, thigh_order_));
+}
+
+double LegPlanter::sides_excess(const Leg& leg, const rotation::EulerSides& sides) const {
+  // As sides_within reads the angles, without finding them: the middle one
   // by its sine, each outer one by a pseudo-angle that grows with it over the
   // whole turn (its sine out to 90 degrees, then 2 less the sine), compared
   // with the limits' sines.
-  const rotation::EulerSides sides = rotation::euler_sides(m, thigh_order_);
   const auto outer = [&](std::size_t axis, const std::array<double, 2>& yx) {
     const auto [y, x] = yx;
     const double r = std::sqrt(x * x + y * y);
@@ -127,12 +174,19 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   // half-angle formulas, each step a turn of the last by the step, each
   // halving the normalised sum of the two ends (the ends are a step apart):
   // no sine, cosine or arc tangent in the search.
-  const auto within_at = [&](const HalfTurn& h) { return thigh_within(leg, local_at(h.c, h.s)); };
   const bool keeps_direction = dot(pointing, pointing) > 0.0;
   const HalfTurn wanted =
       keeps_direction ? half_turn_about(toward, swung_foot, pointing) : HalfTurn{};
   HalfTurn twist = wanted;
-  if (!within_at(wanted)) {
+  if (!thigh_within(leg, local_at(wanted.c, wanted.s))) {
+    // The search reads each twist's sides off their waves (TwistSides) where
+    // the limits allow the fast comparison, else its turn's angles.
+    const std::optional<TwistSides> waves =
+        leg.fast_limits ? std::optional<TwistSides>(std::in_place, p, q, thigh_order_)
+                        : std::nullopt;
+    const auto within_at = [&](const HalfTurn& h) {
+      return waves ? sides_within(leg, waves->at(h)) : thigh_within(leg, local_at(h.c, h.s));
+    };
     // Outward from the wanted twist in steps, both ways, then halving the
     // step between the last turn past the limits and the first within them.
     constexpr double kStep = 10.0 / kDegrees;
@@ -171,7 +225,7 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
       // of the leg changing its velocity by 62 m/s in a frame (GROUNDING.md,
       // "The leg solve").
       const auto excess_at = [&](const HalfTurn& h) {
-        return thigh_excess(leg, local_at(h.c, h.s));
+        return waves ? sides_excess(leg, waves->at(h)) : thigh_excess(leg, local_at(h.c, h.s));
       };
       const auto two_steps = [&](const HalfTurn& h, bool upward) {
         return step(step(h, upward), upward);

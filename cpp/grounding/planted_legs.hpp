@@ -15,6 +15,7 @@
 #include "grounding/contacts.hpp"
 #include "grounding/parameters.hpp"
 #include "motion/channel_map.hpp"
+#include "motion/retarget_math.hpp"
 
 namespace dancevo::grounding {
 
@@ -186,6 +187,10 @@ class LegPlanter {
   // Euler angles (radians, or near them: sines and pseudo-angles where the
   // limits allow thigh_within's fast comparison); 0 within them.
   double thigh_excess(const Leg& leg, const motion::Quaternion& local) const;
+  // The same two read off the sides of the turn (rotation::euler_sides),
+  // where the limits allow the fast comparison (Leg::fast_limits).
+  bool sides_within(const Leg& leg, const motion::rotation::EulerSides& sides) const;
+  double sides_excess(const Leg& leg, const motion::rotation::EulerSides& sides) const;
   // The angles that put the leg's ankle at `ankle` with its foot along
   // `pointing`, the hip joint at `hip`, from the danced thigh turn `thigh`
   // (hips turned by `hips`, the danced angles `row`); false when the ankle is
