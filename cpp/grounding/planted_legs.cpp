@@ -281,11 +281,22 @@ double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const
 LegPlanter::Soles::Contact LegPlanter::Soles::contact(std::size_t side, const Quaternion& foot,
                                                       double patch) const {
   const auto m = rotation::to_matrix(foot);
-  const double low = lowest(side, foot);
   const double *px = x[side].data(), *py = y[side].data(), *pz = z[side].data();
+  const std::size_t n = x[side].size();
+  // Each point's height found once, for the lowest and for the patch (a
+  // foot of the dancers' mesh has some 130 points; a bigger one is read twice).
+  constexpr std::size_t kKept = 512;
+  std::array<double, kKept> kept;
+  const bool keep = n <= kKept;
+  double low = keep ? INFINITY : lowest(side, foot);
+  if (keep)
+    for (std::size_t i = 0; i < n; ++i) {
+      kept[i] = m[6] * px[i] + m[7] * py[i] + m[8] * pz[i];
+      low = std::min(low, kept[i]);  // (the same lowest as lowest(), -0 and all)
+    }
   double wx = 0.0, wy = 0.0, total = 0.0;
-  for (std::size_t i = 0; i < x[side].size(); ++i) {
-    const double height = m[6] * px[i] + m[7] * py[i] + m[8] * pz[i] - low;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double height = (keep ? kept[i] : m[6] * px[i] + m[7] * py[i] + m[8] * pz[i]) - low;
     if (height >= patch) continue;
     const double w = 1.0 - height / patch;
     wx += w * (m[0] * px[i] + m[1] * py[i] + m[2] * pz[i]);
