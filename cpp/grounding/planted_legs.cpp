@@ -74,6 +74,11 @@ std::vector<std::pair<std::size_t, std::size_t>> stances(const Contacts& c, std:
   return runs;
 }
 
+// The share of the swing clearance a swinging foot is lifted by while the
+// other foot is held `other_held` (0 to 1): all of it once the other is held
+// at least half, so that a step's swing clears the floor.
+double swing_clearance_share(double other_held) { return std::clamp(2.0 * other_held, 0.0, 1.0); }
+
 }  // namespace
 
 RestSkeleton LegPlanter::skeleton_for(const motion::ChannelMap& body, const Body& seen) {
@@ -525,8 +530,8 @@ bool LegPlanter::lift_swinging(const Body& seen, double fps, const GroundingPara
       if (!swinging(side, f)) continue;
       // As plant_once clears a swinging foot: the floor, and the swing
       // clearance while the other foot carries the weight.
-      const double other = std::clamp(2.0 * planted.held[1 - side][f], 0.0, 1.0);
-      const double clear = seen.floor() + p.swing_clearance * other;
+      const double clear =
+          seen.floor() + p.swing_clearance * swing_clearance_share(planted.held[1 - side][f]);
       const double miss = clear - (seen_contacts.part_lowest[side][f] + height[f]);
       if (!(miss > 1e-4)) continue;
       const LegFrame& frame = now[f];
@@ -802,10 +807,10 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
       // lifted straight up, the foot keeping its danced direction.
       LegPose swung{}, planted{};
       bool lifted = false;
+      const double other = swing_clearance_share(weight[1 - side][f]);
       if (held < 1.0) {
         const Vec3 ankle = shifted(danced[f].ankle[side], f, height[f]);
         const Quaternion& foot = danced[f].foot[side];
-        const double other = std::clamp(2.0 * weight[1 - side][f], 0.0, 1.0);
         const double above = floor + p.swing_clearance * other;
         const double lift = above - (ankle[2] + soles.lowest(side, foot));
         const Vec3 pointing = rotation::rotate(foot, leg.foot_direction);
@@ -845,7 +850,6 @@ void LegPlanter::plant_once(std::span<const double> degrees, const std::vector<L
         pose_leg(leg, danced[f].hips, hip, eased);
         // Clear of the floor by the share of the swing clearance it is free:
         // a foot let go of peels off the floor instead of dragging along it.
-        const double other = std::clamp(2.0 * weight[1 - side][f], 0.0, 1.0);
         const double clear = floor + (1.0 - held) * p.swing_clearance * other;
         const double lift = clear - (eased.ankle[2] + soles.lowest(side, eased.foot));
         if (lift > 0.0) {
