@@ -288,6 +288,7 @@ LegPlanter::Soles::Contact LegPlanter::Soles::contact(std::size_t side, const Qu
   const auto m = rotation::to_matrix(foot);
   const double *px = x[side].data(), *py = y[side].data(), *pz = z[side].data();
   const std::size_t n = x[side].size();
+  const auto height_of = [&](std::size_t i) { return m[6] * px[i] + m[7] * py[i] + m[8] * pz[i]; };
   // Each point's height found once, for the lowest and for the patch (a
   // foot of the dancers' mesh has some 130 points; a bigger one is read twice).
   constexpr std::size_t kKept = 512;
@@ -296,12 +297,12 @@ LegPlanter::Soles::Contact LegPlanter::Soles::contact(std::size_t side, const Qu
   double low = keep ? INFINITY : lowest(side, foot);
   if (keep)
     for (std::size_t i = 0; i < n; ++i) {
-      kept[i] = m[6] * px[i] + m[7] * py[i] + m[8] * pz[i];
+      kept[i] = height_of(i);
       low = std::min(low, kept[i]);  // (the same lowest as lowest(), -0 and all)
     }
   double wx = 0.0, wy = 0.0, total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double height = (keep ? kept[i] : m[6] * px[i] + m[7] * py[i] + m[8] * pz[i]) - low;
+    const double height = (keep ? kept[i] : height_of(i)) - low;
     if (height >= patch) continue;
     const double w = 1.0 - height / patch;
     wx += w * (m[0] * px[i] + m[1] * py[i] + m[2] * pz[i]);
