@@ -9,6 +9,7 @@
 
 #include "grounding/leg_geometry.hpp"
 #include "grounding/planted_legs.hpp"
+#include "grounding/twist_search.hpp"
 #include "motion/retarget.hpp"
 #include "motion/retarget_math.hpp"
 
@@ -19,18 +20,6 @@ namespace {
 namespace rotation = motion::rotation;
 using motion::Quaternion;
 using namespace leg_geometry;
-
-// Halvings of the twist search's 10-degree step: to 0.04 degrees (four, 0.6
-// degrees, left a held sole jittering by a millimetre).
-constexpr int kHalvings = 8;
-// Narrowings by thirds of the 40 degrees of twist about the one going least
-// past the thigh's limits, where none is within them: seven leave 2.3 degrees.
-constexpr int kExcessThirds = 7;
-// Excesses closer than this are a tie, settled by the order of the search:
-// otherwise the rounding of a rig's scale or axes could choose another turn
-// (tests/core/grounding/grounder_test.cpp, a centimetre rig grounding like a
-// metre one).
-constexpr double kExcessTie = 1e-9;
 
 // An entry of the thigh's turn c P + s Q as the twist t about the
 // hip-to-ankle line goes round: the entries are quadratic in (c, s) =
@@ -177,6 +166,45 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   const bool keeps_direction = dot(pointing, pointing) > 0.0;
   const HalfTurn wanted =
       keeps_direction ? half_turn_about(toward, swung_foot, pointing) : HalfTurn{};
+  // The leg's angles for the twist `h`, clamped to their limits, into `pose`.
+  const auto finish = [&](const HalfTurn& twist, LegPose& solved) {
+    Quaternion new_thigh{};
+    for (std::size_t n = 0; n < 4; ++n) new_thigh[n] = twist.c * turned[n] + twist.s * along[n];
+    const Vec3 euler =
+        rotation::euler_from_matrix(rotation::to_matrix(local_at(twist.c, twist.s)), thigh_order_);
+    const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
+    // The ankle brings the foot's direction back (about the foot's own pitch axis).
+    const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
+    const Vec3 foot_rest_direction = rotation::rotate(new_shin, leg.foot_direction);
+    const double foot_pitch = keeps_direction
+                                  ? angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees
+                                  : row[leg.foot_pitch];
+    solved.angles = {{{leg.thigh_pitch, euler[0] * kDegrees},
+                      {leg.thigh_heading, euler[1] * kDegrees},
+                      {leg.thigh_roll, euler[2] * kDegrees},
+                      {leg.shin_pitch, knee},
+                      {leg.foot_pitch, foot_pitch}}};
+    bool thigh_clamped = false;
+    for (std::size_t k = 0; k < solved.angles.size(); ++k) {
+      auto& [c, angle] = solved.angles[k];
+      const double clamped =
+          std::clamp(angle, map_.channels[c].min_degrees, map_.channels[c].max_degrees);
+      if (k < 3 && clamped != angle) thigh_clamped = true;
+      angle = clamped;
+    }
+    // Where the clamped angles put the foot (the limits may keep it short);
+    // the thigh and shin as solved when the thigh was within its limits (the
+    // knee was clamped before it was turned).
+    if (thigh_clamped) {
+      pose_leg(leg, hips, hip, solved);
+      return;
+    }
+    solved.thigh = new_thigh;
+    solved.foot = rotation::multiply(
+        new_shin, about(leg.foot_pitch_axis, solved.angles[4].second / kDegrees));
+    solved.ankle = plus(plus(hip, rotation::rotate(new_thigh, leg.thigh_to_shin)),
+                        rotation::rotate(new_shin, leg.shin_to_foot));
+  };
   HalfTurn twist = wanted;
   if (!thigh_within(leg, local_at(wanted.c, wanted.s))) {
     // The search reads each twist's sides off their waves (TwistSides) where
@@ -187,112 +215,32 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
     const auto within_at = [&](const HalfTurn& h) {
       return waves ? sides_within(leg, waves->at(h)) : thigh_within(leg, local_at(h.c, h.s));
     };
-    // Outward from the wanted twist in steps, both ways, then halving the
-    // step between the last turn past the limits and the first within them.
-    constexpr double kStep = 10.0 / kDegrees;
-    const double cd = std::cos(0.5 * kStep), sd = std::sin(0.5 * kStep);
-    const auto step = [&](const HalfTurn& h, bool upward) {
-      return upward ? HalfTurn{h.c * cd - h.s * sd, h.s * cd + h.c * sd}
-                    : HalfTurn{h.c * cd + h.s * sd, h.s * cd - h.c * sd};
-    };
-    const auto edge = [&](HalfTurn inside, HalfTurn outside) {
-      for (int halving = 0; halving < kHalvings; ++halving) {
-        const double c = inside.c + outside.c, s = inside.s + outside.s;
-        const double norm = 1.0 / std::sqrt(c * c + s * s);
-        const HalfTurn middle{c * norm, s * norm};
-        (within_at(middle) ? inside : outside) = middle;
-      }
-      return inside;
-    };
-    // The nearest turn within the limits, either way (upward on a tie).
-    bool found = false;
-    HalfTurn up = wanted, down = wanted;
-    for (int k = 1; k <= 18 && !found; ++k) {
-      const HalfTurn up_was = up, down_was = down;
-      up = step(up, true);
-      down = step(down, false);
-      if (within_at(up)) {
-        twist = edge(up, up_was), found = true;
-      } else if (within_at(down)) {
-        twist = edge(down, down_was), found = true;
-      }
-    }
-    if (!found) {
-      // No turn is within them: the one that goes least past them (every 20
-      // degrees, then narrowed by thirds), its angles clamped below. Keeping
-      // the wanted turn and clamping its angles instead flipped the leg
-      // where the frames before had found a turn within the limits: a point
-      // of the leg changing its velocity by 62 m/s in a frame (GROUNDING.md,
-      // "The leg solve").
+    if (const auto within = twist_search::nearest_within(wanted, within_at)) {
+      twist = *within;
+    } else {
+      // No turn is within them: the angles are clamped, which moves the
+      // ankle off the target, by little or by much, so the turn whose clamped
+      // leg puts it nearest is taken (twist_search::nearest_ankle). Keeping
+      // the wanted turn and clamping its angles flipped the leg where the
+      // frames before had found a turn within the limits (a point of the leg
+      // changing its velocity by 62 m/s in a frame); the turn going least past
+      // them flipped it too, between two turns far apart whose clamped legs
+      // put a held foot a metre apart (GROUNDING.md, "The leg solve").
       const auto excess_at = [&](const HalfTurn& h) {
         return waves ? sides_excess(leg, waves->at(h)) : thigh_excess(leg, local_at(h.c, h.s));
       };
-      const auto two_steps = [&](const HalfTurn& h, bool upward) {
-        return step(step(h, upward), upward);
-      };
-      const auto between = [](const HalfTurn& a, const HalfTurn& b, double t) {
-        const double c = a.c + t * (b.c - a.c), s = a.s + t * (b.s - a.s);
-        const double norm = 1.0 / std::sqrt(c * c + s * s);
-        return HalfTurn{c * norm, s * norm};
-      };
-      HalfTurn best = wanted, h = wanted;
-      double least = excess_at(wanted);
-      for (int k = 1; k < 18; ++k) {
-        h = two_steps(h, true);
-        if (const double excess = excess_at(h); excess < least - kExcessTie)
-          least = excess, best = h;
-      }
-      HalfTurn low = two_steps(best, false), high = two_steps(best, true);
-      for (int third = 0; third < kExcessThirds; ++third) {
-        const HalfTurn one = between(low, high, 1.0 / 3.0), two = between(low, high, 2.0 / 3.0);
-        const double first = excess_at(one), second = excess_at(two);
-        if (first < second - kExcessTie) {
-          high = two;
-        } else if (second < first - kExcessTie) {
-          low = one;
-        } else {
-          low = one, high = two;
-        }
-      }
-      twist = between(low, high, 0.5);
+      LegPose trial;
+      twist_search::nearest_ankle(
+          wanted, excess_at,
+          [&](const HalfTurn& h) {
+            finish(h, trial);
+            return length(minus(trial.ankle, ankle));
+          },
+          [&] { out = trial; });
+      return true;
     }
   }
-  Quaternion new_thigh{};
-  for (std::size_t n = 0; n < 4; ++n) new_thigh[n] = twist.c * turned[n] + twist.s * along[n];
-  const Vec3 euler =
-      rotation::euler_from_matrix(rotation::to_matrix(local_at(twist.c, twist.s)), thigh_order_);
-  const Quaternion new_shin = rotation::multiply(new_thigh, knee_turn);
-  // The ankle brings the foot's direction back (about the foot's own pitch axis).
-  const Vec3 foot_axis = rotation::rotate(new_shin, leg.foot_pitch_axis);
-  const Vec3 foot_rest_direction = rotation::rotate(new_shin, leg.foot_direction);
-  const double foot_pitch = keeps_direction
-                                ? angle_about(foot_axis, foot_rest_direction, pointing) * kDegrees
-                                : row[leg.foot_pitch];
-  out.angles = {{{leg.thigh_pitch, euler[0] * kDegrees},
-                 {leg.thigh_heading, euler[1] * kDegrees},
-                 {leg.thigh_roll, euler[2] * kDegrees},
-                 {leg.shin_pitch, knee},
-                 {leg.foot_pitch, foot_pitch}}};
-  bool thigh_clamped = false;
-  for (std::size_t k = 0; k < out.angles.size(); ++k) {
-    auto& [c, angle] = out.angles[k];
-    const double clamped =
-        std::clamp(angle, map_.channels[c].min_degrees, map_.channels[c].max_degrees);
-    if (k < 3 && clamped != angle) thigh_clamped = true;
-    angle = clamped;
-  }
-  // Where the clamped angles put the foot (the limits may keep it short);
-  // the thigh and shin as solved when the thigh was within its limits (the
-  // knee was clamped before it was turned).
-  if (thigh_clamped) {
-    pose_leg(leg, hips, hip, out);
-    return true;
-  }
-  out.thigh = new_thigh;
-  out.foot =
-      rotation::multiply(new_shin, about(leg.foot_pitch_axis, out.angles[4].second / kDegrees));
-  out.ankle = plus(plus(hip, rotation::rotate(new_thigh, leg.thigh_to_shin)),
-                   rotation::rotate(new_shin, leg.shin_to_foot));
+  finish(twist, out);
   return true;
 }
 
