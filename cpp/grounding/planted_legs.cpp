@@ -558,12 +558,21 @@ bool LegPlanter::hold_on_soles(const Body& seen, const GroundingParameters& p,
   // grounded body when its bones are the planter's, else on the planter's.
   const bool own = body_.same_bones(seen);
   if (own) planted.legs.resize(frames);
-  const Contacts rig = contacts(seen, planted.degrees, planted, p, true,
-                                own ? PoseVisitor([&](std::size_t f, const Body::Pose& pose) {
-                                  planted.legs[f] = leg_frame(pose);
-                                })
-                                    : PoseVisitor{});
-  if (!own) legs_at_hand(seen, p, planted);
+  Contacts rig = contacts(seen, planted.degrees, planted, p, true,
+                          own ? PoseVisitor([&](std::size_t f, const Body::Pose& pose) {
+                            planted.legs[f] = leg_frame(pose);
+                          })
+                              : PoseVisitor{});
+  if (own) {
+    // The dance just posed is kept as the one planted_contacts last posed
+    // (its contacts are the same to the bit without the moves: a frame's
+    // depend on its pose alone), so that the grounding's next contacts pose
+    // only the frames moved below, not every frame the second pass changed.
+    planted.posed.assign(planted.degrees.begin(), planted.degrees.end());
+    planted.posed_on = &seen;
+  } else {
+    legs_at_hand(seen, p, planted);
+  }
   const std::vector<LegFrame>& now = planted.legs;
   const Soles soles = soles_of(own ? seen : body_);
   bool moved_any = false;
@@ -595,6 +604,10 @@ bool LegPlanter::hold_on_soles(const Body& seen, const GroundingParameters& p,
       for (const auto& [c, angle] : pose.angles) row[c] = angle;
       moved_any = true;
     }
+  }
+  if (own) {
+    planted.posed_contacts = std::move(rig);
+    for (auto& shift : planted.posed_contacts.shift) shift.clear();
   }
   return moved_any;
 }
