@@ -262,9 +262,14 @@ LegPlanter::Soles LegPlanter::soles_of(const Body& body) const {
 }
 
 double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const {
+  return heights<false>(side, rotation::to_matrix(foot), nullptr);
+}
+
+template <bool kKeep>
+double LegPlanter::Soles::heights(std::size_t side, const std::array<double, 9>& m,
+                                  double* kept) const {
   // Only the bottom row of the foot's turn matters for a height; two pairs of
   // heights at a time (pairs.hpp: the same lowest to the bit).
-  const auto m = rotation::to_matrix(foot);
   const double mx = m[6], my = m[7], mz = m[8];
   const double *px = x[side].data(), *py = y[side].data(), *pz = z[side].data();
   const std::size_t n = x[side].size();
@@ -275,11 +280,16 @@ double LegPlanter::Soles::lowest(std::size_t side, const Quaternion& foot) const
     const Pair a = vx * load_pair(px + i) + vy * load_pair(py + i) + vz * load_pair(pz + i);
     const Pair b =
         vx * load_pair(px + i + 2) + vy * load_pair(py + i + 2) + vz * load_pair(pz + i + 2);
+    if constexpr (kKeep) store_pair(kept + i, a), store_pair(kept + i + 2, b);
     low0 = lowest_of(a, low0);
     low1 = lowest_of(b, low1);
   }
   double low = std::min(std::min(low0[0], low0[1]), std::min(low1[0], low1[1]));
-  for (; i < n; ++i) low = std::min(low, mx * px[i] + my * py[i] + mz * pz[i]);
+  for (; i < n; ++i) {
+    const double height = mx * px[i] + my * py[i] + mz * pz[i];
+    if constexpr (kKeep) kept[i] = height;
+    low = std::min(low, height);
+  }
   return low;
 }
 
@@ -294,12 +304,7 @@ LegPlanter::Soles::Contact LegPlanter::Soles::contact(std::size_t side, const Qu
   constexpr std::size_t kKept = 512;
   std::array<double, kKept> kept;
   const bool keep = n <= kKept;
-  double low = keep ? INFINITY : lowest(side, foot);
-  if (keep)
-    for (std::size_t i = 0; i < n; ++i) {
-      kept[i] = height_of(i);
-      low = std::min(low, kept[i]);  // (the same lowest as lowest(), -0 and all)
-    }
+  const double low = keep ? heights<true>(side, m, kept.data()) : heights<false>(side, m, nullptr);
   double wx = 0.0, wy = 0.0, total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double height = (keep ? kept[i] : height_of(i)) - low;

@@ -136,6 +136,10 @@ class LegPlanter {
     }
     // The lowest of them below the ankle when the foot is turned by `foot`.
     double lowest(std::size_t side, const motion::Quaternion& foot) const;
+    // The heights below the ankle for the foot's turn `m` (a matrix), into
+    // `kept` with kKeep, and their lowest.
+    template <bool kKeep>
+    double heights(std::size_t side, const std::array<double, 9>& m, double* kept) const;
     // The same lowest, and where the foot then meets the floor across it
     // from the ankle (x, y): its points within `patch` of the lowest,
     // weighted from 1 at the lowest to 0 at `patch` above it (as the contacts
