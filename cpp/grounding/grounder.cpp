@@ -71,6 +71,9 @@ const RootPath& Grounder::ground_in(std::span<const double> danced, double fps,
     // Held feet held on the body's own soles (a rig's were held on the dancer's).
     for (int round = 0; round < kSoleHoldPasses; ++round)
       if (!planter_.hold_on_soles(body_, parameters_, planted)) break;
+    // Before the swinging feet are lifted and the hanging ones reach down,
+    // so that those see (and keep out of the floor) the legs bridged.
+    planter_.bridge_flips(danced, fps, parameters_, planted);
   }
   // The contacts of the dance as it now is: with planted feet they are
   // planted.posed_contacts, which each planted_contacts() below refreshes in

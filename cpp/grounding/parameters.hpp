@@ -72,6 +72,15 @@ struct GroundingParameters {
   // held): clear of the contact figures' 2 cm, so that it neither scuffs the
   // floor nor counts as a sliding contact.
   double swing_clearance = 0.03;
+  // A leg's planting correction (its planted angles less its danced ones)
+  // that goes flip_degrees away (in some angle) for at most flip_seconds and
+  // comes back to within flip_return_degrees of where it was is the leg
+  // solve flipping between two turns of the thigh (where none is within its
+  // limits), not a move of the dance: it is bridged, the correction eased
+  // across those frames (GROUNDING.md, "Flips bridged"). 0 s: none are.
+  double flip_seconds = 0.13;
+  double flip_degrees = 30.0;
+  double flip_return_degrees = 20.0;
 
   friend bool operator==(const GroundingParameters&, const GroundingParameters&) = default;
 };

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "common/errors.hpp"
@@ -615,6 +616,54 @@ bool LegPlanter::hold_on_soles(const Body& seen, const GroundingParameters& p,
     for (auto& shift : planted.posed_contacts.shift) shift.clear();
   }
   return moved_any;
+}
+
+std::size_t LegPlanter::bridge_flips(std::span<const double> danced, double fps,
+                                     const GroundingParameters& p, Planted& planted) const {
+  const std::size_t frames = planted.degrees.size() / motion::kChannelCount;
+  if (danced.size() != planted.degrees.size())
+    throw std::invalid_argument("bridge_flips: the danced and the planted dance differ in length");
+  const auto longest = static_cast<std::size_t>(std::lround(p.flip_seconds * fps));
+  std::size_t bridged = 0;
+  for (const Leg& leg : legs_) {
+    const std::array<std::size_t, 5> channels{leg.thigh_pitch, leg.thigh_heading, leg.thigh_roll,
+                                              leg.shin_pitch, leg.foot_pitch};
+    const auto correction = [&](std::size_t f, std::size_t k) {
+      const std::size_t at = f * motion::kChannelCount + channels[k];
+      return planted.degrees[at] - danced[at];
+    };
+    // How far apart two frames' corrections are: their largest difference.
+    const auto apart = [&](std::size_t a, std::size_t b) {
+      double most = 0.0;
+      for (std::size_t k = 0; k < channels.size(); ++k)
+        most = std::max(most, std::abs(correction(a, k) - correction(b, k)));
+      return most;
+    };
+    // Shortest flips first: frames `before` and `after` = before + length + 1
+    // agree, some frame between is a flip away from `before`.
+    for (std::size_t length = 1; length <= longest; ++length)
+      for (std::size_t before = 0; before + length + 1 < frames; ++before) {
+        const std::size_t after = before + length + 1;
+        if (apart(before, after) > p.flip_return_degrees) continue;
+        bool flipped = false;
+        for (std::size_t f = before + 1; f < after && !flipped; ++f)
+          flipped = apart(before, f) >= p.flip_degrees;
+        if (!flipped) continue;
+        for (std::size_t f = before + 1; f < after; ++f) {
+          const double t = static_cast<double>(f - before) / static_cast<double>(length + 1);
+          for (std::size_t k = 0; k < channels.size(); ++k) {
+            const double eased =
+                correction(before, k) + t * (correction(after, k) - correction(before, k));
+            const std::size_t at = f * motion::kChannelCount + channels[k];
+            const auto& channel = map_.channels[channels[k]];
+            planted.degrees[at] =
+                std::clamp(danced[at] + eased, channel.min_degrees, channel.max_degrees);
+          }
+          ++bridged;
+        }
+      }
+  }
+  return bridged;
 }
 
 bool LegPlanter::lift_clear(const Leg& leg, std::size_t side, const Quaternion& thigh,

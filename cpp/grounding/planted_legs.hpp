@@ -118,6 +118,16 @@ class LegPlanter {
   bool hold_on_soles(const Body& seen, const GroundingParameters& parameters,
                      Planted& planted) const;
 
+  // The leg solve's flips bridged (GROUNDING.md, "Flips bridged"): where a
+  // leg's correction (planted.degrees less `danced`, its five angles) goes
+  // parameters.flip_degrees away for at most flip_seconds and comes back to
+  // within flip_return_degrees, the correction over those frames is eased
+  // from the frame before to the frame after (the angles kept within their
+  // limits). The dance's own moves are its danced angles, left as they are.
+  // Changes planted.degrees; returns how many leg frames were bridged.
+  std::size_t bridge_flips(std::span<const double> danced, double fps,
+                           const GroundingParameters& parameters, Planted& planted) const;
+
  private:
   // The planter's own skeleton: the dancer's, with the hip, knee and ankle
   // joints of `seen` when its bones are not the dancer's.

@@ -127,6 +127,13 @@ TEST(GroundingErrors, BadDancesAndParameters) {
                              0.0, parameters);
                   }),
                   "contact_band");
+  parameters = {};
+  parameters.flip_degrees = parameters.flip_return_degrees;  // a flip that is its own return
+  EXPECT_MENTIONS(problem_of([&] {
+                    Grounder(body(), dancer_map(), dancer_skeleton(body()), {}, std::nullopt, "rig",
+                             0.0, parameters);
+                  }),
+                  "flip_degrees");
 }
 
 }  // namespace
