@@ -41,9 +41,9 @@ BAKE_FRAMES = (1, 1 + 20 * FPS)
 # What main measured (issue 12), and the aims.
 MAIN_ON_FLOOR, MAIN_MEDIAN_HEIGHT, MAIN_SLIDE, MAIN_RIG_MEDIAN_HEIGHT = 0.04, 0.23, 4.85, 0.29
 AIM_ON_FLOOR, AIM_DEEPEST, AIM_SLIDE, AIM_SPEED_CHANGE = 0.98, 0.01, 0.05, 0.5
-# What the grounding reaches, with a margin below the aim (GROUNDING.md, Measured). Since the feet eased on
-# and off their plants snap less (stop 25), the dancers stand on the floor in 99.8 to 100% of frames on the
-# five songs, the metarig, Rigify and Mixamo bakes in 98.8 to 100%, sliding at most 0.025 and 0.024 m/s
+# What the grounding reaches, with a margin below the aim (GROUNDING.md, Measured). Since the leg solve's
+# flips are bridged (stop 27), the dancers stand on the floor in 99.5 to 100% of frames on the five songs,
+# the metarig, Rigify and Mixamo bakes in 99.7 to 100%, sliding at most 0.025 and 0.029 m/s
 # (DANCEVO_GROUND_SONG, each song).
 REACHED_ON_FLOOR, REACHED_RIG_ON_FLOOR = 0.95, 0.93
 
