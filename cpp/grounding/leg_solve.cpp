@@ -166,7 +166,8 @@ bool LegPlanter::solve(const Leg& leg, const Quaternion& thigh, const Quaternion
   const bool keeps_direction = dot(pointing, pointing) > 0.0;
   const HalfTurn wanted =
       keeps_direction ? half_turn_about(toward, swung_foot, pointing) : HalfTurn{};
-  // The leg's angles for the twist `h`, clamped to their limits, into `pose`.
+  // The leg's angles for `twist`, clamped to their limits, into `solved`, with
+  // where they put the ankle, the thigh and the foot.
   const auto finish = [&](const HalfTurn& twist, LegPose& solved) {
     Quaternion new_thigh{};
     for (std::size_t n = 0; n < 4; ++n) new_thigh[n] = twist.c * turned[n] + twist.s * along[n];
