@@ -164,8 +164,7 @@ LegPlanter::LegPlanter(const motion::ChannelMap& body, const RestSkeleton& skele
   }
   legs_from_ = body.bones.size();
   for (const Leg& leg : legs_)
-    for (const std::size_t c :
-         {leg.thigh_pitch, leg.thigh_heading, leg.thigh_roll, leg.shin_pitch, leg.foot_pitch})
+    for (const std::size_t c : leg.channels())
       legs_from_ = std::min(legs_from_, *body.bone_index(body.channels[c].bone));
   if (!rotation::parse_order(body.rotation_mode, thigh_order_))
     throw InputError(kSource, "the channel map's rotation mode \"" + body.rotation_mode +
@@ -626,8 +625,7 @@ std::size_t LegPlanter::bridge_flips(std::span<const double> danced, double fps,
   const auto longest = static_cast<std::size_t>(std::lround(p.flip_seconds * fps));
   std::size_t bridged = 0;
   for (const Leg& leg : legs_) {
-    const std::array<std::size_t, 5> channels{leg.thigh_pitch, leg.thigh_heading, leg.thigh_roll,
-                                              leg.shin_pitch, leg.foot_pitch};
+    const std::array<std::size_t, 5> channels = leg.channels();
     const auto correction = [&](std::size_t f, std::size_t k) {
       const std::size_t at = f * motion::kChannelCount + channels[k];
       return planted.degrees[at] - danced[at];

@@ -239,6 +239,10 @@ class LegPlanter {
     std::size_t thigh = 0, shin = 0, foot = 0;  // carriers of body_ (the map's target bones)
     std::size_t hips = 0;
     std::size_t thigh_pitch = 0, thigh_heading = 0, thigh_roll = 0, shin_pitch = 0, foot_pitch = 0;
+    // Those five channels, in LegAngles' order.
+    std::array<std::size_t, 5> channels() const {
+      return {thigh_pitch, thigh_heading, thigh_roll, shin_pitch, foot_pitch};
+    }
     motion::Quaternion thigh_rest{}, shin_rest{}, foot_rest{};
     Vec3 thigh_to_shin{}, shin_to_foot{}, foot_along{};  // rest offsets, metres
     double thigh_length = 0.0, shin_length = 0.0;

@@ -17,8 +17,10 @@ namespace dancevo::grounding::twist_search {
 
 using leg_geometry::HalfTurn;
 
-// The outward search's step: 10 degrees of twist, each way.
+// The outward search's step: 10 degrees of twist, each way, half the turn
+// round (18 steps) each way.
 inline constexpr double kStepDegrees = 10.0;
+inline constexpr int kStepsEachWay = 18;
 // Halvings of the step between the last twist outside the limits and the
 // first inside: to 0.04 degrees (four, 0.6 degrees, left a held sole
 // jittering by a millimetre).
@@ -64,7 +66,7 @@ std::optional<HalfTurn> nearest_within(const HalfTurn& wanted, const Within& wit
     return inside;
   };
   HalfTurn up = wanted, down = wanted;
-  for (int k = 1; k <= 18; ++k) {
+  for (int k = 1; k <= kStepsEachWay; ++k) {
     const HalfTurn up_was = up, down_was = down;
     up = step(up, true);
     down = step(down, false);
